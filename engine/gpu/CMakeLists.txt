@@ -3,6 +3,7 @@ target_sources(vkbtf_engine PRIVATE
   barriers.cpp
   buffer.cpp
   context.cpp
+  context_external.cpp
   context_report.cpp
   descriptors.cpp
   device_choice.cpp
@@ -11,5 +12,6 @@ target_sources(vkbtf_engine PRIVATE
   image_transfer.cpp
   memory.cpp
   pipeline.cpp
+  pipeline_cache.cpp
   timestamps.cpp
   vk_check.cpp)

@@ -61,15 +61,16 @@ VKAPI_ATTR VkBool32 VKAPI_CALL on_debug_message(VkDebugUtilsMessageSeverityFlagB
   return VK_FALSE;
 }
 
-// The first queue family with graphics and compute, or -1.
-int graphics_compute_family(VkPhysicalDevice pd) {
+// The first queue family with graphics and compute (and passing `filter`, if any), or -1.
+int graphics_compute_family(VkInstance instance, VkPhysicalDevice pd,
+                            const std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t)>& filter) {
   std::uint32_t n = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
   std::vector<VkQueueFamilyProperties> families(n);
   vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, families.data());
   const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
   for (std::uint32_t i = 0; i < n; ++i)
-    if ((families[i].queueFlags & need) == need) return static_cast<int>(i);
+    if ((families[i].queueFlags & need) == need && (!filter || filter(instance, pd, i))) return static_cast<int>(i);
   return -1;
 }
 
@@ -100,7 +101,9 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   ctx->log_->echo = options.echo_validation;
   ctx->create_instance(options);
   ctx->pick_physical_device(options);
-  ctx->create_device();
+  ctx->query_device();
+  ctx->create_device(options);
+  ctx->create_submit_objects();
   return ctx;
 }
 
@@ -109,8 +112,9 @@ Context::~Context() {
     vkDeviceWaitIdle(device_);
     if (fence_ != VK_NULL_HANDLE) vkDestroyFence(device_, fence_, nullptr);
     if (command_pool_ != VK_NULL_HANDLE) vkDestroyCommandPool(device_, command_pool_, nullptr);
-    vkDestroyDevice(device_, nullptr);
+    if (owns_device_) vkDestroyDevice(device_, nullptr);
   }
+  if (!owns_device_) return;
   if (messenger_ != VK_NULL_HANDLE) {
     auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
@@ -143,6 +147,10 @@ void Context::create_instance(const ContextOptions& options) {
     if (validation_features) extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
   }
   if (debug_utils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  for (const std::string& e : options.instance_extensions) {
+    VKBTF_CHECK(has_extension(available, e.c_str()), "Vulkan: the instance extension " << e << " is not available");
+    extensions.push_back(e.c_str());
+  }
   VkInstanceCreateFlags flags = 0;
   if (has_extension(available, VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
     extensions.push_back(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
@@ -205,13 +213,15 @@ void Context::pick_physical_device(const ContextOptions& options) {
   for (VkPhysicalDevice pd : devices) {
     VkPhysicalDeviceProperties p{};
     vkGetPhysicalDeviceProperties(pd, &p);
-    candidates.push_back({p.deviceName, p.deviceType, p.apiVersion, graphics_compute_family(pd) >= 0});
+    candidates.push_back({p.deviceName, p.deviceType, p.apiVersion,
+                          graphics_compute_family(instance_, pd, options.queue_family_filter) >= 0});
   }
   physical_device_ = devices[choose_device(candidates, options.device_override)];
-  queue_family_ = static_cast<std::uint32_t>(graphics_compute_family(physical_device_));
+  queue_family_ = static_cast<std::uint32_t>(graphics_compute_family(instance_, physical_device_,
+                                                                    options.queue_family_filter));
 }
 
-void Context::create_device() {
+void Context::query_device() {
   // Properties: core, 1.1 (subgroups, max allocation), 1.2 (driver), 1.3 (subgroup range, max buffer).
   VkPhysicalDeviceVulkan12Properties props12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES};
   props11_ = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
@@ -235,7 +245,9 @@ void Context::create_device() {
   std::vector<VkQueueFamilyProperties> families(nf);
   vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &nf, families.data());
   timestamp_valid_bits_ = families[queue_family_].timestampValidBits;
+}
 
+void Context::create_device(const ContextOptions& options) {
   // Features: enable what the engine may use, where the device has it.
   VkPhysicalDeviceVulkan11Features have11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
   VkPhysicalDeviceVulkan12Features have12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
@@ -295,11 +307,27 @@ void Context::create_device() {
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &want};
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue_info;
+  std::uint32_t ne = 0;
+  vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &ne, nullptr);
+  std::vector<VkExtensionProperties> device_available(ne);
+  vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &ne, device_available.data());
+  device_available.resize(ne);
+  std::vector<const char*> device_extensions;
+  for (const std::string& e : options.device_extensions) {
+    VKBTF_CHECK(has_extension(device_available, e.c_str()),
+                properties_.deviceName << ": the device extension " << e << " is not available");
+    device_extensions.push_back(e.c_str());
+  }
+  info.enabledExtensionCount = static_cast<std::uint32_t>(device_extensions.size());
+  info.ppEnabledExtensionNames = device_extensions.data();
   VKBTF_VK_CHECK(vkCreateDevice(physical_device_, &info, nullptr, &device_),
                  properties_.deviceName << ": cannot create the Vulkan device");
   features12_.pNext = nullptr;
   features13_.pNext = nullptr;
-  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+}
+
+void Context::create_submit_objects() {
+  vkGetDeviceQueue(device_, queue_family_, queue_index_, &queue_);
 
   VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pool_info.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT | VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;

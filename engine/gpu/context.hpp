@@ -1,6 +1,7 @@
-// Context: the headless Vulkan 1.3 instance, device and queue the engine runs on; device choice
-// (VKBTF_DEVICE), validation-message capture (VKBTF_VALIDATION), debug names, one-shot submits
-// and the device report printed by `vkbtf info --device`.
+// Context: the Vulkan 1.3 instance, device and queue the engine runs on, either its own (device
+// choice by VKBTF_DEVICE, validation-message capture by VKBTF_VALIDATION, optional extra
+// extensions and a queue-family condition for a window system) or a host's adopted device;
+// debug names, one-shot submits and the device report printed by `vkbtf info --device`.
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -19,6 +20,13 @@ struct ContextOptions {
   bool validation = false;       // VK_LAYER_KHRONOS_validation + synchronization validation
   std::string device_override;   // a device index ("1") or a name substring ("llvmpipe"); empty: auto
   bool echo_validation = true;   // also print each captured message to stderr
+  // Extra instance and device extensions (e.g. a surface and VK_KHR_swapchain for a window);
+  // creation fails with a vkbtf::Error naming any that is missing.
+  std::vector<std::string> instance_extensions;
+  std::vector<std::string> device_extensions;
+  // An extra condition on the graphics+compute queue family (e.g. presentation support); a
+  // device without such a family is not chosen.
+  std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t family)> queue_family_filter;
 
   // validation from VKBTF_VALIDATION=1, device_override from VKBTF_DEVICE,
   // echo_validation off when VKBTF_VALIDATION_ECHO=0.
@@ -40,11 +48,31 @@ class ValidationLog {
   std::vector<std::string> messages_;
 };
 
+// A device the host created and keeps owning (Context::adopt). The Context uses `queue` for its
+// uploads (`submit_and_wait`), so the host must not submit to that queue concurrently.
+struct ExternalDevice {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_device = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  std::uint32_t queue_family_index = 0;  // a family with graphics and compute
+  std::uint32_t queue_index = 0;
+  // The features the host enabled at vkCreateDevice (the engine uses only what is enabled).
+  VkPhysicalDeviceFeatures enabled_features{};
+  VkPhysicalDeviceVulkan12Features enabled_features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceVulkan13Features enabled_features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  bool debug_utils_enabled = false;  // VK_EXT_debug_utils enabled on the instance: objects get names
+};
+
 class Context {
  public:
   // Throws vkbtf::Error when there is no Vulkan 1.3 device, the override matches none, or
   // validation was asked for and the layer is not installed.
   static std::unique_ptr<Context> create(const ContextOptions& options = ContextOptions::from_env());
+  // Wraps a host's device without taking ownership: the destructor frees only the Context's own
+  // command pool and fence. vkbtf::Error when the device lacks Vulkan 1.3, the queue family has
+  // no graphics+compute, or dynamicRendering, synchronization2 or maintenance4 were not enabled.
+  // Validation messages go to the host's messenger (validation_message_count() stays 0).
+  static std::unique_ptr<Context> adopt(const ExternalDevice& device);
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
@@ -91,7 +119,9 @@ class Context {
   Context() = default;
   void create_instance(const ContextOptions& options);
   void pick_physical_device(const ContextOptions& options);
-  void create_device();
+  void query_device();  // properties, limits, memory, timestamp bits of physical_device_
+  void create_device(const ContextOptions& options);
+  void create_submit_objects();  // queue, one-shot command pool and fence
 
   std::shared_ptr<ValidationLog> log_ = std::make_shared<ValidationLog>();
   VkInstance instance_ = VK_NULL_HANDLE;
@@ -99,8 +129,10 @@ class Context {
   PFN_vkSetDebugUtilsObjectNameEXT set_object_name_ = nullptr;
   VkPhysicalDevice physical_device_ = VK_NULL_HANDLE;
   VkDevice device_ = VK_NULL_HANDLE;
+  bool owns_device_ = true;  // false when adopted: the host destroys device and instance
   VkQueue queue_ = VK_NULL_HANDLE;
   std::uint32_t queue_family_ = 0;
+  std::uint32_t queue_index_ = 0;
   std::uint32_t timestamp_valid_bits_ = 0;
   VkCommandPool command_pool_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;

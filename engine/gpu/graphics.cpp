@@ -90,7 +90,7 @@ GraphicsPipeline::GraphicsPipeline(const Context& ctx, const GraphicsPipelineDes
   info.pDynamicState = &dynamic;
   info.layout = layout_.get();
   VkPipeline pipeline = VK_NULL_HANDLE;
-  VKBTF_VK_CHECK(vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
+  VKBTF_VK_CHECK(vkCreateGraphicsPipelines(ctx.device(), desc.cache, 1, &info, nullptr, &pipeline),
                  "graphics pipeline '" << desc.debug_name << "': cannot create");
   pipeline_ = UniquePipeline(ctx.device(), pipeline);
   ctx.set_debug_name(pipeline, VK_OBJECT_TYPE_PIPELINE, desc.debug_name);

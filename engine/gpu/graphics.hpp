@@ -41,6 +41,7 @@ struct GraphicsPipelineDesc {
   bool depth_write = true;
   VkCompareOp depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
   bool alpha_blend = false;  // src_alpha, one_minus_src_alpha
+  VkPipelineCache cache = VK_NULL_HANDLE;  // optional; the caller keeps it alive during creation
   std::string debug_name;
 };
 
