@@ -58,8 +58,9 @@ CameraMatrices camera_matrices(const CameraParams& c, std::uint32_t width, std::
 namespace {
 
 // The renderer of one headless frame at a time, in the colour format of these images.
-RendererOptions single_frame_options(VkFormat depth_format) {
+RendererOptions single_frame_options(VkFormat depth_format, VkPipelineCache cache = VK_NULL_HANDLE) {
   RendererOptions options;
+  options.pipeline_cache = cache;
   options.color_format = kColor;
   options.depth_format = depth_format;
   options.frames_in_flight = 1;
@@ -85,7 +86,7 @@ Image render_mesh_image(const gpu::Context& ctx, const MaterialGpu& material, co
                         const SceneParams& scene, RenderTiming* timing) {
   check_size(ctx, scene.width, scene.height);
   VKBTF_CHECK(!scene.lights.empty(), "render: at least one light is needed");
-  Renderer renderer(ctx, single_frame_options(kDepth));
+  Renderer renderer(ctx, single_frame_options(kDepth, scene.pipeline_cache));
   const MeshGpu gpu_mesh = upload_mesh(ctx, mesh);
   gpu::RenderTarget target(ctx, scene.width, scene.height, kColor, kDepth, "btf render");
   const CameraMatrices cam = camera_matrices(scene.camera, scene.width, scene.height);

@@ -26,6 +26,7 @@ struct SceneParams {
   std::vector<Light> lights;
   float uv_scale = 1.0f, uv_rotate_deg = 0.0f;
   std::array<float, 4> background{0.0f, 0.0f, 0.0f, 1.0f};
+  VkPipelineCache pipeline_cache = VK_NULL_HANDLE;  // optional, for the renderer's pipelines
 };
 
 // Camera position and world → Vulkan clip matrix (looking at the origin; straight up or down

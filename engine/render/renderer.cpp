@@ -113,6 +113,7 @@ Renderer::Renderer(const gpu::Context& ctx, const RendererOptions& options) : ct
   mesh.depth_format = options.depth_format;
   mesh.cull_mode = VK_CULL_MODE_BACK_BIT;
   mesh.debug_name = "btf mesh";
+  mesh.cache = options.pipeline_cache;
   mesh_pipeline_ = gpu::GraphicsPipeline(ctx, mesh);
 
   gpu::GraphicsPipelineDesc tiled = mesh;

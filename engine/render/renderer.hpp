@@ -1,6 +1,6 @@
 // The BTF renderer (design.md §6): graphics pipelines for the mesh pass and the texture-space pass,
 // recording into a command buffer the host owns, on the host's device and dynamic-rendering formats
-// (the embedding contract is docs/rendering.md). Also the mesh upload and the world-space camera
+// (the embedding contract is docs/embedding.md). Also the mesh upload and the world-space camera
 // and light conventions used by `vkbtf render`.
 #pragma once
 #include <vulkan/vulkan.h>
@@ -64,6 +64,9 @@ struct RendererOptions {
   // Anisotropic filtering of the material layers (1: off). Off by default: on lavapipe (Mesa 22.3)
   // 8x anisotropy changed level-0 texel-centre samples, which breaks the exact texture-space path.
   float max_anisotropy = 1.0f;
+  // The host's pipeline cache (or a gpu::PipelineCache's handle), used only while the constructor
+  // builds the pipelines; VK_NULL_HANDLE: none.
+  VkPipelineCache pipeline_cache = VK_NULL_HANDLE;
 };
 
 class Renderer {
