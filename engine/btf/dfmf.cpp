@@ -159,7 +159,7 @@ void DfmfSource::Impl::parse() {
   const auto meta_size = c.get<std::uint32_t>("meta block size");
   header.version = c.get<std::uint32_t>("meta version");
   c.skip(3 * 80, "setup/sensor/light descriptions");
-  (void)c.get<float>("ppmm");
+  header.ppmm = c.get<float>("ppmm");
   for (auto& s : header.rgb_scale) s = c.get_finite("rgb_scale");
   if (header.version > 1) header.cosine_flag = c.get<std::uint32_t>("cosine_flag") != 0;
   if (header.version > 2) {
@@ -227,6 +227,7 @@ void DfmfSource::Impl::parse() {
   info.width = static_cast<int>(width);
   info.height = static_cast<int>(height);
   info.source = path.string();
+  if (std::isfinite(header.ppmm) && header.ppmm > 0) info.texel_size_mm = 1.0 / double(header.ppmm);
   if (rotations) {
     const auto n_rot = c.get<std::uint32_t>("rotation count");
     if (std::size_t{n_rot} * 36 > c.remaining())

@@ -30,6 +30,7 @@ struct DfmfHeader {
   std::string signature;
   std::uint32_t version = 0;
   std::array<float, 3> rgb_scale{1, 1, 1};
+  float ppmm = 0;  // pixels per millimetre of the sample, as stored (0 or invalid: unknown)
   bool cosine_flag = false;
   std::vector<std::string> channel_names;
   std::uint32_t components = 0;  // the header's nComponents

@@ -2,6 +2,7 @@
 // part written as soon as it is computed, the weights part last, all into an AtomicOutput.
 #include "compress/compressed_file.hpp"
 
+#include <OpenEXR/ImfDoubleAttribute.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfMultiPartOutputFile.h>
@@ -38,6 +39,7 @@ std::vector<Imf::Header> make_headers(const CompressedHeader& h) {
       insert_layer_attributes(header, h.info.views, h.info.lights, h.components, h.storage);
       header.insert(layout::kAttrSource, Imf::StringAttribute(h.info.source));
       header.insert(layout::kAttrSettings, Imf::StringAttribute(h.settings));
+      if (h.info.texel_size_mm > 0) header.insert(layout::kAttrTexelSize, Imf::DoubleAttribute(h.info.texel_size_mm));
     }
     headers.push_back(std::move(header));
   }

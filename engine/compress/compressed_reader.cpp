@@ -1,6 +1,7 @@
 // Reading the compressed file with full validation (every OpenEXR exception becomes a
 // vkbtf::Error naming the file), view-by-view access, reconstruction, and the dataset view of it.
 #include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfDoubleAttribute.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputPart.h>
 #include <OpenEXR/ImfMultiPartInputFile.h>
@@ -58,6 +59,11 @@ void CompressedBtf::State::open() {
   header.components = layers.components;
   header.storage = layers.storage;
   info.source = string_attribute(path, h0, layout::kAttrSource);
+  if (const auto* texel = h0.findTypedAttribute<Imf::DoubleAttribute>(layout::kAttrTexelSize)) {
+    if (!std::isfinite(texel->value()) || texel->value() <= 0)
+      throw file_error(path, std::string(layout::kAttrTexelSize) + " must be a positive number of millimetres");
+    info.texel_size_mm = texel->value();
+  }
   const int views = static_cast<int>(info.views.size());
   header.settings = string_attribute(path, h0, layout::kAttrSettings);
 

@@ -5,6 +5,7 @@ target_sources(vkbtf_engine PRIVATE
   direction_triangulation.cpp
   headless.cpp
   material_gpu.cpp
+  physical_scale.cpp
   renderer.cpp)
 target_link_libraries(vkbtf_engine PRIVATE Qhull::qhull_r)
 # tiny_gltf.h (compiled only in io/gltf_mesh.cpp, with its implementation).

@@ -117,7 +117,9 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->check(numbers(3, 3));
   render_cmd->add_option("--light", render.lights, "dir:AZ,EL[,INTENSITY] or point:X,Y,Z[,INTENSITY]; repeatable")
       ->check(CLI::Validator([](std::string& v) { return check_render_light(v); }, "LIGHT"));
-  render_cmd->add_option("--uv-scale", render.uv_scale, "Material repeats per mesh uv unit")->capture_default_str()
+  render_cmd->add_option("--uv-scale", render.uv_scale,
+                          "Material repeats per mesh uv unit (default: from the file's texel size where known, "
+                          "world units being metres; else 1)")
       ->check(CLI::PositiveNumber);
   render_cmd->add_option("--uv-rotate", render.uv_rotate, "Material rotation on the surface, degrees")->capture_default_str();
   render_cmd->add_option("--exposure", render.exposure, "Exposure in stops (PNG only)")->capture_default_str();

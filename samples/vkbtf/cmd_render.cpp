@@ -13,6 +13,7 @@
 #include "io/image_io.hpp"
 #include "io/mesh.hpp"
 #include "render/headless.hpp"
+#include "render/physical_scale.hpp"
 #include "synth/tileset_file.hpp"
 
 namespace vkbtf::cli {
@@ -98,6 +99,12 @@ int run_render(const RenderOptions& o) {
     for (const std::string& l : o.lights) scene.lights.push_back(light_of(l));
     VKBTF_CHECK(scene.lights.size() <= 4, "render: at most 4 lights, got " << scene.lights.size());
     scene.uv_scale = static_cast<float>(o.uv_scale);
+    if (o.uv_scale == 0.0) {
+      const double texel_mm = compressed ? compressed->info().texel_size_mm : 0.0;
+      scene.uv_scale = texel_mm > 0 ? static_cast<float>(render::physical_uv_scale(mesh, texel_mm, material.size().width))
+                                    : 1.0f;
+      if (texel_mm > 0) std::printf("uv scale %.6g from the texel size %.6g mm\n", double(scene.uv_scale), texel_mm);
+    }
     scene.uv_rotate_deg = static_cast<float>(o.uv_rotate);
     image = render::render_mesh_image(*ctx, material, mesh, scene);
   }

@@ -104,7 +104,7 @@ struct RenderOptions {
   std::string size = "128x128";                 // WxH
   std::string camera = "30,35,4";               // AZ,EL,DIST
   std::vector<std::string> lights;              // dir:AZ,EL[,I] | point:X,Y,Z[,I]
-  double uv_scale = 1.0;
+  double uv_scale = 0.0;                        // 0: not given (physical size from the file, else 1)
   double uv_rotate = 0.0;
   double exposure = 0.0;                        // stops, PNG only
   std::string tone_map = "clamp";               // clamp | reinhard, PNG only

@@ -22,6 +22,7 @@ struct DfmfSpec {
   std::uint32_t version = 2;
   std::uint32_t cosine_flag = 0;
   float rgb_scale[3] = {1, 1, 1};
+  float ppmm = 0;             // pixels per mm (0: unknown)
   std::vector<float> views;   // θ, φ pairs in radians
   std::vector<float> lights;  // θ, φ pairs in radians
   std::uint32_t width = 2, height = 2;
@@ -52,7 +53,7 @@ inline std::vector<std::uint8_t> build_dfmf(const DfmfSpec& d) {
   w.put(meta_size);
   w.put(d.version);
   for (int i = 0; i < 240; ++i) w.put(std::uint8_t{0});
-  w.put(0.0f);  // ppmm
+  w.put(d.ppmm);
   for (float s : d.rgb_scale) w.put(s);
   if (d.version > 1) w.put(d.cosine_flag);
   w.put(static_cast<std::uint32_t>(d.views.size() / 2));
