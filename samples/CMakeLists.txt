@@ -1,4 +1,4 @@
-# The command-line program `vkbtf` (and, later, the viewer).
+# The command-line program `vkbtf`, the viewer (viewer/) and the sample host (host_sample/).
 # The command-line definition (CLI11, heavy) is its own library so that a fuzz target can parse alone.
 add_library(vkbtf_cli_app STATIC vkbtf/cli_app.cpp vkbtf/render_arguments.cpp)
 target_compile_options(vkbtf_cli_app PRIVATE ${VKBTF_WARNINGS})
@@ -18,3 +18,5 @@ add_executable(vkbtf
   vkbtf/cmd_render.cpp)
 target_compile_options(vkbtf PRIVATE ${VKBTF_WARNINGS})
 target_link_libraries(vkbtf PRIVATE vkbtf_cli_app vkbtf::engine nlohmann_json::nlohmann_json)
+add_subdirectory(viewer)
+add_subdirectory(host_sample)

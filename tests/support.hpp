@@ -28,6 +28,8 @@ struct CliResult {
 
 // Runs the built `vkbtf` program with the arguments (no shell); captures both streams.
 CliResult run_cli(const std::vector<std::string>& args);
+// Runs `program` (a path, or a name looked up in PATH) with the arguments, the same way.
+CliResult run_program(const std::string& program, const std::vector<std::string>& args);
 
 std::vector<unsigned char> read_bytes(const std::filesystem::path& p);
 void write_bytes(const std::filesystem::path& p, const std::vector<unsigned char>& bytes);

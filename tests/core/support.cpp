@@ -34,13 +34,15 @@ static std::string slurp_fd(int fd) {
   return s;
 }
 
-CliResult run_cli(const std::vector<std::string>& args) {
+CliResult run_cli(const std::vector<std::string>& args) { return run_program(VKBTF_CLI_PATH, args); }
+
+CliResult run_program(const std::string& program, const std::vector<std::string>& args) {
   char out_template[] = "/tmp/vkbtf-cli-out-XXXXXX";
   char err_template[] = "/tmp/vkbtf-cli-err-XXXXXX";
   const int out_fd = ::mkstemp(out_template);
   const int err_fd = ::mkstemp(err_template);
   if (out_fd < 0 || err_fd < 0) throw std::runtime_error("mkstemp failed");
-  std::vector<std::string> argv_s{VKBTF_CLI_PATH};
+  std::vector<std::string> argv_s{program};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
@@ -49,7 +51,7 @@ CliResult run_cli(const std::vector<std::string>& args) {
   if (pid == 0) {
     ::dup2(out_fd, 1);
     ::dup2(err_fd, 2);
-    ::execv(argv[0], argv.data());
+    ::execvp(argv[0], argv.data());
     ::_exit(127);
   }
   int status = 0;

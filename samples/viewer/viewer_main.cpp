@@ -1,0 +1,49 @@
+// `vkbtf-viewer`: the interactive BTF viewer's command line (CLI11, this file only) and errors.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "core/error.hpp"
+#include "viewer_app.hpp"
+
+int main(int argc, char** argv) {
+  vkbtf::viewer::ViewerOptions o;
+  CLI::App app{"vkbtf-viewer: real-time BTF viewer.\n"
+               "Left drag: orbit; scroll: zoom; right drag or arrow keys: light; M / N: next material / mesh;\n"
+               "+ / -: exposure; Esc: quit."};
+  app.add_option("--material", o.materials, "compressed BTF or tile-set file (repeat to switch with M)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--mesh", o.meshes, "builtin:plane|sphere|torus|knot|bunny or a .gltf/.glb (repeat to switch with N)");
+  app.add_option("--width", o.width, "window width")->check(CLI::Range(16u, 8192u));
+  app.add_option("--height", o.height, "window height")->check(CLI::Range(16u, 8192u));
+  app.add_option("--exposure", o.exposure, "exposure in stops (display = radiance x 2^E, clamped)");
+  app.add_option("--uv-scale", o.uv_scale, "material repeats per mesh uv unit")->check(CLI::PositiveNumber);
+  app.add_option("--uv-rotate", o.uv_rotate, "material rotation in degrees");
+  app.add_option("--light-intensity", o.light_intensity, "directional light intensity")->check(CLI::NonNegativeNumber);
+  app.add_option("--frames", o.frames, "exit after N frames (0: run until closed)");
+  app.add_option("--cycle", o.cycle, "every N frames switch to the next material and mesh (0: keys only)");
+  app.add_option("--screenshot", o.screenshot, "write the last frame as PNG (needs --frames)");
+  std::string resize;
+  app.add_option("--resize-to", resize, "WxH: resize the window half-way through --frames (exercises resizing)");
+  app.add_option("--frames-in-flight", o.frames_in_flight, "frame slots")->check(CLI::Range(1u, 4u));
+  bool no_vsync = false;
+  app.add_flag("--no-vsync", no_vsync, "present with mailbox/immediate mode when available");
+  CLI11_PARSE(app, argc, argv);
+  o.vsync = !no_vsync;
+  if (!resize.empty() && (std::sscanf(resize.c_str(), "%ux%u", &o.resize_width, &o.resize_height) != 2 ||
+                          o.resize_width < 16 || o.resize_height < 16 || o.frames == 0)) {
+    std::fprintf(stderr, "vkbtf-viewer: --resize-to must be WxH (at least 16x16) and needs --frames N\n");
+    return 2;
+  }
+  if (!o.screenshot.empty() && o.frames == 0) {
+    std::fprintf(stderr, "vkbtf-viewer: --screenshot needs --frames N\n");
+    return 2;
+  }
+  try {
+    return vkbtf::viewer::run_viewer(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vkbtf-viewer: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,70 @@
+// vkbtf-viewer under a virtual X server (xvfb-run; the test is skipped with a message where it is
+// absent): a few frames with validation on, switching materials and meshes; the screenshot shows
+// the object over the clear colour and the frame-time overlay, and no validation message arrived.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "compress/compressed_file.hpp"
+#include "io/image_io.hpp"
+#include "io/srgb.hpp"
+#include "render/render_test_support.hpp"
+#include "support.hpp"
+
+using namespace vkbtf;
+
+namespace {
+
+bool on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::stringstream dirs(path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':'))
+    if (!dir.empty() && std::filesystem::exists(std::filesystem::path(dir) / name)) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("viewer: frames under Xvfb with two materials and meshes, screenshot and clean validation", "[viewer][gpu]") {
+  if (!on_path("xvfb-run")) {
+    WARN("skipped: xvfb-run is not installed (Debian package xvfb)");
+    return;
+  }
+  test::ScratchDir dir("viewer");
+  const auto a = test::make_compressed_material(dir / "leather.exr", "leather", 16, test13(), 3, Storage::Half);
+  const auto b = test::make_compressed_material(dir / "weave.exr", "weave", 16, test13(), 3, Storage::Half);
+  const std::filesystem::path shot = dir / "shot.png";
+  const test::CliResult r =
+      test::run_program("xvfb-run", {"-a", "-s", "-screen 0 640x480x24", VKBTF_VIEWER_PATH, "--material", a.string(),
+                                     "--material", b.string(), "--mesh", "builtin:sphere", "--mesh", "builtin:torus",
+                                     "--width", "280", "--height", "200", "--frames", "6", "--cycle", "2",
+                                     "--resize-to", "320x240", "--screenshot", shot.string()});
+  INFO("stdout:\n" << r.out << "\nstderr:\n" << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.find("vkbtf: vulkan") == std::string::npos);
+  CHECK(r.out.find("validation messages: 0") != std::string::npos);
+  CHECK(r.out.find("frames: 6") != std::string::npos);
+  // The window was resized half-way (--resize-to): the last frame has the new size.
+  const Image image = read_image_file(shot);
+  REQUIRE(image.width == 320);
+  REQUIRE(image.height == 240);
+  auto pixel = [&](int x, int y, int c) { return image.rgb[(std::size_t(y) * 320 + std::size_t(x)) * 3 + std::size_t(c)]; };
+  // The centre: the object (frames 4 and 5 show the first material on the sphere again), not the clear colour.
+  int lit = 0, total = 0;
+  for (int y = 105; y < 135; ++y)
+    for (int x = 145; x < 175; ++x, ++total) lit += pixel(x, y, 0) + pixel(x, y, 1) + pixel(x, y, 2) > 0.1f;
+  CHECK(lit > total * 9 / 10);
+  // A corner far from the object keeps the clear colour (0.02, 0.02, 0.025).
+  CHECK(pixel(319, 239, 0) == Approx(0.02).margin(0.002));
+  CHECK(pixel(319, 239, 2) == Approx(0.025).margin(0.002));
+  // The overlay at (8, 8), 2 pixels a font pixel at this width: its dark box (code 24) and white glyphs.
+  CHECK(pixel(9, 9, 0) == Approx(srgb8_to_linear(24)).margin(1e-4));
+  int white = 0;
+  for (int y = 8; y < 8 + 14; ++y)
+    for (int x = 8; x < 200; ++x) white += pixel(x, y, 0) == 1.0f && pixel(x, y, 1) == 1.0f;
+  CHECK(white > 100);
+}
