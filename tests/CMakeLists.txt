@@ -10,9 +10,11 @@ target_compile_options(vkbtf_tests PRIVATE ${VKBTF_WARNINGS})
 target_include_directories(vkbtf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkbtf_tests PRIVATE vkbtf::engine vkbtf_shaders Catch2::Catch2 nlohmann_json::nlohmann_json
   Eigen3::Eigen OpenEXR::OpenEXR PNG::PNG)
-add_dependencies(vkbtf_tests vkbtf)
+add_dependencies(vkbtf_tests vkbtf vkbtf-viewer vkbtf-host-sample)
 target_compile_definitions(vkbtf_tests PRIVATE
   VKBTF_CLI_PATH="$<TARGET_FILE:vkbtf>"
+  VKBTF_VIEWER_PATH="$<TARGET_FILE:vkbtf-viewer>"
+  VKBTF_HOST_SAMPLE_PATH="$<TARGET_FILE:vkbtf-host-sample>"
   VKBTF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VKBTF_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/assets_fixtures")
 set(VKBTF_TEST_ENV
@@ -33,6 +35,7 @@ add_test(NAME "vkbtf:install: find_package(vkbtf) consumer builds and runs"
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+    -DHOST_SAMPLE_DIR=${PROJECT_SOURCE_DIR}/samples/host_sample
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
