@@ -154,6 +154,7 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
   header.storage = file.storage();
   header.source = input.string();
   header.source_btf = info.source;
+  header.texel_size_mm = info.texel_size_mm;
   header.settings = settings_json(o);
   header.weights = file.weights();
   for (std::size_t v = 0; v < r.views; ++v) {

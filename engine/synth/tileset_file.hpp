@@ -37,6 +37,7 @@ struct TileSetHeader {
   Storage storage = Storage::Half;
   std::string source;          // the compressed file synthesized from
   std::string source_btf;      // what that file was compressed from (its vkbtf.source)
+  double texel_size_mm = 0;    // the exemplar's texel size in mm (0: unknown), kept by atlas and tilings
   std::string settings;        // the synthesis settings, JSON
   std::vector<float> weights;  // β[view][light][k], index (view·L + light)·C + k
   std::vector<double> eigenvalues;  // L per view, [view][j]

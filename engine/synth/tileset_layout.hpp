@@ -22,6 +22,7 @@ inline constexpr const char* kAttrExemplarWidth = "vkbtf.exemplar_width";
 inline constexpr const char* kAttrExemplarHeight = "vkbtf.exemplar_height";
 inline constexpr const char* kAttrSource = "vkbtf.source";
 inline constexpr const char* kAttrSourceBtf = "vkbtf.source_btf";
+inline constexpr const char* kAttrTexelSize = "vkbtf.texel_size_mm";  // optional double, > 0
 inline constexpr const char* kAttrSettings = "vkbtf.settings";
 // The atlas parts' index attribute, the layer attributes (V, L, directions, C, storage), layer and
 // channel names and the direction lists:

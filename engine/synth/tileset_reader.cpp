@@ -1,6 +1,7 @@
 // Reading the tile-set file with full validation (every OpenEXR exception becomes a vkbtf::Error
 // naming the file), per-view atlas access and the atlas decompressed at one direction pair.
 #include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfDoubleAttribute.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputPart.h>
 #include <OpenEXR/ImfMultiPartInputFile.h>
@@ -97,6 +98,11 @@ void TileSet::State::open() {
   h.storage = layers.storage;
   h.source = string_attribute(path, h0, layout::kAttrSource);
   h.source_btf = string_attribute(path, h0, layout::kAttrSourceBtf);
+  if (const auto* texel = h0.findTypedAttribute<Imf::DoubleAttribute>(layout::kAttrTexelSize)) {
+    if (!std::isfinite(texel->value()) || texel->value() <= 0)
+      throw file_error(path, std::string(layout::kAttrTexelSize) + " must be a positive number of millimetres");
+    h.texel_size_mm = texel->value();
+  }
   h.settings = string_attribute(path, h0, layout::kAttrSettings);
   const int views = static_cast<int>(h.views.size());
   if (file->parts() != views + 1)

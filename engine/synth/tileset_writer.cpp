@@ -45,6 +45,7 @@ void insert_file_attributes(Imf::Header& header, const TileSetHeader& h) {
   insert_layer_attributes(header, h.views, h.lights, h.components, h.storage);
   header.insert(layout::kAttrSource, Imf::StringAttribute(h.source));
   header.insert(layout::kAttrSourceBtf, Imf::StringAttribute(h.source_btf));
+  if (h.texel_size_mm > 0) header.insert(layout::kAttrTexelSize, Imf::DoubleAttribute(h.texel_size_mm));
   header.insert(layout::kAttrSettings, Imf::StringAttribute(h.settings));
 }
 

@@ -30,6 +30,7 @@ std::size_t write_tiling(const TileSet& tiles, int width, int height, std::uint6
   header.info.views = th.views;
   header.info.lights = th.lights;
   header.info.source = "tiling:" + tiles.path().string();
+  header.info.texel_size_mm = th.texel_size_mm;
   header.components = th.components;
   header.storage = th.storage;
   nlohmann::json settings;

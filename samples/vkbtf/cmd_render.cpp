@@ -100,7 +100,7 @@ int run_render(const RenderOptions& o) {
     VKBTF_CHECK(scene.lights.size() <= 4, "render: at most 4 lights, got " << scene.lights.size());
     scene.uv_scale = static_cast<float>(o.uv_scale);
     if (o.uv_scale == 0.0) {
-      const double texel_mm = compressed ? compressed->info().texel_size_mm : 0.0;
+      const double texel_mm = compressed ? compressed->info().texel_size_mm : tiles->header().texel_size_mm;
       scene.uv_scale = texel_mm > 0 ? static_cast<float>(render::physical_uv_scale(mesh, texel_mm, material.size().width))
                                     : 1.0f;
       if (texel_mm > 0) std::printf("uv scale %.6g from the texel size %.6g mm\n", double(scene.uv_scale), texel_mm);

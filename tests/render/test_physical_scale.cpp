@@ -13,6 +13,9 @@
 #include "io/mesh.hpp"
 #include "render/physical_scale.hpp"
 #include "render_test_support.hpp"
+#include "synth/synthesize.hpp"
+#include "synth/tileset_file.hpp"
+#include "synth/tiling_output.hpp"
 #include "support.hpp"
 
 using namespace vkbtf;
@@ -87,6 +90,28 @@ TEST_CASE("physical scale: a DFMF's ppmm survives compression as the texel size"
   (void)compress_btf_to_file(without, o, dir / "without.exr");
   CHECK(CompressedBtf(dir / "with.exr").info().texel_size_mm == 0.25);
   CHECK(CompressedBtf(dir / "without.exr").info().texel_size_mm == 0.0);
+}
+
+TEST_CASE("physical scale: the texel size goes through synthesis and tiling", "[render][synth]") {
+  test::ScratchDir dir("physical_scale_synth");
+  GeneratedBtf btf(MaterialParams{"pebbles", 2, 32}, test13(), test13(), GeneratorBackend::Cpu);
+  SizedSource sized(btf, 0.125);
+  CompressOptions o;
+  o.components = 3;
+  o.backend = Backend::Cpu;
+  (void)compress_btf_to_file(sized, o, dir / "m.exr");
+  synth::SynthesizeOptions so;
+  so.tile_size = 8;
+  so.overlap = 1;
+  so.tries = 8;
+  so.backend = Backend::Cpu;
+  so.pictures = false;
+  so.quality = false;
+  (void)synth::synthesize_tile_set(dir / "m.exr", dir / "tiles.exr", so);
+  const synth::TileSet tiles(dir / "tiles.exr");
+  CHECK(tiles.header().texel_size_mm == 0.125);
+  (void)synth::write_tiling(tiles, 24, 16, 5, dir / "tiling.exr", nullptr);
+  CHECK(CompressedBtf(dir / "tiling.exr").info().texel_size_mm == 0.125);
 }
 
 TEST_CASE("cli render: without --uv-scale the file's texel size sets the scale", "[render][cli][gpu]") {
