@@ -28,7 +28,7 @@ gpu::ExternalDevice external_of(const gpu::Context& ctx) {
 
 }  // namespace
 
-TEST_CASE("gpu context adopt: a host's device is used, not destroyed; bad hand-overs are errors", "[gpu]") {
+TEST_CASE("gpu context adopt: a host's device is used and not destroyed, bad hand-overs are errors", "[gpu]") {
   gpu::Context& ctx = test::gpu_context();
   std::vector<std::uint32_t> values(1000);
   std::iota(values.begin(), values.end(), 7u);
