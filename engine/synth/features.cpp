@@ -120,6 +120,24 @@ OverlapError overlap_error(const FeatureImage& features, std::span<const TexelPa
   return e;
 }
 
+double random_pair_epsilon(const FeatureImage& f) {
+  VKBTF_CHECK(f.texels() > 0 && f.dims > 0 && f.values.size() == f.texels() * static_cast<std::size_t>(f.dims),
+              "random-pair epsilon: feature image of " << f.width << "x" << f.height << "x" << f.dims << " holds "
+                                                       << f.values.size() << " values");
+  const double n = static_cast<double>(f.texels());
+  double mean_norm = 0, trace = 0;
+  for (int d = 0; d < f.dims; ++d) {
+    double sum = 0;
+    for (std::size_t p = 0; p < f.texels(); ++p) sum += f.at(p)[d];
+    const double mean = sum / n;
+    double var = 0;
+    for (std::size_t p = 0; p < f.texels(); ++p) var += (f.at(p)[d] - mean) * (f.at(p)[d] - mean);
+    mean_norm += mean * mean;
+    trace += var / n;
+  }
+  return mean_norm + trace > 0 ? std::sqrt(2 * trace / (mean_norm + trace)) : 0.0;
+}
+
 double error_ratio(double d, double d_max) {
   if (d == 0) return 0;
   if (d_max <= 0) return std::numeric_limits<double>::infinity();

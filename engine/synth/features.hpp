@@ -69,6 +69,14 @@ struct OverlapError {
 // Σ_d (a_d − b_d)² and Σ_d a_d² of two feature vectors (float lanes, summed in double).
 void accumulate_distance(const float* a, const float* b, int dims, double& squared_difference, double& squared_norm);
 
+// The ε at which two independent texels of a stationary exemplar sit right at the threshold on
+// average: for texels a ≠ b drawn independently, E|F(a) − F(b)|² = 2·tr Σ and E|F(a)|² = |μ|² + tr Σ
+// (μ, Σ the mean and covariance of F over the exemplar), so E[d²] = ε²·E[reference RMS²] for
+//   ε = sqrt(2·tr Σ / (|μ|² + tr Σ)).
+// Eq. (3) and (4) compare a patch with ε times its own RMS radiance: on an exemplar whose contrast
+// makes this ε large, no pair of random patches meets a small ε. 0 for a constant image.
+[[nodiscard]] double random_pair_epsilon(const FeatureImage& features);
+
 // d / d_max with the degenerate cases made total: 0 when d = 0, +inf when d > 0 = d_max.
 [[nodiscard]] double error_ratio(double d, double d_max);
 
