@@ -58,6 +58,7 @@ TileMap assemble_atlas(const TileGeometry& g, const DiamondSet& diamonds, const 
   map.source.resize(map.texels());
   map.seam.assign(map.texels(), 0);
   map.horizontal.assign(map.texels(), 0);
+  map.interior.assign(map.texels(), 0);
   for (int index = 0; index < kTileCount; ++index) {
     const TileColours tile = tile_colours(index);
     const Texel cell = atlas_cell(tile);

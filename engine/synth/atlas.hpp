@@ -36,6 +36,7 @@ struct TileMap {
   std::vector<std::uint32_t> source;      // exemplar texel index for every atlas texel
   std::vector<unsigned char> seam;        // 1 where the atlas texel lies on a seam path
   std::vector<unsigned char> horizontal;  // 1 where it copies a horizontal (N/S) diamond, 0 vertical (E/W)
+  std::vector<unsigned char> interior;    // 1 where it copies its tile's own interior patch (interiors.hpp)
 
   [[nodiscard]] std::size_t texels() const { return static_cast<std::size_t>(width) * height; }
   [[nodiscard]] std::uint32_t at(int x, int y) const { return source[static_cast<std::size_t>(y) * width + x]; }

@@ -42,6 +42,7 @@ AtlasBlend feather_atlas(const TileGeometry& g, const DiamondSet& diamonds, cons
         const Side own = seams[static_cast<std::size_t>(s)].side(l, h);
         const Side other = own == Side::horizontal ? Side::vertical : Side::horizontal;
         const std::size_t i = static_cast<std::size_t>(cell.y * t + y) * map.width + cell.x * t + x;
+        if (!map.interior.empty() && map.interior[i]) continue;  // the tile's own patch: no diamond to blend
         blend.other[i] = g.source_texel(diamonds, tile, p, other);
         blend.weight[i] = w;
       }
