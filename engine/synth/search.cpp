@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <thread>
 
 #include "core/error.hpp"
+#include "synth/edge_strips.hpp"
 #include "synth/random.hpp"
 
 namespace vkbtf::synth {
@@ -80,20 +82,35 @@ CandidateSet draw_candidate(const TileGeometry& g, std::uint64_t seed, int index
   return c;
 }
 
-SearchResult search_diamonds(const TileGeometry& g, OverlapScorer& scorer, const SearchSettings& settings) {
+SearchResult search_diamonds(const TileGeometry& g, OverlapScorer& scorer, const SearchSettings& settings,
+                             const EdgeStripFilter* filter) {
   VKBTF_CHECK(settings.epsilon > 0 && std::isfinite(settings.epsilon),
               "epsilon " << settings.epsilon << " must be a finite number greater than 0");
   VKBTF_CHECK(settings.tries >= 1, "tries " << settings.tries << " must be at least 1");
   const int batch = static_cast<int>(std::max<std::size_t>(1, scorer.preferred_batch()));
+  // The stream indices scored: 0 … tries − 1, or the first `tries` the filter admits.
+  std::vector<int> stream;
+  int drawn = settings.tries;
+  if (filter) {
+    const long long limit = std::min<long long>(64LL * settings.tries, std::numeric_limits<int>::max());
+    long long k = 0;
+    for (; k < limit && static_cast<int>(stream.size()) < settings.tries; ++k)
+      if (filter->admits(draw_candidate(g, settings.seed, static_cast<int>(k)))) stream.push_back(static_cast<int>(k));
+    drawn = static_cast<int>(k);
+    if (stream.empty()) drawn = settings.tries;
+  }
+  if (stream.empty())
+    for (int k = 0; k < settings.tries; ++k) stream.push_back(k);
   SearchResult result;
-  result.tries = settings.tries;
+  result.tries = static_cast<int>(stream.size());
+  result.drawn = drawn;
   bool have_best = false, best_accepted = false;
   std::vector<CandidateSet> candidates;
   std::vector<OverlapScores> scores;
-  for (int first = 0; first < settings.tries; first += batch) {
-    const int count = std::min(batch, settings.tries - first);
+  for (int first = 0; first < result.tries; first += batch) {
+    const int count = std::min(batch, result.tries - first);
     candidates.resize(count);
-    for (int i = 0; i < count; ++i) candidates[i] = draw_candidate(g, settings.seed, first + i);
+    for (int i = 0; i < count; ++i) candidates[i] = draw_candidate(g, settings.seed, stream[first + i]);
     scorer.score(candidates, scores);
     VKBTF_CHECK(scores.size() == candidates.size(),
                 "overlap scorer returned " << scores.size() << " scores for " << candidates.size() << " sets");
@@ -112,14 +129,14 @@ SearchResult search_diamonds(const TileGeometry& g, OverlapScorer& scorer, const
         result.diamonds = candidates[i];
         result.scores = s;
         result.max_ratio = ratio;
-        result.kept_index = first + i;
+        result.kept_index = stream[first + i];
       }
     }
   }
   result.accepted = best_accepted;
   if (!best_accepted) {
     std::ostringstream w;
-    w << "no diamond set of " << settings.tries << " tries has every overlap below d_max (epsilon "
+    w << "no diamond set of " << result.tries << " tries has every overlap below d_max (epsilon "
       << settings.epsilon << "); keeping the best seen, max d/d_max = " << result.max_ratio;
     result.warning = w.str();
   }

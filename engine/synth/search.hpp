@@ -69,14 +69,19 @@ struct SearchResult {
   bool accepted = false;  // the kept set has every d < d_max
   int accepted_count = 0; // how many of the tries were accepted
   int kept_index = 0;     // index of the kept set in the candidate stream
-  int tries = 0;
+  int tries = 0;          // sets scored
+  int drawn = 0;          // sets drawn from the stream (more than tries when a filter skipped some)
   std::string warning;    // non-empty when no set was accepted
 };
 
+class EdgeStripFilter;
+
 // Draws settings.tries sets, scores them in batches of scorer.preferred_batch(), keeps the
 // accepted set with the smallest max d/d_max (the earliest on ties), or, if none is accepted,
-// the best seen with a warning giving its ratio. Throws vkbtf::Error for ε ≤ 0 or tries < 1.
+// the best seen with a warning giving its ratio. With a filter, the stream's sets it does not
+// admit are skipped (not scored) until settings.tries are admitted or 64·tries are drawn; if it
+// admits none, the unfiltered stream is scored. Throws vkbtf::Error for ε ≤ 0 or tries < 1.
 [[nodiscard]] SearchResult search_diamonds(const TileGeometry& geometry, OverlapScorer& scorer,
-                                           const SearchSettings& settings);
+                                           const SearchSettings& settings, const EdgeStripFilter* filter = nullptr);
 
 }  // namespace vkbtf::synth
