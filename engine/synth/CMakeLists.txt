@@ -4,9 +4,11 @@
 target_sources(vkbtf_engine PRIVATE
   atlas.cpp
   compressed_features.cpp
+  edge_strips.cpp
   feather.cpp
   features.cpp
   gpu_overlap_scorer.cpp
+  interiors.cpp
   quality.cpp
   search.cpp
   seams.cpp

@@ -30,13 +30,17 @@ std::string SynthesisReport::to_json() const {
   j["settings"] = {{"tile_size", tile_size}, {"overlap", overlap}, {"epsilon", epsilon}, {"tries", tries},
                    {"seed", seed}, {"feather", feather}};
   j["search"] = {{"tries", tries}, {"accepted_count", accepted_count}, {"accepted", accepted}, {"kept_index", kept_index},
-                 {"max_ratio", max_ratio}, {"warning", warning}};
+                 {"max_ratio", max_ratio}, {"random_pair_epsilon", random_pair_epsilon}, {"drawn", drawn},
+                 {"kept_strip_gradient", kept_strip_gradient}, {"warning", warning}};
   j["diamonds"] = {{"horizontal", {{diamonds[0], diamonds[1]}, {diamonds[2], diamonds[3]}}},
                    {"vertical", {{diamonds[4], diamonds[5]}, {diamonds[6], diamonds[7]}}}};
   for (const OverlapReport& o : overlaps)
     j["overlaps"].push_back({{"quadrant", o.quadrant}, {"horizontal_colour", o.horizontal_colour},
                              {"vertical_colour", o.vertical_colour}, {"d", o.d}, {"d_max", o.d_max}, {"ratio", o.ratio},
                              {"seam_cost", o.seam_cost}, {"seam_length", o.seam_length}});
+  j["interiors"] = nlohmann::json::array();
+  for (const InteriorReport& i : interiors)
+    j["interiors"].push_back({{"centre", {i.x, i.y}}, {"ring_rms", i.ring_rms}, {"seam_cost", i.seam_cost}, {"texels", i.texels}});
   j["file_bytes"] = file_bytes;
   j["pictures"] = pictures;
   j["picture_directions"] = {{"view", picture_pair.view}, {"light", picture_pair.light},
@@ -55,6 +59,7 @@ std::string SynthesisReport::to_json() const {
   }
   j["scorer_gpu_seconds"] = scorer_gpu_seconds;
   j["seconds"] = {{"features", seconds.features}, {"search", seconds.search}, {"seams", seconds.seams},
+                  {"interiors", seconds.interiors},
                   {"atlas", seconds.atlas},       {"write", seconds.write},   {"quality", seconds.quality},
                   {"pictures", seconds.pictures}, {"total", seconds.total}};
   return j.dump(2) + "\n";
@@ -66,13 +71,22 @@ std::string SynthesisReport::to_table() const {
   s += line("exemplar %dx%d, %zu views x %zu lights, C = %d, D = %d; T = %d, overlap %d, epsilon %g, feather %d, %s scorer, %s view weights\n",
             exemplar_width, exemplar_height, views, lights, components, feature_dims, tile_size, overlap, epsilon, feather,
             backend.c_str(), view_weights.c_str());
-  s += line("search: %d tries, %d accepted, kept set %d with max d/d_max %.4f%s\n", tries, accepted_count, kept_index, max_ratio,
-            accepted ? "" : " (NOT accepted)");
+  s += line("search: %d tries (of %d drawn), %d accepted, kept set %d with max d/d_max %.4f%s, edge-strip gradient %.3f\n",
+            tries, drawn, accepted_count, kept_index, max_ratio, accepted ? "" : " (NOT accepted)", kept_strip_gradient);
+  s += line("random-pair epsilon %.4g (two random patches of the exemplar have d = d_max on average at this epsilon)\n",
+            random_pair_epsilon);
   if (!warning.empty()) s += "warning: " + warning + "\n";
   s += line("%-11s %2s %2s %12s %12s %8s %12s %5s\n", "quadrant", "h", "v", "d", "d_max", "d/d_max", "seam cost", "path");
   for (const OverlapReport& o : overlaps)
     s += line("%-11s %2d %2d %12.6g %12.6g %8.4f %12.6g %5d\n", o.quadrant.c_str(), o.horizontal_colour, o.vertical_colour, o.d,
               o.d_max, o.ratio, o.seam_cost, o.seam_length);
+  if (!interiors.empty()) {
+    double rms = 0;
+    int texels = 0;
+    for (const InteriorReport& i : interiors) rms += i.ring_rms / static_cast<double>(interiors.size()), texels += i.texels;
+    s += line("interiors: %zu tiles with a patch of their own, %.1f %% of the tile texels, mean ring RMS %.6g\n",
+              interiors.size(), 100.0 * texels / (static_cast<double>(interiors.size()) * tile_size * tile_size), rms);
+  }
   if (quality_measured) {
     const QualityReport& q = quality;
     s += line("quality on a %d^2 hashed tiling at %zu view/light pairs (mean [min, max]):\n", q.tiling_size, q.pairs);
@@ -85,8 +99,8 @@ std::string SynthesisReport::to_table() const {
   }
   s += line("pictures at view %zu (theta %g, phi %g), light %zu (theta %g, phi %g)\n", picture_pair.view, picture_pair.view_theta,
             picture_pair.view_phi, picture_pair.light, picture_pair.light_theta, picture_pair.light_phi);
-  s += line("seconds: features %.2f, search %.2f, seams %.2f, atlas %.2f, write %.2f, quality %.2f, pictures %.2f, total %.2f\n",
-            seconds.features, seconds.search, seconds.seams, seconds.atlas, seconds.write, seconds.quality, seconds.pictures,
+  s += line("seconds: features %.2f, search %.2f, seams %.2f, interiors %.2f, atlas %.2f, write %.2f, quality %.2f, pictures %.2f, total %.2f\n",
+            seconds.features, seconds.search, seconds.seams, seconds.interiors, seconds.atlas, seconds.write, seconds.quality, seconds.pictures,
             seconds.total);
   return s;
 }

@@ -2,6 +2,7 @@
 #include "synth/synthesize.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <memory>
 
@@ -9,8 +10,10 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "gpu/context.hpp"
+#include "synth/edge_strips.hpp"
 #include "synth/feather.hpp"
 #include "synth/gpu_overlap_scorer.hpp"
+#include "synth/interiors.hpp"
 #include "synth/search.hpp"
 #include "synth/seams.hpp"
 #include "synth/synthesis_pictures.hpp"
@@ -28,9 +31,11 @@ std::string settings_json(const SynthesizeOptions& o) {
   char b[512];
   std::snprintf(b, sizeof b,
                 "{\"tile_size\": %d, \"overlap\": %d, \"epsilon\": %.17g, \"tries\": %d, \"seed\": %llu, "
-                "\"view_weights\": \"%s\", \"backend\": \"%s\", \"feather\": %d}",
+                "\"view_weights\": \"%s\", \"backend\": \"%s\", \"feather\": %d, \"interiors\": %s, "
+                "\"interior_tries\": %d, \"edge_strip_tolerance\": %.17g}",
                 o.tile_size, o.overlap, o.epsilon, o.tries, static_cast<unsigned long long>(o.seed),
-                to_string(o.view_weights).c_str(), to_string(o.backend).c_str(), o.feather);
+                to_string(o.view_weights).c_str(), to_string(o.backend).c_str(), o.feather,
+                o.interiors ? "true" : "false", o.interior_tries, o.edge_strip_tolerance);
   return b;
 }
 
@@ -44,6 +49,9 @@ void check_synthesize_options(const SynthesizeOptions& o) {
   VKBTF_CHECK(o.epsilon > 0 && std::isfinite(o.epsilon), "epsilon " << o.epsilon << " must be a positive number");
   VKBTF_CHECK(o.tries >= 1, "tries " << o.tries << " must be at least 1");
   VKBTF_CHECK(o.feather >= 0 && o.feather <= 16, "seam feathering radius " << o.feather << " is not in 0..16");
+  VKBTF_CHECK(o.interior_tries >= 1, "interior tries " << o.interior_tries << " must be at least 1");
+  VKBTF_CHECK(o.edge_strip_tolerance >= 0 && std::isfinite(o.edge_strip_tolerance),
+              "edge-strip tolerance " << o.edge_strip_tolerance << " must be 0 (off) or a positive number");
 }
 
 PicturePaths picture_paths(const fs::path& tile_set) {
@@ -88,6 +96,7 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
     features = compressed_feature_image(file, o.view_weights, &progress);
   }
   r.feature_dims = features.dims;
+  r.random_pair_epsilon = random_pair_epsilon(features);
   r.seconds.features = now() - t;
 
   t = now();
@@ -108,15 +117,26 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
     } else {
       scorer = std::make_unique<CpuOverlapScorer>(features, *geometry);
     }
-    search = search_diamonds(*geometry, *scorer, SearchSettings{o.epsilon, o.tries, o.seed});
+    std::unique_ptr<EdgeStripFilter> filter;
+    if (o.edge_strip_tolerance > 0) filter = std::make_unique<EdgeStripFilter>(features, *geometry, o.edge_strip_tolerance);
+    search = search_diamonds(*geometry, *scorer, SearchSettings{o.epsilon, o.tries, o.seed}, filter.get());
+    r.kept_strip_gradient = EdgeStripFilter(features, *geometry, 1.0).relative_strip_gradient(search.diamonds);
     if (gpu_scorer) r.scorer_gpu_seconds = gpu_scorer->gpu_seconds();
   }
   r.seconds.search = now() - t;
   r.accepted_count = search.accepted_count;
+  r.drawn = search.drawn;
+  r.tries = search.tries;
   r.kept_index = search.kept_index;
   r.accepted = search.accepted;
   r.max_ratio = search.max_ratio;
   r.warning = search.warning;
+  if (!r.warning.empty()) {
+    char b[160];
+    std::snprintf(b, sizeof b, "; two random patches of this exemplar reach d = d_max at epsilon %.3g on average",
+                  r.random_pair_epsilon);
+    r.warning += b;
+  }
   const DiamondSet& d = search.diamonds;
   r.diamonds = {d.horizontal[0].x, d.horizontal[0].y, d.horizontal[1].x, d.horizontal[1].y,
                 d.vertical[0].x,   d.vertical[0].y,   d.vertical[1].x,   d.vertical[1].y};
@@ -133,10 +153,19 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
         r.overlaps[static_cast<std::size_t>(i)] = {quadrant_name(q), h, v, e.d, e.d_max, error_ratio(e.d, e.d_max), s.cost,
                                                    static_cast<int>(s.path.size())};
       }
+  t = now();
+  TileMap map = assemble_atlas(*geometry, d, seams);
+  r.seconds.atlas += now() - t;
+  if (o.interiors && interiors_fit(*geometry)) {
+    t = now();
+    const auto interiors = add_tile_interiors(*geometry, d, features, map, InteriorSettings{o.interior_tries, o.seed});
+    for (const TileInterior& i : interiors)
+      r.interiors.push_back({i.centre.x, i.centre.y, i.ring_rms, i.cost, i.texels});
+    r.seconds.interiors = now() - t;
+  }
   features = FeatureImage{};  // the atlas is gathered from the file's layers
 
   t = now();
-  const TileMap map = assemble_atlas(*geometry, d, seams);
   const AtlasBlend blend = feather_atlas(*geometry, d, seams, map, o.feather);
   r.seconds.atlas += now() - t;
 

@@ -28,13 +28,18 @@ struct SynthesizeOptions {
   ViewWeighting view_weights = ViewWeighting::uniform;
   Backend backend = Backend::Gpu;
   int feather = 0;         // seam feathering radius in texels (0: hard seams, the measured best)
+  bool interiors = true;   // give every tile its own interior patch (interiors.hpp; T ≥ 8)
+  int interior_tries = 32; // candidate interior centres per tile
+  // Diamond sets are scored only when their four edge strips' mean feature gradient is within this
+  // relative tolerance of the exemplar's (edge_strips.hpp); 0 turns the filter off.
+  double edge_strip_tolerance = 0.03;
   bool pictures = true;    // TILES.atlas.png, TILES.seams.png, TILES.preview.png
   bool quality = true;     // measure the quality figures
   gpu::Context* gpu_context = nullptr;  // for the GPU backend; null: one from the environment
 };
 
 // Throws vkbtf::Error for settings no exemplar could take (T not a power of two ≥ 4, overlap
-// outside 0..T/4−1, ε ≤ 0 or not finite, tries < 1, feather outside 0..16).
+// outside 0..T/4−1, ε ≤ 0 or not finite, tries < 1, feather outside 0..16, interior tries < 1).
 void check_synthesize_options(const SynthesizeOptions& options);
 
 struct OverlapReport {
@@ -54,11 +59,23 @@ struct SynthesisReport {
   double epsilon = 0;
   std::uint64_t seed = 0;
   int accepted_count = 0, kept_index = 0;
+  int drawn = 0;                       // candidate sets drawn (tries of them scored)
+  double kept_strip_gradient = 0;      // the kept set's edge-strip gradient over the exemplar's
   bool accepted = false;
   double max_ratio = 0;
+  // random_pair_epsilon of the feature image: the ε at which two random patches of this exemplar
+  // have d ≈ d_max on average (an ε well below it accepts no set).
+  double random_pair_epsilon = 0;
   std::string warning;  // non-empty when no set was accepted
   std::array<int, 8> diamonds{};  // h0 (x, y), h1, v0, v1
   std::array<OverlapReport, 16> overlaps{};
+  struct InteriorReport {
+    int x = 0, y = 0;       // patch centre in the exemplar
+    double ring_rms = 0;    // RMS feature difference patch vs frame over the ring
+    double seam_cost = 0;   // over the four quadrant paths
+    int texels = 0;         // tile texels copying the patch
+  };
+  std::vector<InteriorReport> interiors;  // per tile index, empty when interiors are off
   std::size_t file_bytes = 0;
   std::vector<std::string> pictures;
   struct PicturePair {
@@ -69,7 +86,7 @@ struct SynthesisReport {
   bool quality_measured = false;
   double scorer_gpu_seconds = 0;  // GPU timestamps of the scoring dispatches (gpu backend)
   struct Seconds {
-    double features = 0, search = 0, seams = 0, atlas = 0, write = 0, quality = 0, pictures = 0, total = 0;
+    double features = 0, search = 0, seams = 0, interiors = 0, atlas = 0, write = 0, quality = 0, pictures = 0, total = 0;
   } seconds;
 
   [[nodiscard]] std::string to_json() const;

@@ -72,10 +72,11 @@ nlohmann::json bench_synthesis(gpu::Context& ctx, bool quick, const fs::path& sc
   const double cpu_wall = wall() - t, cpu_cpu = cpu() - c;
 
   std::printf("\nsynthesis: %s (input generated and compressed in %.2f s, not counted)\n", config.c_str(), setup);
-  std::printf("  seconds: features %.2f, search %.2f, seams %.2f, atlas %.2f, write %.2f, quality %.2f, pictures %.2f; whole stage %.2f\n",
-              r.seconds.features, r.seconds.search, r.seconds.seams, r.seconds.atlas, r.seconds.write, r.seconds.quality,
+  std::printf("  seconds: features %.2f, search %.2f, seams %.2f, interiors %.2f, atlas %.2f, write %.2f, quality %.2f, pictures %.2f; whole stage %.2f\n",
+              r.seconds.features, r.seconds.search, r.seconds.seams, r.seconds.interiors, r.seconds.atlas, r.seconds.write, r.seconds.quality,
               r.seconds.pictures, r.seconds.total);
-  std::printf("  search: %d of %d accepted, max d/d_max %.3f\n", r.accepted_count, r.tries, r.max_ratio);
+  std::printf("  search: %d of %d accepted, max d/d_max %.3f at epsilon %g (random-pair epsilon %.3f)\n", r.accepted_count,
+              r.tries, r.max_ratio, r.epsilon, r.random_pair_epsilon);
   std::printf("  overlap errors of %d sets: GPU %.3f s wall (%.3f CPU s), CPU %.3f s wall (%.3f CPU s): GPU/CPU time ratio %.3f\n",
               o.tries, gpu_wall, gpu_cpu, cpu_wall, cpu_cpu, gpu_wall / cpu_wall);
   j["config"] = config;
@@ -87,7 +88,7 @@ nlohmann::json bench_synthesis(gpu::Context& ctx, bool quick, const fs::path& sc
                   {"gpu_timestamp_seconds", gpu_scorer.gpu_seconds()}};
 
   // Quality of every material (the gates of the tests apply to leather and pebbles only).
-  std::printf("  quality (%d², test13, T = 32, 512² tiling, 16 pairs): material, seam ratio, edge ratio, autocorrelation at T, histogram distance\n",
+  std::printf("  quality (%d², test13, T = 32, 512² tiling, 16 pairs): material, seam ratio, edge ratio, autocorrelation at T (same-source fraction), histogram distance\n",
               quick ? 64 : 128);
   for (const std::string material : {"knit", "leather", "pebbles", "weave"}) {
     const fs::path in = make_input(ctx, material, quick ? 64 : 128, test13(), scratch / (material + "-q.exr"));
@@ -100,12 +101,13 @@ nlohmann::json bench_synthesis(gpu::Context& ctx, bool quick, const fs::path& sc
     q.gpu_context = &ctx;
     q.pictures = false;
     const synth::QualityReport qr = synth::synthesize_tile_set(in, scratch / (material + "-tiles.exr"), q).quality;
-    std::printf("    %-8s %.3f %.3f %.3f %.3f%s\n", material.c_str(), qr.seam_gradient_ratio.mean, qr.edge_gradient_ratio.mean,
-                qr.autocorrelation.mean, qr.histogram_distance.mean,
+    std::printf("    %-8s %.3f %.3f %.3f (%.3f) %.3f%s\n", material.c_str(), qr.seam_gradient_ratio.mean,
+                qr.edge_gradient_ratio.mean, qr.autocorrelation.mean, qr.same_source_fraction, qr.histogram_distance.mean,
                 material == "knit" || material == "weave" ? "  (structured: reported, not gated)" : "");
     j["quality"][material] = {{"seam_gradient_ratio", qr.seam_gradient_ratio.mean},
                               {"edge_gradient_ratio", qr.edge_gradient_ratio.mean},
                               {"autocorrelation_lag_T", qr.autocorrelation.mean},
+                              {"same_source_fraction_lag_T", qr.same_source_fraction},
                               {"histogram_distance", qr.histogram_distance.mean}};
   }
   return j;

@@ -91,6 +91,13 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   synthesize->add_option("--seed", syn.seed, "Seed of the candidate draws and of the default tiling")->capture_default_str();
   synthesize->add_option("--feather", syn.feather, "Seam feathering radius in texels (0: hard seams)")->capture_default_str()
       ->check(CLI::Range(0, 16));
+  synthesize->add_option("--interiors", syn.interiors, "Give every tile an interior patch of its own (on | off)")
+      ->capture_default_str();
+  synthesize->add_option("--interior-tries", syn.interior_tries, "Candidate interior patches per tile")->capture_default_str()
+      ->check(CLI::Range(1, 1 << 20));
+  synthesize->add_option("--edge-strip-tolerance", syn.edge_strip_tolerance,
+                         "Score only diamond sets whose edge strips' gradient is within this relative tolerance of the exemplar's (0: off)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   synthesize->add_option("--view-weights", syn.view_weights, "uniform (1/V) | solid-angle")->capture_default_str()
       ->check(CLI::IsMember({"uniform", "solid-angle"}));
   synthesize->add_option("--backend", syn.backend, "gpu (compute shaders) | cpu (reference) for the overlap errors")

@@ -81,6 +81,9 @@ struct SynthesizeOptions {
   int tries = 256;
   std::uint64_t seed = 1;
   int feather = 0;
+  bool interiors = true;
+  int interior_tries = 32;
+  double edge_strip_tolerance = 0.03;
   std::string view_weights = "uniform";
   std::string backend = "gpu";
   std::string report;

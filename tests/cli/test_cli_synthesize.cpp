@@ -41,8 +41,13 @@ TEST_CASE("cli synthesize: tile set, JSON report, pictures; tile writes a compre
     CHECK(o["seam_cost"].get<double>() >= 0);
     if (j["search"]["accepted"].get<bool>()) CHECK(o["d"].get<double>() < o["d_max"].get<double>());
   }
-  for (const char* stage : {"features", "search", "seams", "atlas", "write", "total"}) CHECK(j["seconds"][stage].get<double>() >= 0);
+  for (const char* stage : {"features", "search", "seams", "interiors", "atlas", "write", "total"})
+    CHECK(j["seconds"][stage].get<double>() >= 0);
   CHECK(j["quality"]["pairs"] == 16);
+  // Every tile has its own interior; the report states the random-pair epsilon and the sets drawn.
+  CHECK(j["interiors"].size() == 16);
+  CHECK(j["search"]["random_pair_epsilon"].get<double>() > 0);
+  CHECK(j["search"]["drawn"].get<int>() >= 32);
   for (const char* name : {"tiles.atlas.png", "tiles.seams.png", "tiles.preview.png"}) {
     INFO(name);
     CHECK(fs::exists(dir / name));
