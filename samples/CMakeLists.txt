@@ -18,3 +18,9 @@ add_executable(vkbtf
   vkbtf/cmd_render.cpp)
 target_compile_options(vkbtf PRIVATE ${VKBTF_WARNINGS})
 target_link_libraries(vkbtf PRIVATE vkbtf_cli_app vkbtf::engine nlohmann_json::nlohmann_json)
+
+# vkbtf_soak: the long headless rendering run of scripts/soak.sh and the [soak] test (a
+# development tool, not installed).
+add_executable(vkbtf_soak soak/vkbtf_soak.cpp soak/soak_scene.cpp)
+target_compile_options(vkbtf_soak PRIVATE ${VKBTF_WARNINGS})
+target_link_libraries(vkbtf_soak PRIVATE vkbtf::engine nlohmann_json::nlohmann_json)

@@ -10,9 +10,10 @@ target_compile_options(vkbtf_tests PRIVATE ${VKBTF_WARNINGS})
 target_include_directories(vkbtf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkbtf_tests PRIVATE vkbtf::engine vkbtf_shaders Catch2::Catch2 nlohmann_json::nlohmann_json
   Eigen3::Eigen OpenEXR::OpenEXR PNG::PNG)
-add_dependencies(vkbtf_tests vkbtf)
+add_dependencies(vkbtf_tests vkbtf vkbtf_soak)
 target_compile_definitions(vkbtf_tests PRIVATE
   VKBTF_CLI_PATH="$<TARGET_FILE:vkbtf>"
+  VKBTF_SOAK_PATH="$<TARGET_FILE:vkbtf_soak>"
   VKBTF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VKBTF_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/assets_fixtures")
 set(VKBTF_TEST_ENV

@@ -12,7 +12,17 @@
 namespace vkbtf::gpu {
 namespace {
 std::atomic<VkDeviceSize> g_staging_chunk{VkDeviceSize{64} << 20};
+std::atomic<std::uint64_t> g_live_count{0};
+std::atomic<std::uint64_t> g_live_bytes{0};
+
+void count_freed(const UniqueMemory& memory, VkDeviceSize size) {
+  if (!memory) return;
+  g_live_count.fetch_sub(1);
+  g_live_bytes.fetch_sub(size);
 }
+}  // namespace
+
+LiveAllocations live_allocations() { return {g_live_count.load(), g_live_bytes.load()}; }
 
 VkDeviceSize staging_chunk_bytes() { return g_staging_chunk.load(); }
 
@@ -70,7 +80,11 @@ Allocation::Allocation(const Context& ctx, const VkMemoryRequirements& requireme
   if (use != MemoryUse::GpuOnly && (flags_ & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT))
     VKBTF_VK_CHECK(vkMapMemory(ctx.device(), memory, 0, VK_WHOLE_SIZE, 0, &mapped_), what << ": cannot map memory");
   ctx.set_debug_name(memory, VK_OBJECT_TYPE_DEVICE_MEMORY, what);
+  g_live_count.fetch_add(1);  // last: a throw above frees the memory through memory_ uncounted
+  g_live_bytes.fetch_add(size_);
 }
+
+Allocation::~Allocation() { count_freed(memory_, size_); }
 
 Allocation::Allocation(Allocation&& other) noexcept
     : memory_(std::move(other.memory_)),
@@ -81,6 +95,7 @@ Allocation::Allocation(Allocation&& other) noexcept
 
 Allocation& Allocation::operator=(Allocation&& other) noexcept {
   if (this != &other) {
+    count_freed(memory_, size_);
     memory_ = std::move(other.memory_);  // freeing mapped memory unmaps it
     mapped_ = std::exchange(other.mapped_, nullptr);
     flags_ = other.flags_;

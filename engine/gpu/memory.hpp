@@ -1,5 +1,6 @@
 // Device memory: memory-type selection by intended use, and Allocation, one VkDeviceMemory with a
-// persistent mapping when host-visible and correct flush/invalidate for non-coherent memory.
+// persistent mapping when host-visible and correct flush/invalidate for non-coherent memory; a
+// process-wide count of the live allocations (for leak and soak checks).
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -40,6 +41,13 @@ struct MappedRange {
 [[nodiscard]] VkDeviceSize staging_chunk_bytes();
 void set_staging_chunk_bytes(VkDeviceSize bytes);
 
+// The VkDeviceMemory objects made by Allocation that are alive now, in this process (all contexts).
+struct LiveAllocations {
+  std::uint64_t count = 0;
+  std::uint64_t bytes = 0;
+};
+[[nodiscard]] LiveAllocations live_allocations();
+
 class Allocation {
  public:
   Allocation() = default;
@@ -47,7 +55,7 @@ class Allocation {
   Allocation(const Context& ctx, const VkMemoryRequirements& requirements, MemoryUse use, const std::string& what);
   Allocation(Allocation&& other) noexcept;
   Allocation& operator=(Allocation&& other) noexcept;
-  ~Allocation() = default;
+  ~Allocation();
 
   [[nodiscard]] VkDeviceMemory memory() const { return memory_.get(); }
   [[nodiscard]] VkDeviceSize size() const { return size_; }

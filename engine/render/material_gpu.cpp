@@ -160,10 +160,15 @@ MaterialGpu::MaterialGpu(const gpu::Context& ctx, const MaterialSource& src)
                     src.height == src.width,
                 name_ << ": a tile set's layers must be the 4T x 4T Wei atlas (T = " << src.tile_size << ", layers "
                       << src.width << " x " << src.height << ")");
-  // Direction sets are small: triangulate first so their size counts in the budget.
-  DirectionTriangulation view_tri(src.views), light_tri(src.lights);
-  const std::uint64_t dir_bytes =
-      direction_set_gpu_bytes(DirectionLookup(view_tri)) + direction_set_gpu_bytes(DirectionLookup(light_tri));
+  // Direction sets are small: triangulate first so their size counts in the budget. A set that
+  // cannot be triangulated (fewer than 3 directions, ...) is an error of this material's file.
+  std::uint64_t dir_bytes = 0;
+  try {
+    DirectionTriangulation view_tri(src.views), light_tri(src.lights);
+    dir_bytes = direction_set_gpu_bytes(DirectionLookup(view_tri)) + direction_set_gpu_bytes(DirectionLookup(light_tri));
+  } catch (const Error& e) {
+    throw file_error(name_, e.what());
+  }
   size_ = material_gpu_size(src.width, src.height, V, L, C, dir_bytes);
   check_material_fits(ctx, size_, C, name_);
   VKBTF_CHECK(src.weights.size() == V * L * static_cast<std::size_t>(C),

@@ -166,6 +166,9 @@ Row bench_compress(const fs::path& folder, const fs::path& out, Backend backend,
 }  // namespace
 
 int run_bench(const BenchOptions& o) {
+  {
+    AtomicOutput probe(o.out_json);  // an unwritable JSON path fails before the minutes of work
+  }
   auto ctx = gpu::Context::create();
   std::vector<Row> rows;
   const int small = o.quick ? 32 : 64;

@@ -74,13 +74,17 @@ void copy_views(BtfSource& source, BtfSink& sink, const std::string& label) {
   sink.finish();
 }
 
-CompressReport compress_to(BtfSource& source, const fs::path& out, int components, const std::string& backend,
-                           const std::string& storage) {
+CompressReport compress_to(BtfSource& source, const fs::path& input, const fs::path& out, int components,
+                           const std::string& backend, const std::string& storage) {
   CompressOptions opts;
   opts.components = components;
   opts.storage = storage_from_string(storage);
   opts.backend = backend_from_string(backend);
-  check_components(components, source.info().lights.size());
+  try {
+    check_components(components, source.info().lights.size());
+  } catch (const Error& e) {
+    throw file_error(input, e.what());
+  }
   std::unique_ptr<gpu::Context> ctx;
   if (opts.backend == Backend::Gpu) {
     ctx = gpu::Context::create();
@@ -100,7 +104,7 @@ int run_compress(const CompressCliOptions& o) {
   if (!o.report.empty()) {
     AtomicOutput probe(o.report);  // an unwritable report path fails before the work
   }
-  const CompressReport report = compress_to(*source, o.out, o.components, o.backend, o.storage);
+  const CompressReport report = compress_to(*source, o.input, o.out, o.components, o.backend, o.storage);
   std::fputs(report.to_table().c_str(), stdout);
   if (!o.report.empty()) {
     const std::string json = report.to_json();
@@ -151,7 +155,7 @@ int run_convert(const ConvertOptions& o) {
       return 0;
     }
     auto source = open_btf_input(o.input);
-    std::fputs(compress_to(*source, out, o.components, "gpu", "half").to_table().c_str(), stdout);
+    std::fputs(compress_to(*source, o.input, out, o.components, "gpu", "half").to_table().c_str(), stdout);
     return 0;
   }
   if (ext == ".btf") {

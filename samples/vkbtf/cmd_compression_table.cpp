@@ -15,6 +15,9 @@
 namespace vkbtf::cli {
 
 int run_compression_table(const BenchOptions& o) {
+  {
+    AtomicOutput probe(o.compression_table);  // an unwritable path fails before the work
+  }
   auto ctx = gpu::Context::create();
   const auto& materials = generator_material_names();
   constexpr int kMaxC = 16;

@@ -9,6 +9,14 @@
 namespace vkbtf::cli {
 
 int run_synthesize(const SynthesizeOptions& o) {
+  {
+    // Unwritable outputs fail before the work (and a report that cannot be written must not
+    // come after a committed tile set). The probes are gone before the writers start.
+    AtomicOutput probe_out(o.out);
+    if (!o.report.empty()) {
+      AtomicOutput probe_report(o.report);
+    }
+  }
   synth::SynthesizeOptions s;
   s.tile_size = o.tile_size;
   s.overlap = o.overlap;

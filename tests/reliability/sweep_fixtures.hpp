@@ -1,7 +1,9 @@
 // Fixtures of the bad-input sweep: a small valid DFMF (DfmfWriter) with the offsets of its fields,
-// small valid image folders, byte patches, and a snapshot of a folder tree (names and bytes) to
-// prove that a failed command changed nothing.
+// small valid image folders, byte patches, a snapshot of a folder tree (names and bytes) to prove
+// that a failed command changed nothing, and the runner of a table of rows.
 #pragma once
+#include <catch2/catch.hpp>
+
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -25,6 +27,31 @@ inline std::map<std::string, std::vector<unsigned char>> snapshot(const std::fil
   }
   return s;
 }
+
+// One command line of the sweep: the exit code it must give and the texts its stderr must hold.
+struct SweepRow {
+  std::string name;
+  std::vector<std::string> args;
+  int exit_code;
+  std::vector<std::string> message;  // each must appear in stderr
+};
+
+// Runs every row through the built `vkbtf`: no signal, the exit code, each message, no uncaught
+// exception text, and the whole tree under `root` byte-identical afterwards.
+inline void run_sweep_rows(const std::vector<SweepRow>& rows, const std::filesystem::path& root) {
+  const auto before = snapshot(root);
+  for (const auto& row : rows) {
+    const CliResult r = run_cli(row.args);
+    INFO("row: " << row.name << "\nstderr: " << r.err << "stdout: " << r.out);
+    CHECK(r.signal == 0);
+    CHECK(r.exit_code == row.exit_code);
+    for (const auto& m : row.message) CHECK_THAT(r.err, Catch::Contains(m));
+    CHECK(r.err.find("terminate") == std::string::npos);
+    CHECK(snapshot(root) == before);
+  }
+}
+
+inline std::vector<unsigned char> text_bytes(const std::string& s) { return {s.begin(), s.end()}; }
 
 inline Image ramp_image(int w, int h, float scale) {
   Image img(w, h);

@@ -1,5 +1,6 @@
-// The bad-input sweep: a table of broken inputs across `vkbtf generate` and `vkbtf info` (which
-// opens image folders and DFMF files through the library readers). Every row must exit 1 (2 for
+// The bad-input sweep, part 1: a table of broken inputs across `vkbtf generate` and `vkbtf info`
+// (which opens image folders and DFMF files through the library readers); part 2, the other
+// subcommands, is test_bad_input_sweep_commands.cpp. Every row must exit 1 (2 for
 // usage errors) without a signal, with a message naming the file (or option) and the problem, and
 // must leave the scratch tree exactly as it was: no output left behind, no existing output touched.
 // A second case sends inputs that `info` does not read (later images, U rows) to the readers.
@@ -19,13 +20,6 @@ using namespace vkbtf;
 using namespace vkbtf::test;
 
 namespace {
-
-struct Row {
-  std::string name;
-  std::vector<std::string> args;
-  int exit_code;
-  std::vector<std::string> message;  // each must appear in stderr
-};
 
 const char* const kNames[4] = {"tl000_pl000_tv000_pv000", "tl045_pl180_tv000_pv000", "tl000_pl000_tv030_pv090",
                                "tl045_pl180_tv030_pv090"};
@@ -55,8 +49,6 @@ std::vector<unsigned char> png_declaring_width(const fs::path& scratch, std::uin
   return b;
 }
 
-std::vector<unsigned char> text_bytes(const std::string& s) { return {s.begin(), s.end()}; }
-
 }  // namespace
 
 TEST_CASE("sweep: broken inputs to every subcommand exit 1 or 2 with a message and leave nothing behind", "[sweep][cli]") {
@@ -73,7 +65,7 @@ TEST_CASE("sweep: broken inputs to every subcommand exit 1 or 2 with a message a
   image_folder(out / "existing_folder");
   write_bytes(out / "a_file.txt", text_bytes("not a folder\n"));
 
-  std::vector<Row> rows;
+  std::vector<SweepRow> rows;
   auto dfmf_case = [&](const std::string& name, std::vector<unsigned char> bytes, std::vector<std::string> problem) {
     const fs::path p = in / (name + ".btf");
     write_bytes(p, bytes);
@@ -217,16 +209,7 @@ TEST_CASE("sweep: broken inputs to every subcommand exit 1 or 2 with a message a
   rows.push_back({"info with an unknown option", {"info", "--bogus", P(out / "existing.btf")}, 2, {"--bogus"}});
 
   REQUIRE(rows.size() >= 40);
-  const auto before = snapshot(scratch.path());
-  for (const auto& row : rows) {
-    const CliResult r = run_cli(row.args);
-    INFO("row: " << row.name << "\nstderr: " << r.err << "stdout: " << r.out);
-    CHECK(r.signal == 0);
-    CHECK(r.exit_code == row.exit_code);
-    for (const auto& m : row.message) CHECK_THAT(r.err, Catch::Contains(m));
-    CHECK(r.err.find("terminate") == std::string::npos);
-    CHECK(snapshot(scratch.path()) == before);
-  }
+  run_sweep_rows(rows, scratch.path());
 }
 
 TEST_CASE("sweep: broken data that info does not read is refused by the readers, naming the file", "[sweep]") {

@@ -1,0 +1,116 @@
+// The soak test: `vkbtf_soak` renders 1000 frames at 256 x 256 headless, switching material
+// (two compressed BTFs, one tile set) and mesh (five built-ins) every 100 frames, and its report
+// must show flat memory (the live Vulkan allocations after every release equal to those before the
+// first upload; the resident memory added by the switches within the margin, and by the frames
+// within the driver's allowance), every segment's last frame lit and finite, and no validation
+// message. Also: the gpu layer's live-allocation counter follows allocations exactly.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <set>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "gpu/buffer.hpp"
+#include "gpu/gpu_test_context.hpp"
+#include "gpu/memory.hpp"
+#include "support.hpp"
+
+using nlohmann::json;
+
+namespace {
+
+struct ProgramResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// Runs `program` with `args`, stdout and stderr into files of `scratch`.
+ProgramResult run_program(const std::string& program, const std::vector<std::string>& args,
+                          const vkbtf::test::ScratchDir& scratch) {
+  const std::string out_path = (scratch / "stdout.txt").string(), err_path = (scratch / "stderr.txt").string();
+  std::vector<std::string> argv_s{program};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (!std::freopen(out_path.c_str(), "w", stdout) || !std::freopen(err_path.c_str(), "w", stderr)) ::_exit(126);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ProgramResult r;
+  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+  const auto out = vkbtf::test::read_bytes(out_path), err = vkbtf::test::read_bytes(err_path);
+  r.out.assign(out.begin(), out.end());
+  r.err.assign(err.begin(), err.end());
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("gpu live-allocation counter follows every allocation and release", "[gpu][soak]") {
+  auto& ctx = vkbtf::test::gpu_context();
+  const vkbtf::gpu::LiveAllocations before = vkbtf::gpu::live_allocations();
+  {
+    vkbtf::gpu::Buffer a(ctx, 1000, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vkbtf::gpu::MemoryUse::GpuOnly, "counted a");
+    const vkbtf::gpu::LiveAllocations one = vkbtf::gpu::live_allocations();
+    CHECK(one.count == before.count + 1);
+    vkbtf::gpu::Buffer b(ctx, 4096, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vkbtf::gpu::MemoryUse::Upload, "counted b");
+    const vkbtf::gpu::LiveAllocations two = vkbtf::gpu::live_allocations();
+    CHECK(two.count == before.count + 2);
+    const std::uint64_t a_bytes = one.bytes - before.bytes, b_bytes = two.bytes - one.bytes;
+    CHECK(b_bytes >= 4096);
+    a = std::move(b);  // a's first allocation is freed, b's moves into a
+    const vkbtf::gpu::LiveAllocations moved = vkbtf::gpu::live_allocations();
+    CHECK(moved.count == before.count + 1);
+    CHECK(moved.bytes == before.bytes + b_bytes);
+    CHECK(a_bytes >= 1000);
+  }
+  const vkbtf::gpu::LiveAllocations after = vkbtf::gpu::live_allocations();
+  CHECK(after.count == before.count);
+  CHECK(after.bytes == before.bytes);
+  REQUIRE_NO_VALIDATION_MESSAGES(ctx);
+}
+
+TEST_CASE("soak: 1000 frames at 256x256 with material and mesh switched every 100 keep memory flat", "[gpu][soak]") {
+  vkbtf::test::ScratchDir scratch("soak");
+  const ProgramResult r = run_program(VKBTF_SOAK_PATH, {"--frames", "1000", "--size", "256x256", "--switch-every", "100"},
+                                      scratch);
+  INFO("stderr: " << r.err << "\nstdout: " << r.out);
+  REQUIRE(r.exit_code == 0);
+  const json report = json::parse(r.out);
+  CHECK(report["passed"] == true);
+  CHECK(report["frames"] == 1000);
+  CHECK(report["validation_enabled"] == true);  // the test environment turns the layer on
+  CHECK(report["validation_messages"] == 0);
+  const json& warm = report["after_warmup"];
+  const json& end = report["end"];
+  CHECK(end["vk_allocations"] == warm["vk_allocations"]);
+  CHECK(end["vk_bytes"] == warm["vk_bytes"]);
+  CHECK(warm["rss_mib"].get<double>() > 0);
+  // Resident memory: what the uploads and releases of the switches added stays within the margin;
+  // what the frames added within the driver's allowance (lavapipe keeps memory per mesh draw, see
+  // samples/soak/vkbtf_soak.cpp) plus the margin.
+  const double margin = report["rss_margin_mib"].get<double>();
+  CHECK(report["switch_growth_mib"].get<double>() <= margin);
+  CHECK(report["frame_growth_mib"].get<double>() <=
+        report["frame_growth_allowance_kib"].get<double>() * report["measured_frames"].get<double>() / 1024.0 + margin);
+  CHECK(report["measured_frames"] == 800);
+  REQUIRE(report["segments"].size() == 10);
+  std::set<std::string> materials, meshes;
+  for (const json& seg : report["segments"]) {
+    CHECK(seg["lit_pixels"].get<long>() > 0);
+    materials.insert(seg["material"].get<std::string>());
+    meshes.insert(seg["mesh"].get<std::string>());
+    // Between segments nothing is held on the GPU but the renderer and its target.
+    CHECK(seg["after_release"]["vk_allocations"] == report["initial"]["vk_allocations"]);
+  }
+  CHECK(materials.size() == 3);
+  CHECK(meshes.size() == 5);
+}
