@@ -1,5 +1,5 @@
 // The bad-input sweep, part 2: broken inputs to compress, decompress, convert, synthesize, tile,
-// render, info (compressed and tile-set files) and bench. Every row must exit 1 (2 for usage
+// render, info (compressed files) and bench. Every row must exit 1 (2 for usage
 // errors) without a signal, with a message naming the file (or option) and the problem, and must
 // leave the scratch tree exactly as it was. Existing outputs with known bytes sit where failed
 // commands would write (a compressed file, a tile set, a PNG, a report, an image folder) and must
