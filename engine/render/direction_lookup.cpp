@@ -180,7 +180,7 @@ DirectionLookup::DirectionLookup(const DirectionTriangulation& tri, int face_siz
     const glm::dvec2 a = pts[v[(h.slot + 1) % 3]], b = pts[v[(h.slot + 2) % 3]];
     const std::size_t base = 1 + 4 * tris.size() + 2 * k;
     put(base, a.x, a.y, b.x, b.y);
-    put(base + 1, h.triangle, h.slot, 0, 0);
+    put(base + 1, h.triangle, h.slot, v[(h.slot + 1) % 3], v[(h.slot + 2) % 3]);
   }
   texels_f_.assign(texels_d_.begin(), texels_d_.end());
 

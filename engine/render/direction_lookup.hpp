@@ -57,7 +57,8 @@ class DirectionLookup {
   //   texel 1 + 4t + 3: neighbours across the edges opposite vertex 0, 1, 2 as floats: a triangle
   //                     index, or −1 − k for hull edge k; w = 0
   //   texel 1 + 4T + 2k: hull edge k from a to b: (a.x, a.y, b.x, b.y)
-  //   texel 1 + 4T + 2k + 1: (float(triangle), float(slot), 0, 0), slot = the vertex opposite it
+  //   texel 1 + 4T + 2k + 1: (float(triangle), float(slot), float(vertex a), float(vertex b)), slot = the
+  //                          vertex opposite it; a, b = the direction indices of its ends
   [[nodiscard]] const std::vector<float>& geometry_texels() const { return texels_f_; }
   [[nodiscard]] std::size_t geometry_texel_count() const { return texels_f_.size() / 4; }
 

@@ -3,12 +3,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.hpp"
 #include "gpu/context.hpp"
 #include "gpu/timestamps.hpp"
+#include "vkbtf_shaders.hpp"
 
 namespace vkbtf::render {
 
@@ -22,6 +24,12 @@ void check_size(const gpu::Context& ctx, std::uint32_t w, std::uint32_t h) {
   VKBTF_CHECK(w >= 1 && h >= 1 && w <= max && h <= max,
               "render size " << w << " x " << h << " is outside 1 .. " << max << " (maxImageDimension2D of "
                              << ctx.device_name() << ")");
+}
+
+double process_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
 }
 
 Image to_image(const std::vector<std::byte>& texels, std::uint32_t w, std::uint32_t h) {
@@ -126,7 +134,15 @@ FrameTiming time_mesh_frames(const gpu::Context& ctx, const MaterialGpu& materia
                              const SceneParams& scene, MeshShader shader, int warmup, int frames) {
   check_size(ctx, scene.width, scene.height);
   VKBTF_CHECK(frames >= 1 && warmup >= 0, "render timing: frames must be at least 1");
-  Renderer renderer(ctx, single_frame_options(kDepth));
+  RendererOptions options = single_frame_options(kDepth);
+  switch (shader) {
+    case MeshShader::ProfileGeometry: options.mesh_fragment_override = shaders::btf_profile_geometry_frag; break;
+    case MeshShader::ProfileLocate: options.mesh_fragment_override = shaders::btf_profile_locate_frag; break;
+    case MeshShader::ProfileCoefficients: options.mesh_fragment_override = shaders::btf_profile_coefficients_frag; break;
+    case MeshShader::ProfileImplicit: options.mesh_fragment_override = shaders::btf_profile_implicit_frag; break;
+    default: break;
+  }
+  Renderer renderer(ctx, options);
   const MeshGpu gpu_mesh = upload_mesh(ctx, mesh);
   gpu::RenderTarget target(ctx, scene.width, scene.height, kColor, kDepth, "btf timing");
   const CameraMatrices cam = camera_matrices(scene.camera, scene.width, scene.height);
@@ -135,17 +151,21 @@ FrameTiming time_mesh_frames(const gpu::Context& ctx, const MaterialGpu& materia
   FrameTiming timing;
   double gpu_sum = 0;
   std::chrono::steady_clock::time_point start;
+  double cpu_start = 0;
   for (int f = 0; f < warmup + frames; ++f) {
-    if (f == warmup) start = std::chrono::steady_clock::now();
+    if (f == warmup) {
+      start = std::chrono::steady_clock::now();
+      cpu_start = process_cpu_ms();
+    }
     renderer.begin_frame(0);
     ctx.submit_and_wait([&](VkCommandBuffer cmd) {
       timer.reset(cmd);
       timer.begin(cmd, "frame");
       target.begin(cmd, scene.background, 1.0f);
-      if (shader == MeshShader::Btf)
-        renderer.draw_mesh(cmd, material, gpu_mesh, params);
-      else
+      if (shader == MeshShader::Plain)
         renderer.draw_mesh_plain(cmd, material, gpu_mesh, params);
+      else
+        renderer.draw_mesh(cmd, material, gpu_mesh, params);
       target.end(cmd);
       timer.end(cmd);
     });
@@ -157,6 +177,7 @@ FrameTiming time_mesh_frames(const gpu::Context& ctx, const MaterialGpu& materia
   const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   timing.frames = frames;
   timing.wall_ms = wall / frames;
+  timing.cpu_ms = (process_cpu_ms() - cpu_start) / frames;
   if (timer.supported()) timing.gpu_ms = gpu_sum / frames;
   return timing;
 }

@@ -49,12 +49,19 @@ struct RenderTiming {
 [[nodiscard]] Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& material,
                                                const Direction& view, const Direction& light, float intensity = 1.0f);
 
-enum class MeshShader { Btf, Plain };
+// Btf: the material's shader; Plain: one fetch + Lambert (the benchmark's baseline); Profile*:
+// the BTF shader cut after one part (shaders/glsl/btf_profile_*.frag, docs/rendering.md):
+// geometry only, + the tiling hash and locates, + the light-combined weights; ProfileImplicit:
+// the whole shader with implicit derivatives (wrong mip level where a quad straddles a tile border).
+enum class MeshShader { Btf, Plain, ProfileGeometry, ProfileLocate, ProfileCoefficients, ProfileImplicit };
 // Frame times of rendering the scene repeatedly (one submission and wait per frame, after
 // `warmup` untimed frames): wall-clock milliseconds per frame and the pass's GPU milliseconds
 // (timestamps; negative when the queue has none), both averaged.
+// cpu_ms: the process's CPU time per frame, all threads (on a CPU device such as lavapipe, the
+// work of its rasteriser threads; unlike wall-clock and timestamp times, it does not grow when
+// other programs share the cores).
 struct FrameTiming {
-  double wall_ms = 0, gpu_ms = -1.0;
+  double wall_ms = 0, gpu_ms = -1.0, cpu_ms = 0;
   int frames = 0;
 };
 [[nodiscard]] FrameTiming time_mesh_frames(const gpu::Context& ctx, const MaterialGpu& material, const Mesh& mesh,

@@ -35,6 +35,13 @@ void fill_material(RenderFrame& f, const MaterialGpu& m) {
                 layers_per_view(m.components()), weight_texels_per_pair(m.components())};
   f.tiling = {static_cast<std::uint32_t>(m.tile_size()), m.seed32(), 4u * static_cast<std::uint32_t>(m.tile_size()),
               0u};
+  const auto set_counts = [](const DirectionSetGpu& d) {
+    return glm::uvec4(static_cast<std::uint32_t>(d.lookup->triangle_count()),
+                      static_cast<std::uint32_t>(d.lookup->hull_edge_count()),
+                      static_cast<std::uint32_t>(d.lookup->face_size()), 0u);
+  };
+  f.view_set = set_counts(m.view_directions());
+  f.light_set = set_counts(m.light_directions());
 }
 
 bool format_has(const gpu::Context& ctx, VkFormat format, VkFormatFeatureFlags optimal, VkFormatFeatureFlags buffer) {
@@ -113,10 +120,12 @@ Renderer::Renderer(const gpu::Context& ctx, const RendererOptions& options) : ct
   mesh.depth_format = options.depth_format;
   mesh.cull_mode = VK_CULL_MODE_BACK_BIT;
   mesh.debug_name = "btf mesh";
+  const bool overridden = !options.mesh_fragment_override.empty();
+  if (overridden) mesh.fragment_spirv = options.mesh_fragment_override;
   mesh_pipeline_ = gpu::GraphicsPipeline(ctx, mesh);
 
   gpu::GraphicsPipelineDesc tiled = mesh;
-  tiled.fragment_spirv = shaders::btf_tiled_frag;
+  tiled.fragment_spirv = overridden ? options.mesh_fragment_override : shaders::btf_tiled_frag;
   tiled.debug_name = "btf mesh tile set";
   tiled_pipeline_ = gpu::GraphicsPipeline(ctx, tiled);
 

@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -64,6 +65,9 @@ struct RendererOptions {
   // Anisotropic filtering of the material layers (1: off). Off by default: on lavapipe (Mesa 22.3)
   // 8x anisotropy changed level-0 texel-centre samples, which breaks the exact texture-space path.
   float max_anisotropy = 1.0f;
+  // Profiling (vkbtf bench): when not empty, this fragment SPIR-V replaces the BTF mesh pass's
+  // (compressed and tile set alike), e.g. one of the btf_profile_* variants with parts removed.
+  std::span<const std::uint32_t> mesh_fragment_override;
 };
 
 class Renderer {

@@ -75,6 +75,8 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
                         "Instead: relative error and PSNR for C = 1..16 of every built-in material, as Markdown");
   bench_cmd->add_option("--table-size", bench.table_size, "Texels per side for --compression-table")
       ->capture_default_str()->check(CLI::Range(8, 512));
+  bench_cmd->add_option("--only", bench.only, "Run only these rows: render (the renderer's rows and its profile)")
+      ->check(CLI::IsMember({"render"}));
 
   SynthesizeOptions& syn = line.synthesize;
   auto* synthesize = app.add_subcommand("synthesize", "Synthesize a Wang-tile set from a compressed BTF");

@@ -1,8 +1,10 @@
 // `vkbtf bench`: measures each stage, prints a table and writes JSON. Ratios (GPU path vs CPU
 // path) are measured in the same run; the machine and device are recorded beside the figures.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <unistd.h>
@@ -32,6 +34,14 @@ namespace {
 
 double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// The 1, 5 and 15 minute load averages of the machine (what else ran beside the figures).
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  if (!(in >> one >> five >> fifteen)) return "unknown";
+  return one + " " + five + " " + fifteen;
 }
 
 struct Row {
@@ -70,7 +80,9 @@ Row bench_generate(const std::string& label, int size, std::size_t views_to_run,
 }
 
 // Rendering: frames per second of the BTF shader and, in the same run, of a one-fetch Lambert
-// shader on the same mesh and view; GPU time per pass from timestamps.
+// shader on the same mesh and view; GPU time per pass from timestamps (2 warm-up frames, then the
+// mean of the timed ones; each frame one submission and wait); then the profile of the tile-set
+// pass from shader variants cut after each part.
 std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scratch, nlohmann::json& extra) {
   const int size = quick ? 32 : 128;
   const fs::path file = scratch / "render-material.exr";
@@ -101,7 +113,7 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   scene.lights = {render::Light{render::LightType::Directional, render::direction_from_azimuth_elevation(40, 50),
                                 glm::vec3(1.0f)}};
   scene.uv_scale = 4.0f;
-  const int frames = quick ? 2 : 5;
+  const int warmup = 2, frames = quick ? 2 : 8;
   std::vector<Row> rows;
   const std::string where = std::to_string(scene.width) + "x" + std::to_string(scene.height) + ", torus " +
                             std::to_string(torus.triangle_count()) + " tris";
@@ -114,8 +126,10 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
       {&tile_material, render::MeshShader::Btf, ", BTF tile set T=" + std::to_string(so.tile_size) + " C=5", "tile_set"},
       {&material, render::MeshShader::Btf, ", BTF compressed " + std::to_string(size) + "² C=5", "compressed"},
       {&material, render::MeshShader::Plain, ", plain texture", "plain"}};
+  const std::string load_before = load_average();
+  std::vector<double> gpu_ms, cpu_ms;
   for (const Pass& p : passes) {
-    const render::FrameTiming t = render::time_mesh_frames(ctx, *p.material, torus, scene, p.shader, 1, frames);
+    const render::FrameTiming t = render::time_mesh_frames(ctx, *p.material, torus, scene, p.shader, warmup, frames);
     Row r;
     r.stage = "render";
     r.config = where + p.label;
@@ -124,13 +138,55 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
     r.unit = "fps";
     r.peak_bytes = peak_resident_bytes();
     extra["render_gpu_ms_" + p.key] = t.gpu_ms;
-    std::printf("render: %s: GPU %.2f ms per pass, %.2f fps\n", p.key.c_str(), t.gpu_ms, r.rate);
+    extra["render_cpu_ms_" + p.key] = t.cpu_ms;
+    gpu_ms.push_back(t.gpu_ms);
+    cpu_ms.push_back(t.cpu_ms);
+    std::printf("render: %s: GPU %.2f ms per pass, %.2f fps (frame %.2f ms), CPU time %.2f ms per frame\n",
+                p.key.c_str(), t.gpu_ms, r.rate, t.wall_ms, t.cpu_ms);
     rows.push_back(r);
   }
+  // Profile of the tile-set pass: the same draw with the shader cut after each part
+  // (shaders/glsl/btf_profile_*.frag). On a CPU device the parts are told apart by CPU time, which
+  // stays put when other programs share the cores (the GPU times are printed too).
+  const std::pair<render::MeshShader, const char*> variants[] = {{render::MeshShader::ProfileGeometry, "geometry"},
+                                                                 {render::MeshShader::ProfileLocate, "locate"},
+                                                                 {render::MeshShader::ProfileCoefficients, "coefficients"},
+                                                                 {render::MeshShader::ProfileImplicit, "implicit"}};
+  std::vector<double> profile;
+  std::string profile_gpu;
+  for (const auto& [shader, key] : variants) {
+    const render::FrameTiming t = render::time_mesh_frames(ctx, tile_material, torus, scene, shader, warmup, frames);
+    extra[std::string("render_profile_gpu_ms_") + key] = t.gpu_ms;
+    extra[std::string("render_profile_cpu_ms_") + key] = t.cpu_ms;
+    profile.push_back(t.cpu_ms);
+    profile_gpu += std::string(profile_gpu.empty() ? "" : ", ") + key + " " + std::to_string(std::lround(t.gpu_ms));
+  }
+  const std::string load_after = load_average();
+  const double full = cpu_ms[0], geometry = profile[0], locate = profile[1] - profile[0],
+               coefficients = profile[2] - profile[1], fetches = full - profile[2], implicit = profile[3];
+  std::printf("render: profile of the tile-set pass (CPU ms per frame): geometry and raster %.1f, + tiling hash and"
+              " locates %.1f, + light-combined weights %.1f, + layer fetches %.1f = %.1f; with implicit derivatives"
+              " (all 3 views, wrong level at tile borders) %.1f (GPU ms of the variants: %s)\n",
+              geometry, locate, coefficients, fetches, full, implicit, profile_gpu.c_str());
+  const std::pair<double, const char*> parts[] = {{geometry, "geometry and rasterisation"},
+                                                  {locate, "the tiling hash and the direction locates"},
+                                                  {coefficients, "the weight fetches"},
+                                                  {fetches, "the layer fetches (trilinear)"}};
+  const auto* top = &parts[0];
+  for (const auto& part : parts)
+    if (part.first > top->first) top = &part;
+  std::printf("render: limited by %s: %.0f %% of the tile-set pass's CPU time\n", top->second,
+              100.0 * top->first / full);
+  std::printf("render: load average %s before the render rows, %s after\n", load_before.c_str(), load_after.c_str());
+  extra["render_limited_by"] = top->second;
+  extra["render_load_average"] = {load_before, load_after};
   extra["render_tile_set_over_plain_frame_time"] = rows[2].rate / rows[0].rate;
+  extra["render_tile_set_over_plain_gpu_time"] = gpu_ms[0] / gpu_ms[2];
+  extra["render_tile_set_over_plain_cpu_time"] = cpu_ms[0] / cpu_ms[2];
+  std::printf("render: tile set / plain: frame time %.2f, GPU time %.2f, CPU time %.2f (same run)\n",
+              rows[2].rate / rows[0].rate, gpu_ms[0] / gpu_ms[2], cpu_ms[0] / cpu_ms[2]);
   extra["render_tile_set_gpu_bytes"] = tile_material.size().total_bytes();
   extra["render_materialised_1024_bytes"] = render::material_gpu_size(1024, 1024, 81, 81, 5).total_bytes();
-  std::printf("render: tile set / plain frame time %.2f (same run)\n", rows[2].rate / rows[0].rate);
   std::printf("render: tile-set material on the GPU %.2f MiB; a 1024² 81-view material at C=5 would need %.1f MiB\n",
               static_cast<double>(tile_material.size().total_bytes()) / (1 << 20),
               static_cast<double>(render::material_gpu_size(1024, 1024, 81, 81, 5).total_bytes()) / (1 << 20));
@@ -168,29 +224,35 @@ Row bench_compress(const fs::path& folder, const fs::path& out, Backend backend,
 int run_bench(const BenchOptions& o) {
   auto ctx = gpu::Context::create();
   std::vector<Row> rows;
+  const bool all = o.only.empty();  // --only render: the render rows alone
   const int small = o.quick ? 32 : 64;
   const int large = o.quick ? 64 : 256;
   const std::size_t all_views = bonn81().size();
   std::fprintf(stderr, "bench: device %s\n", ctx->properties().deviceName);
-  rows.push_back(bench_generate(std::to_string(small) + "², 81x81, gpu, in memory", small, all_views,
-                                GeneratorBackend::Gpu, ctx.get(), nullptr));
-  rows.push_back(bench_generate(std::to_string(small) + "², 81x81, cpu, in memory", small, all_views,
-                                GeneratorBackend::Cpu, nullptr, nullptr));
-  const double ratio = rows[0].rate / rows[1].rate;
+  double ratio = 0, compress_ratio = 0;
+  if (all) {
+    rows.push_back(bench_generate(std::to_string(small) + "², 81x81, gpu, in memory", small, all_views,
+                                  GeneratorBackend::Gpu, ctx.get(), nullptr));
+    rows.push_back(bench_generate(std::to_string(small) + "², 81x81, cpu, in memory", small, all_views,
+                                  GeneratorBackend::Cpu, nullptr, nullptr));
+    ratio = rows[0].rate / rows[1].rate;
+  }
   const fs::path scratch = fs::temp_directory_path() / ("vkbtf-bench-" + std::to_string(::getpid()));
   fs::create_directories(scratch);
   const fs::path folder = scratch / "generated";
   nlohmann::json render_extra;
   for (Row& r : bench_render(*ctx, o.quick, scratch, render_extra)) rows.push_back(std::move(r));
-  rows.push_back(bench_generate(std::to_string(large) + "², 81x81, gpu, PNG folder", large, all_views,
-                                GeneratorBackend::Gpu, ctx.get(), &folder));
-  nlohmann::json compress_stages;
-  rows.push_back(bench_compress(folder, scratch / "gpu.exr", Backend::Gpu, ctx.get(), compress_stages));
-  rows.push_back(bench_compress(folder, scratch / "cpu.exr", Backend::Cpu, nullptr, compress_stages));
-  const double compress_ratio = rows[rows.size() - 1].seconds / rows[rows.size() - 2].seconds;
-  const fs::path synth_scratch = scratch / "synthesis";
-  fs::create_directories(synth_scratch);
-  const nlohmann::json synthesis = bench_synthesis(*ctx, o.quick, synth_scratch);
+  nlohmann::json compress_stages, synthesis;
+  if (all) {
+    rows.push_back(bench_generate(std::to_string(large) + "², 81x81, gpu, PNG folder", large, all_views,
+                                  GeneratorBackend::Gpu, ctx.get(), &folder));
+    rows.push_back(bench_compress(folder, scratch / "gpu.exr", Backend::Gpu, ctx.get(), compress_stages));
+    rows.push_back(bench_compress(folder, scratch / "cpu.exr", Backend::Cpu, nullptr, compress_stages));
+    compress_ratio = rows[rows.size() - 1].seconds / rows[rows.size() - 2].seconds;
+    const fs::path synth_scratch = scratch / "synthesis";
+    fs::create_directories(synth_scratch);
+    synthesis = bench_synthesis(*ctx, o.quick, synth_scratch);
+  }
   std::error_code ec;
   fs::remove_all(scratch, ec);
 
@@ -198,24 +260,29 @@ int run_bench(const BenchOptions& o) {
   for (const auto& r : rows)
     std::printf("%-10s %-40s %10.2f %10.1f %s %9.0f MiB\n", r.stage.c_str(), r.config.c_str(), r.seconds, r.rate,
                 r.unit.c_str(), static_cast<double>(r.peak_bytes) / (1 << 20));
-  std::printf("generator GPU/CPU throughput ratio at %d²: %.2f (same run)\n", small, ratio);
-  std::printf("compress stages (s):");
-  for (const auto& [backend, st] : compress_stages.items())
-    std::printf("  %s: read %.2f gram %.2f eigen %.2f project %.2f error %.2f write %.2f;", backend.c_str(),
-                st["read"].get<double>(), st["gram"].get<double>(), st["eigen"].get<double>(),
-                st["project"].get<double>(), st["error"].get<double>(), st["write"].get<double>());
-  std::printf("\ncompress CPU-time / GPU-time ratio at %d²: %.2f (same run)\n", large, compress_ratio);
+  if (all) {
+    std::printf("generator GPU/CPU throughput ratio at %d²: %.2f (same run)\n", small, ratio);
+    std::printf("compress stages (s):");
+    for (const auto& [backend, st] : compress_stages.items())
+      std::printf("  %s: read %.2f gram %.2f eigen %.2f project %.2f error %.2f write %.2f;", backend.c_str(),
+                  st["read"].get<double>(), st["gram"].get<double>(), st["eigen"].get<double>(),
+                  st["project"].get<double>(), st["error"].get<double>(), st["write"].get<double>());
+    std::printf("\ncompress CPU-time / GPU-time ratio at %d²: %.2f (same run)\n", large, compress_ratio);
+  }
 
   nlohmann::json j;
   j["vkbtf_version"] = kVersion;
   j["device"] = ctx->properties().deviceName;
   j["cpu_threads"] = static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN));
   j["quick"] = o.quick;
-  j["generator_gpu_over_cpu"] = ratio;
+  j["only"] = o.only;
   for (const auto& [k, v] : render_extra.items()) j[k] = v;
-  j["compress_stages_seconds"] = compress_stages;
-  j["compress_cpu_seconds_over_gpu_seconds"] = compress_ratio;
-  j["synthesis"] = synthesis;
+  if (all) {
+    j["generator_gpu_over_cpu"] = ratio;
+    j["compress_stages_seconds"] = compress_stages;
+    j["compress_cpu_seconds_over_gpu_seconds"] = compress_ratio;
+    j["synthesis"] = synthesis;
+  }
   for (const auto& r : rows)
     j["rows"].push_back({{"stage", r.stage}, {"config", r.config}, {"seconds", r.seconds}, {"rate", r.rate},
                          {"unit", r.unit}, {"peak_resident_bytes", r.peak_bytes}});

@@ -27,6 +27,7 @@ struct BenchOptions {
   bool quick = false;
   std::string compression_table;  // write the error-vs-C table (Markdown) here instead of the benchmark
   int table_size = 64;
+  std::string only;  // "render": the render rows (and their profile) only; empty: every stage
 };
 
 int run_generate(const GenerateOptions& o);

@@ -3,6 +3,12 @@
 // across the edge of the most negative weight, clamp to the hull outside it. The cubemap is bound
 // as a 6-layer R32UI 2D array and the face texel is chosen here by the same rule as the CPU's
 // cube_texel (major axis, ties to x then y), so GPU and CPU start from the same texel.
+//
+// Written for lavapipe, which runs both sides of every branch under a mask and leaves a loop only
+// when no lane wants another iteration: the set's counts come from the uniform block (no header
+// fetch), the vertex ids are the .w of the rows the walk already read, the hull clamp reads the
+// edge's vertex ids from its owner texel (no re-fetch of the triangle), so a direction inside the
+// hull costs 1 cubemap + 4 geometry fetches and the (always executed) hull code 2 more.
 #ifndef VKBTF_RENDER_LOCATE_H
 #define VKBTF_RENDER_LOCATE_H
 
@@ -25,19 +31,23 @@ ivec3 vkbtf_cube_texel(vec3 d, int n) {
   return ivec3(col, row, face);
 }
 
-// The three direction indices in `vid` and their weights in `w` (>= 0, sum 1).
-void vkbtf_locate(samplerBuffer geo, usampler2DArray cube, vec3 dir, out ivec3 vid, out vec3 w) {
+// The three direction indices in `vid` and their weights in `w` (>= 0, sum 1). `counts` is the
+// set's (triangles T, hull edges H, cubemap face size N) as in its header texel. Outside the hull
+// the result is (a, b, a) with weights (1 - s, s, 0) for the nearest hull edge a -> b.
+void vkbtf_locate(samplerBuffer geo, usampler2DArray cube, ivec3 counts, vec3 dir, out ivec3 vid, out vec3 w) {
   vec2 p = dir.z >= 0.0 ? dir.xy / length(dir)
                         : (length(dir.xy) > 0.0 ? dir.xy / length(dir.xy) : vec2(0.0));
-  vec4 header = texelFetch(geo, 0);
-  int T = int(header.x), H = int(header.y), N = int(header.z);
-  int t = int(texelFetch(cube, vkbtf_cube_texel(dir, N), 0).r);
+  int T = counts.x, H = counts.y;
+  int t = int(texelFetch(cube, vkbtf_cube_texel(dir, counts.z), 0).r);
   int hull_k = -1;
+  vec4 r0, r1, r2;
   for (int step = 0;; ++step) {
     int base = 1 + 4 * t;
-    w = vec3(dot(texelFetch(geo, base + 0).xyz, vec3(p, 1.0)),
-             dot(texelFetch(geo, base + 1).xyz, vec3(p, 1.0)),
-             dot(texelFetch(geo, base + 2).xyz, vec3(p, 1.0)));
+    r0 = texelFetch(geo, base + 0);
+    r1 = texelFetch(geo, base + 1);
+    r2 = texelFetch(geo, base + 2);
+    vec3 q = vec3(p, 1.0);
+    w = vec3(dot(r0.xyz, q), dot(r1.xyz, q), dot(r2.xyz, q));
     int worst = (w.y < w.x) ? 1 : 0;
     if (w.z < w[worst]) worst = 2;
     if (w[worst] >= -1e-6 || step >= 16) break;
@@ -45,31 +55,29 @@ void vkbtf_locate(samplerBuffer geo, usampler2DArray cube, vec3 dir, out ivec3 v
     if (next < 0) { hull_k = -1 - next; break; }
     t = next;
   }
-  if (hull_k < 0) {
-    w = max(w, vec3(0.0));
-    w /= (w.x + w.y + w.z);
-  } else {
-    int hb = 1 + 4 * T, heading = 0;
-    for (int it = 0; it < 16; ++it) {
-      vec4 e = texelFetch(geo, hb + 2 * hull_k);
-      vec2 ab = e.zw - e.xy;
-      float s = dot(p - e.xy, ab) / dot(ab, ab);
-      if (s < 0.0 && heading <= 0) { hull_k = (hull_k + H - 1) % H; heading = -1; }
-      else if (s > 1.0 && heading >= 0) { hull_k = (hull_k + 1) % H; heading = 1; }
-      else break;
-    }
-    vec4 e = texelFetch(geo, hb + 2 * hull_k);
+  vid = ivec3(int(r0.w), int(r1.w), int(r2.w));
+  w = max(w, vec3(0.0));
+  w /= (w.x + w.y + w.z);
+  // Outside the hull (hull_k >= 0): walk along the hull loop to the nearest edge, clamp onto it.
+  // Lanes inside run it on edge 0 and discard the result.
+  int k = max(hull_k, 0), heading = 0, hb = 1 + 4 * T;
+  vec4 e;
+  float s;
+  for (int it = 0;; ++it) {
+    e = texelFetch(geo, hb + 2 * k);
     vec2 ab = e.zw - e.xy;
-    float s = clamp(dot(p - e.xy, ab) / dot(ab, ab), 0.0, 1.0);
-    vec4 owner = texelFetch(geo, hb + 2 * hull_k + 1);
-    t = int(owner.x);
-    int slot = int(owner.y);
-    w = vec3(0.0);
-    w[(slot + 1) % 3] = 1.0 - s;
-    w[(slot + 2) % 3] = s;
+    s = dot(p - e.xy, ab) / dot(ab, ab);
+    if (hull_k < 0 || it >= 16) break;
+    if (s < 0.0 && heading <= 0) { k = (k + H - 1) % H; heading = -1; }
+    else if (s > 1.0 && heading >= 0) { k = (k + 1) % H; heading = 1; }
+    else break;
   }
-  int base = 1 + 4 * t;
-  vid = ivec3(int(texelFetch(geo, base).w), int(texelFetch(geo, base + 1).w), int(texelFetch(geo, base + 2).w));
+  if (hull_k >= 0) {
+    vec4 owner = texelFetch(geo, hb + 2 * k + 1);  // (triangle, slot, vertex a, vertex b)
+    s = clamp(s, 0.0, 1.0);
+    vid = ivec3(int(owner.z), int(owner.w), int(owner.z));
+    w = vec3(1.0 - s, s, 0.0);
+  }
 }
 
 #endif

@@ -1,10 +1,19 @@
 // The BTF renderer's fragment code, shared by btf_mesh.frag (compressed material on a mesh),
-// btf_tiled.frag (tile set on a mesh) and btf_texture_space.frag (forced local directions):
-// locates the view and each light in their triangulated direction sets, combines the light
-// weights first (β'_vk = Σ_j w_j β_{v,l_j,k}, per group of 4 components = one RGBA32F weight
-// texel, so no per-component array is needed), reconstructs each of the 3 views from its packed
-// mean + eigen-texture layers and sums with the view weights (paper eq. 5). Several lights add
-// up (point lights with 1/r²); light below the horizon gives 0. Output: linear HDR radiance.
+// btf_tiled.frag (tile set on a mesh), btf_texture_space.frag (forced local directions) and the
+// benchmark's profile variants (btf_profile_*.frag): locates the view once and each light once,
+// combines the lights first — per view v and component k, β'_vk = Σ_lights I_l Σ_j w_lj β_{v,l_j,k}
+// with the light's RGB intensity I_l, so one coefficient vector per colour channel — then fetches
+// each of the 3 views' packed mean + eigen-texture layers once and sums with the view weights
+// (paper eq. 5 and 6; the same sums as light by light, in another order). Point lights fall off
+// with 1/r²; light below the horizon gives 0. Output: linear HDR radiance.
+//
+// Written for lavapipe, which runs both sides of every branch under a mask, turns private arrays
+// with dynamic indices into per-lane memory accesses, and leaves a loop only when no lane wants
+// another iteration (each iteration costs about as much as a few fetches): the per-light results
+// live in four named registers chosen by selects; lights and coefficient groups are loops with
+// uniform trip counts; a group's 3 layer fetches and the 3 light directions are unrolled (the
+// last group re-reads a layer with coefficients 0 when 3(C + 1) is not a multiple of 12); with
+// an explicit level (tile set) the views of weight 0 are skipped by a per-lane loop count.
 #ifndef VKBTF_RENDER_SHADING_H
 #define VKBTF_RENDER_SHADING_H
 #include "render_interface.h"
@@ -23,12 +32,14 @@ layout(location = 2) in vec3 in_light[VKBTF_RENDER_MAX_LIGHTS];
 layout(location = 0) out vec4 out_color;
 
 // How layers are fetched is fixed per shader (VKBTF_FETCH_* defined before this include):
-// IMPLICIT: implicit derivatives (a compressed material: `coord` is the continuous uv itself, so
-//   this equals textureGrad with its derivatives, on lavapipe's faster per-quad path);
+// IMPLICIT: implicit derivatives (a compressed material: `coord` is the continuous uv itself);
+//   the fetches stay in uniform control flow (all 3 views are fetched);
 // LEVEL0: level 0 texels (texture space);
-// GRAD: textureGrad with the derivatives of the continuous tiling coordinate (tile set: the
-//   atlas coordinate jumps at tile borders).
-vec2 grad_x, grad_y;
+// LOD: textureLod at the level of the continuous tiling coordinate's derivatives, computed once
+//   per fragment (tile set: the atlas coordinate jumps at tile borders). On lavapipe this costs
+//   less than textureGrad (per-fetch derivative work), and it lets a fragment skip the views and
+//   light directions of weight 0 (outside a hull).
+float fetch_lod;
 
 vec4 fetch_layer(vec2 coord, int layer) {
   vec3 p = vec3(coord, float(layer));
@@ -37,69 +48,125 @@ vec4 fetch_layer(vec2 coord, int layer) {
 #elif defined(VKBTF_FETCH_LEVEL0)
   return textureLod(layers, p, 0.0);
 #else
-  return textureGrad(layers, p, grad_x, grad_y);
+  return textureLod(layers, p, fetch_lod);
 #endif
 }
 
-// BTF value for local unit directions v and l at layer coordinate `coord`. No branch depends on
-// the fragment between here and the fetches (implicit derivatives need uniform control flow):
-// zero-weight views and lights are multiplied by 0, not skipped.
-vec3 btf_value(vec3 v, vec3 l, vec2 coord) {
-  ivec3 light_id, view_id;
-  vec3 light_w, view_w;
-  vkbtf_locate(light_geometry, light_lookup, l, light_id, light_w);
-  vkbtf_locate(view_geometry, view_lookup, v, view_id, view_w);
-  int L = int(frame.material.y);
-  int per_view = int(frame.material.z);
-  int q = int(frame.material.w);
-  vec3 result = vec3(0.0);
-  for (int i = 0; i < 3; ++i) {
-    int view = view_id[i];
-    int first_layer = view * per_view;
-    vec3 acc = vec3(0.0);
-    // Group g: components 4g .. 4g+3 (component 0 is the mean, coefficient 1), whose 12 scalars
-    // fill layers 3g, 3g+1, 3g+2 exactly; its coefficients are weight texel g of each light.
-    for (int g = 0; g < q; ++g) {
-      vec4 coef = vec4(0.0);
-      for (int j = 0; j < 3; ++j)
-        coef += light_w[j] * texelFetch(weights, (view * L + light_id[j]) * q + g);
-      int layer = 3 * g;
-      vec4 a = fetch_layer(coord, first_layer + layer);
-      vec4 b = vec4(0.0), c = vec4(0.0);
-      if (layer + 1 < per_view) b = fetch_layer(coord, first_layer + layer + 1);  // uniform condition
-      if (layer + 2 < per_view) c = fetch_layer(coord, first_layer + layer + 2);
-      acc += coef.x * a.xyz;
-      acc += coef.y * vec3(a.w, b.x, b.y);
-      acc += coef.z * vec3(b.z, b.w, c.x);
-      acc += coef.w * c.yzw;
-    }
-    result += view_w[i] * acc;
+// How many of the 3 view weights matter: the trailing zeros are skipped (a clamp onto a hull edge
+// gives (1 - s, s, 0)); adding 0 · x would not change the sum.
+int used_weights(vec3 w) { return w.z > 0.0 ? 3 : (w.y > 0.0 ? 2 : 1); }
+
+// Located lights: the 3 light directions and, per direction j, w_j · I (column j of the mat3).
+ivec3 light_id0, light_id1, light_id2, light_id3;
+mat3 light_w0, light_w1, light_w2, light_w3;
+
+void store_light(int i, ivec3 id, mat3 w) {
+  if (i == 0) { light_id0 = id; light_w0 = w; }
+  if (i == 1) { light_id1 = id; light_w1 = w; }
+  if (i == 2) { light_id2 = id; light_w2 = w; }
+  if (i == 3) { light_id3 = id; light_w3 = w; }
+}
+
+void load_light(int i, out ivec3 id, out mat3 w) {
+  id = i == 0 ? light_id0 : (i == 1 ? light_id1 : (i == 2 ? light_id2 : light_id3));
+  w = i == 0 ? light_w0 : (i == 1 ? light_w1 : (i == 2 ? light_w2 : light_w3));
+}
+
+// Locates every light (intensity 0 below the horizon) into the registers above.
+void locate_lights(int count) {
+  for (int i = 0; i < count; ++i) {
+    vec3 lv = in_light[i];
+    vec3 intensity = frame.light_radiance[i].rgb;
+    if (uint(frame.light_radiance[i].w) == VKBTF_LIGHT_POINT) intensity /= max(dot(lv, lv), 1e-20);
+    vec3 l = normalize(lv);
+    intensity *= l.z > 0.0 ? 1.0 : 0.0;  // light below the horizon contributes 0
+    ivec3 id;
+    vec3 w;
+    vkbtf_locate(light_geometry, light_lookup, ivec3(frame.light_set.xyz), l, id, w);
+    store_light(i, id, mat3(w.x * intensity, w.y * intensity, w.z * intensity));
   }
-  return result;
+}
+
+// Per-channel coefficients of coefficient group g (components 4g .. 4g+3, component 0 = the mean
+// with coefficient 1) of `view`, summed over the located lights: column c = channel c.
+mat4x3 light_coefficients(int view, int g, int count) {
+  int L = int(frame.material.y), q = int(frame.material.w);
+  vec4 cr = vec4(0.0), cg = vec4(0.0), cb = vec4(0.0);
+  for (int i = 0; i < count; ++i) {
+    ivec3 id;
+    mat3 w;
+    load_light(i, id, w);
+    for (int j = 0; j < 3; ++j) {  // unrolled: a loop of 2 or 3 steps costs more here than a fetch of weight 0
+      vec4 beta = texelFetch(weights, (view * L + id[j]) * q + g);
+      cr += w[j].r * beta;
+      cg += w[j].g * beta;
+      cb += w[j].b * beta;
+    }
+  }
+  return transpose(mat3x4(cr, cg, cb));  // row k (component) as columns: [k] = (R, G, B)
+}
+
+// One view reconstructed under the combined coefficients: mean + Σ_k β'_k E_k per channel. Group
+// g's 12 scalars (4 components × RGB) fill layers 3g, 3g+1, 3g+2; the last group may be shorter.
+vec3 view_radiance(int view, vec2 coord, int count) {
+  int per_view = int(frame.material.z), q = int(frame.material.w);
+  int first_layer = view * per_view;
+  vec3 acc = vec3(0.0);
+  for (int g = 0; g < q; ++g) {
+    mat4x3 c = light_coefficients(view, g, count);
+    // The group's 3 layers, unrolled: the last group of a view may have fewer (then the extra fetch
+    // reads a neighbouring layer with coefficients 0); on lavapipe a loop of 1 to 3 steps costs more.
+    int layer = first_layer + 3 * g;
+    vec4 a = fetch_layer(coord, layer);
+    vec4 b = fetch_layer(coord, min(layer + 1, first_layer + per_view - 1));
+    vec4 d = fetch_layer(coord, min(layer + 2, first_layer + per_view - 1));
+    // Scalar s of the group is component s / 3, channel s % 3: layer a = (0R 0G 0B 1R), b = (1G 1B 2R 2G), d = (2B 3R 3G 3B).
+    acc.r += c[0].r * a.x + c[1].r * a.w + c[2].r * b.z + c[3].r * d.y;
+    acc.g += c[0].g * a.y + c[1].g * b.x + c[2].g * b.w + c[3].g * d.z;
+    acc.b += c[0].b * a.z + c[1].b * b.y + c[2].b * d.x + c[3].b * d.w;
+  }
+  return acc;
+}
+
+// The benchmark's profile (btf_profile_*.frag) stops after one part: VKBTF_PROFILE_LOCATE after
+// locating (output: the weights and indices, so nothing is optimised away), VKBTF_PROFILE_COEFFICIENTS
+// after combining the lights' coefficients (no layer fetches).
+vec3 shade(vec3 v, vec2 coord, int count) {
+  locate_lights(count);
+  ivec3 view_id;
+  vec3 view_w;
+  vkbtf_locate(view_geometry, view_lookup, ivec3(frame.view_set.xyz), v, view_id, view_w);
+  vec3 radiance = vec3(0.0);
+#if defined(VKBTF_PROFILE_LOCATE)
+  radiance = view_w * vec3(view_id) + light_w0 * vec3(light_id0) + vec3(coord, 0.0);
+#elif defined(VKBTF_PROFILE_COEFFICIENTS)
+  for (int i = 0; i < 3; ++i)
+    for (int g = 0; g < int(frame.material.w); ++g)
+      radiance += view_w[i] * (light_coefficients(view_id[i], g, count) * vec4(1.0)) + vec3(coord, 0.0);
+#elif defined(VKBTF_FETCH_IMPLICIT)
+  for (int i = 0; i < 3; ++i) radiance += view_w[i] * view_radiance(view_id[i], coord, count);
+#else
+  for (int i = 0; i < used_weights(view_w); ++i) {
+    float wi = i == 0 ? view_w.x : (i == 1 ? view_w.y : view_w.z);
+    radiance += wi * view_radiance(i == 0 ? view_id.x : (i == 1 ? view_id.y : view_id.z), coord, count);
+  }
+#endif
+  return radiance;
 }
 
 void vkbtf_btf_main() {
   bool texture_space = frame.counts.y == VKBTF_RENDER_MODE_TEXTURE_SPACE;
   vec2 coord = in_uv;
   bool tile_set = frame.counts.z == VKBTF_MATERIAL_TILE_SET;
-  grad_x = dFdx(in_uv);
-  grad_y = dFdy(in_uv);
+  // λ = log2 of the longer screen-space footprint axis in texels (the Vulkan formula without anisotropy).
+  vec2 size = vec2(textureSize(layers, 0).xy);
+  vec2 dx = dFdx(in_uv) * size, dy = dFdy(in_uv) * size;
+  fetch_lod = 0.5 * log2(max(dot(dx, dx), dot(dy, dy)));
   if (!texture_space && tile_set) {
     // uv 1 spans one atlas width (4T texels) of the infinite hashed tiling.
     coord = vkbtf_atlas_coordinate(in_uv * float(frame.tiling.z), int(frame.tiling.x), frame.tiling.y);
   }
-  vec3 v = normalize(in_view);
-  vec3 radiance = vec3(0.0);
-  int count = int(frame.counts.x);
-  for (int i = 0; i < count; ++i) {
-    vec3 lv = in_light[i];
-    vec3 intensity = frame.light_radiance[i].rgb;
-    if (uint(frame.light_radiance[i].w) == VKBTF_LIGHT_POINT) intensity /= max(dot(lv, lv), 1e-20);
-    vec3 l = normalize(lv);
-    float above = l.z > 0.0 ? 1.0 : 0.0;  // light below the horizon contributes 0
-    radiance += above * intensity * btf_value(v, l, coord);
-  }
-  out_color = vec4(radiance, 1.0);
+  out_color = vec4(shade(normalize(in_view), coord, int(frame.counts.x)), 1.0);
 }
 
 #endif
