@@ -37,8 +37,8 @@ layout(location = 0) out vec4 out_color;
 // LEVEL0: level 0 texels (texture space);
 // LOD: textureLod at the level of the continuous tiling coordinate's derivatives, computed once
 //   per fragment (tile set: the atlas coordinate jumps at tile borders). On lavapipe this costs
-//   less than textureGrad (per-fetch derivative work), and it lets a fragment skip the views and
-//   light directions of weight 0 (outside a hull).
+//   less than textureGrad (per-fetch derivative work), and it lets a fragment skip the views of
+//   weight 0 (outside the view hull).
 float fetch_lod;
 
 vec4 fetch_layer(vec2 coord, int layer) {
@@ -103,7 +103,7 @@ mat4x3 light_coefficients(int view, int g, int count) {
       cb += w[j].b * beta;
     }
   }
-  return transpose(mat3x4(cr, cg, cb));  // row k (component) as columns: [k] = (R, G, B)
+  return transpose(mat3x4(cr, cg, cb));  // column k: component k's (R, G, B) coefficients
 }
 
 // One view reconstructed under the combined coefficients: mean + Σ_k β'_k E_k per channel. Group
