@@ -1,5 +1,6 @@
 # engine/io: images (PNG, JPEG, EXR, Radiance HDR), meshes (built-in, glTF), JSON reports.
 target_sources(vkbtf_engine PRIVATE
+  exr_header_check.cpp
   exr_io.cpp
   image_common.cpp
   image_io.cpp

@@ -24,50 +24,6 @@ namespace fs = std::filesystem;
 
 namespace vkbtf {
 
-namespace {
-
-// OpenEXR 3.1 allocates an attribute's declared size before reading it, so a file of a few
-// hundred bytes can make it allocate gigabytes. Walk the header(s) first (attribute = name NUL,
-// type NUL, u32 size, value; a header ends with an empty name; a multi-part file ends with an
-// empty header) and refuse any size that runs past the end of the file.
-void check_exr_attribute_sizes(const fs::path& path, std::uintmax_t file_size) {
-  std::ifstream f(path, std::ios::binary);
-  char head[8];
-  if (!f.read(head, 8)) throw file_error(path, "truncated OpenEXR header");
-  std::uint32_t flags = 0;
-  std::memcpy(&flags, head + 4, 4);
-  const bool multipart = (flags & 0x1000u) != 0;
-  auto read_text = [&](std::string& s) {
-    s.clear();
-    for (int c = f.get(); c != 0; c = f.get()) {
-      if (c == std::char_traits<char>::eof()) throw file_error(path, "truncated OpenEXR header");
-      if (s.size() == 255) throw file_error(path, "corrupt OpenEXR header (an attribute name is too long)");
-      s.push_back(static_cast<char>(c));
-    }
-  };
-  std::string name, type;
-  bool header_has_attributes = false;
-  for (;;) {
-    read_text(name);
-    if (name.empty()) {
-      if (!multipart || !header_has_attributes) return;
-      header_has_attributes = false;
-      continue;
-    }
-    header_has_attributes = true;
-    read_text(type);
-    std::uint32_t size = 0;
-    if (!f.read(reinterpret_cast<char*>(&size), 4)) throw file_error(path, "truncated OpenEXR header");
-    const auto at = static_cast<std::uintmax_t>(f.tellg());
-    if (size > file_size - at)
-      throw file_error(path, "corrupt OpenEXR header (attribute '" + name + "' declares " + std::to_string(size) +
-                                 " bytes, past the end of the file)");
-    f.seekg(size, std::ios::cur);
-  }
-}
-
-}  // namespace
-
 Image read_exr_file(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw file_error(path, fs::exists(path, ec) ? "is not a regular file" : "no such file");
