@@ -16,6 +16,7 @@
 #include <Imath/half.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <set>
@@ -23,6 +24,8 @@
 #include <system_error>
 
 #include "core/error.hpp"
+#include "io/exr_io.hpp"
+#include "io/image_common.hpp"
 
 namespace fs = std::filesystem;
 
@@ -36,6 +39,36 @@ const A& attribute(const fs::path& path, const Imf::Header& h, const char* name,
   const A* a = h.findTypedAttribute<A>(name);
   if (!a) throw file_error(path, std::string("missing or mistyped attribute ") + name + " (" + type_name + ")");
   return *a;
+}
+
+// RFC 3629 UTF-8: no overlong forms, no surrogates, nothing past U+10FFFF.
+bool valid_utf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;            // continuation bytes
+    std::uint32_t cp = b, min = 0;  // code point, smallest one allowed for that length
+    if (b >= 0x80) {
+      if ((b & 0xE0) == 0xC0) {
+        n = 1, cp = b & 0x1Fu, min = 0x80;
+      } else if ((b & 0xF0) == 0xE0) {
+        n = 2, cp = b & 0x0Fu, min = 0x800;
+      } else if ((b & 0xF8) == 0xF0) {
+        n = 3, cp = b & 0x07u, min = 0x10000;
+      } else {
+        return false;
+      }
+    }
+    if (n > s.size() - i - 1) return false;
+    for (std::size_t k = 1; k <= n; ++k) {
+      const auto c = static_cast<unsigned char>(s[i + k]);
+      if ((c & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (c & 0x3Fu);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += n + 1;
+  }
+  return true;
 }
 
 }  // namespace
@@ -79,7 +112,10 @@ double double_attribute(const fs::path& path, const Imf::Header& h, const char* 
   return attribute<Imf::DoubleAttribute>(path, h, name, "double").value();
 }
 std::string string_attribute(const fs::path& path, const Imf::Header& h, const char* name) {
-  return attribute<Imf::StringAttribute>(path, h, name, "string").value();
+  const std::string& value = attribute<Imf::StringAttribute>(path, h, name, "string").value();
+  // The texts go into JSON summaries and reports, which hold UTF-8 only.
+  if (!valid_utf8(value)) throw file_error(path, std::string("attribute ") + name + " is not UTF-8 text");
+  return value;
 }
 
 void insert_layer_attributes(Imf::Header& header, const DirectionSet& views, const DirectionSet& lights, int components,
@@ -114,7 +150,14 @@ LayerAttributes read_layer_attributes(const fs::path& path, const Imf::Header& h
 std::unique_ptr<Imf::MultiPartInputFile> open_multipart_input(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw file_error(path, "does not exist or is not a file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw file_error(path, "cannot read its size");
+  check_exr_attribute_sizes(path, size);  // before the library allocates what the header declares
   try {
+    // The library's header check refuses data windows past vkbtf's limits before it allocates the
+    // parts' line-offset tables for them.
+    Imf::Header::setMaxImageSize(static_cast<int>(kMaxImageSide), static_cast<int>(kMaxImageSide));
+    Imf::Header::setMaxTileSize(static_cast<int>(kMaxImageSide), static_cast<int>(kMaxImageSide));
     return std::make_unique<Imf::MultiPartInputFile>(path.c_str());
   } catch (const std::exception& e) {
     throw file_error(path, std::string("not a readable OpenEXR file: ") + e.what());

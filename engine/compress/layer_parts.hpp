@@ -48,7 +48,8 @@ inline constexpr const char* kChannelSuffix[3] = {".R", ".G", ".B"};
 [[nodiscard]] DirectionSet parse_directions(const std::filesystem::path& path, const std::string& text, int count,
                                             const std::string& name, const char* what);
 
-// Typed attributes of a header: vkbtf::Error "PATH: missing or mistyped attribute NAME (TYPE)".
+// Typed attributes of a header: vkbtf::Error "PATH: missing or mistyped attribute NAME (TYPE)";
+// a string that is not UTF-8 is "PATH: attribute NAME is not UTF-8 text".
 [[nodiscard]] int int_attribute(const std::filesystem::path& path, const Imf::Header& h, const char* name);
 [[nodiscard]] double double_attribute(const std::filesystem::path& path, const Imf::Header& h, const char* name);
 [[nodiscard]] std::string string_attribute(const std::filesystem::path& path, const Imf::Header& h, const char* name);
