@@ -3,12 +3,25 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
 #include "vkbtf_version.hpp"
 
 namespace vkbtf::cli {
+namespace {
+
+// CLI11 reads "nan" and "inf" as numbers, and NaN passes its range checks: options that must be
+// real numbers check this first.
+const CLI::Validator kFinite(
+    [](std::string& v) {
+      double x = 0;
+      return CLI::detail::lexical_cast(v, x) && std::isfinite(x) ? std::string() : "value " + v + " is not a finite number";
+    },
+    "FINITE");
+
+}  // namespace
 
 int parse_command_line(int argc, const char* const* argv, CommandLine& line, std::ostream& out, std::ostream& err) {
   CLI::App app{"vkbtf: compress, synthesize and render measured BTF materials with Vulkan"};
@@ -82,11 +95,14 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   synthesize->add_option("--out", syn.out, "The tile-set file to write (.exr)")->required();
   synthesize->add_option("--tile-size", syn.tile_size, "Tile size T, a power of two")->capture_default_str()
       ->check(CLI::Range(4, 8192))
-      ->check(CLI::Validator([](std::string& v) { const long n = std::stol(v); return (n & (n - 1)) == 0 ? std::string() : "tile size " + v + " is not a power of two"; }, "POWER OF TWO"));
+      ->check(CLI::Validator([](std::string& v) {
+        long n = 0;  // CLI11's own conversion (it also reads 0x.., 0b..), so the check sees the value the option gets
+        if (!CLI::detail::lexical_cast(v, n)) return "tile size " + v + " is not a number";
+        return n > 0 && (n & (n - 1)) == 0 ? std::string() : "tile size " + v + " is not a power of two"; }, "POWER OF TWO"));
   synthesize->add_option("--overlap", syn.overlap, "Overlap band half-width, less than T/4")->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   synthesize->add_option("--epsilon", syn.epsilon, "Relative tolerance of the overlap error (> 0)")->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kFinite)->check(CLI::PositiveNumber);
   synthesize->add_option("--tries", syn.tries, "Candidate diamond sets")->capture_default_str()->check(CLI::Range(1, 1 << 24));
   synthesize->add_option("--seed", syn.seed, "Seed of the candidate draws and of the default tiling")->capture_default_str();
   synthesize->add_option("--feather", syn.feather, "Seam feathering radius in texels (0: hard seams)")->capture_default_str()
@@ -118,9 +134,10 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   render_cmd->add_option("--light", render.lights, "dir:AZ,EL[,INTENSITY] or point:X,Y,Z[,INTENSITY]; repeatable")
       ->check(CLI::Validator([](std::string& v) { return check_render_light(v); }, "LIGHT"));
   render_cmd->add_option("--uv-scale", render.uv_scale, "Material repeats per mesh uv unit")->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  render_cmd->add_option("--uv-rotate", render.uv_rotate, "Material rotation on the surface, degrees")->capture_default_str();
-  render_cmd->add_option("--exposure", render.exposure, "Exposure in stops (PNG only)")->capture_default_str();
+      ->check(kFinite)->check(CLI::PositiveNumber);
+  render_cmd->add_option("--uv-rotate", render.uv_rotate, "Material rotation on the surface, degrees")->capture_default_str()
+      ->check(kFinite);
+  render_cmd->add_option("--exposure", render.exposure, "Exposure in stops (PNG only)")->capture_default_str()->check(kFinite);
   render_cmd->add_option("--tone-map", render.tone_map, "clamp | reinhard (PNG only)")->capture_default_str()
       ->check(CLI::IsMember({"clamp", "reinhard"}));
   render_cmd->add_flag("--texture-space", render.texture_space, "The material's texel grid at forced local directions");
