@@ -28,7 +28,7 @@ bool accepted_values_hold(const vkbtf::cli::CommandLine& line) {
              line.synthesize.tries >= 1 && line.synthesize.feather >= 0 && line.synthesize.feather <= 16;
     }
     case Subcommand::Render:
-      return vkbtf::cli::check_render_size(line.render.size).empty() && line.render.uv_scale > 0 &&
+      return vkbtf::cli::check_render_size(line.render.size).empty() && line.render.uv_scale >= 0 &&  // 0: from the file
              std::isfinite(line.render.uv_scale) && std::isfinite(line.render.uv_rotate) && std::isfinite(line.render.exposure) &&
              vkbtf::cli::check_render_numbers(line.render.camera, 3, 3).empty();
     default: return true;
