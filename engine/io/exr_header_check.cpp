@@ -6,10 +6,10 @@
 // number of bytes, a channel list up to its empty name), not by the declared size, so a size
 // that disagrees with the value moves the library to another position than a plain size-based
 // walk and lets it read sizes out of the middle of a value. This walk reads like the library and
-// refuses, before any allocation: a size past the end of the file, and a known-type value whose
-// length differs from its declared size (which no writer produces). Layout per attribute:
-// name NUL, type NUL, i32 size, value; a header ends with an empty name; a multi-part file's
-// headers end with an empty header.
+// refuses, before any allocation: a missing signature or another version than 2, a size past the
+// end of the file, and a known-type value whose length differs from its declared size (which no
+// writer produces). Layout per attribute: name NUL, type NUL, i32 size, value; a header ends with
+// an empty name; a multi-part file's headers end with an empty header.
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -42,9 +42,13 @@ class HeaderWalk {
 
   void run() {
     char head[8];
+    if (size_ < 8) throw file_error(path_, "not an OpenEXR file (shorter than its 8-byte signature and version)");
     read(head, 8);
-    std::uint32_t flags = 0;
+    std::uint32_t magic = 0, flags = 0;
+    std::memcpy(&magic, head, 4);
     std::memcpy(&flags, head + 4, 4);
+    if (magic != 20000630u) throw file_error(path_, "not an OpenEXR file (no OpenEXR signature)");
+    if ((flags & 0xffu) != 2u) throw file_error(path_, "unsupported OpenEXR version " + std::to_string(flags & 0xffu) + " (2 expected)");
     const bool multipart = (flags & 0x1000u) != 0;
     bool header_has_attributes = false;
     for (;;) {

@@ -148,7 +148,7 @@ TEST_CASE("compressed file: truncated and corrupt files give a clear error namin
   {
     auto b = bytes;
     b[0] ^= 0xFF;
-    expect_error(b, "bad magic", "not a readable OpenEXR file");
+    expect_error(b, "bad magic", "not an OpenEXR file");
   }
   {
     auto b = bytes;

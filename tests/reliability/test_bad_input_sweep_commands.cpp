@@ -220,17 +220,17 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
     return std::vector<std::string>{"decompress", file, "--view", "0,0", "--light", "0,0", "--out", to};
   };
   row("decompress: missing file", decompress(missing, P(old_png)), 1, named(missing, "does not exist"));
-  row("decompress: truncated in the header", decompress(exr_cut_header, P(old_png)), 1, named(exr_cut_header, "not a readable OpenEXR file"));
-  row("decompress: truncated in the middle", decompress(exr_cut_middle, P(old_png)), 1, named(exr_cut_middle, "not a readable OpenEXR file"));
+  row("decompress: truncated in the header", decompress(exr_cut_header, P(old_png)), 1, named(exr_cut_header, "truncated OpenEXR header"));
+  row("decompress: truncated in the middle", decompress(exr_cut_middle, P(old_png)), 1, named(exr_cut_middle, "past the end of the file"));
   row("decompress: one byte short", decompress(exr_cut_end, P(old_png)), 1, named(exr_cut_end, "weights part: cannot read (truncated or corrupt file?)"));
-  row("decompress: wrong EXR version byte", decompress(exr_bad_magic, P(old_png)), 1, named(exr_bad_magic, "not a readable OpenEXR file"));
+  row("decompress: wrong EXR version byte", decompress(exr_bad_magic, P(old_png)), 1, named(exr_bad_magic, "not an OpenEXR file"));
   row("decompress: vkbtf.kind flipped", decompress(exr_kind, P(old_png)), 1, named(exr_kind, "kind"));
   row("decompress: huge declared width", decompress(exr_width, P(old_png)), 1, named(exr_width, "image size 2147483647x4 is out of range"));
   row("decompress: huge declared view count", decompress(exr_views, P(old_png)), 1, named(exr_views, "view or light count out of range (1073741824 views"));
   row("decompress: huge declared components", decompress(exr_components, P(old_png)), 1, named(exr_components, "component count 2147483647 is not in 1..L-1"));
   row("decompress: newer version", decompress(exr_version, P(old_png)), 1, named(exr_version, "999"));
   row("decompress: NaN in the weights", decompress(exr_nan, P(old_png)), 1, named(exr_nan, "non-finite"));
-  row("decompress: a text file", decompress(text_file, P(old_png)), 1, named(text_file, "not a readable OpenEXR file"));
+  row("decompress: a text file", decompress(text_file, P(old_png)), 1, named(text_file, "not an OpenEXR file"));
   row("decompress: direction not sampled",
       {"decompress", P(good_exr), "--view", "60,0", "--light", "0,0", "--out", P(old_png)}, 1,
       named(P(good_exr), "has no sampled view direction at 60,0"));
@@ -267,9 +267,9 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
   row("synthesize: missing file", synthesize(missing, {}), 1, named(missing, "does not exist"));
   row("synthesize: a tile set as input", synthesize(P(tiles), {"--tile-size", "8", "--overlap", "1"}), 1,
       named(P(tiles), "is a tile set"));
-  row("synthesize: a DFMF as input", synthesize(P(good_btf), {"--tile-size", "8", "--overlap", "1"}), 1, named(P(good_btf), "not a readable OpenEXR file"));
+  row("synthesize: a DFMF as input", synthesize(P(good_btf), {"--tile-size", "8", "--overlap", "1"}), 1, named(P(good_btf), "not an OpenEXR file"));
   row("synthesize: truncated compressed file", synthesize(exr_cut_middle, {"--tile-size", "8", "--overlap", "1"}), 1,
-      named(exr_cut_middle, "not a readable OpenEXR file"));
+      named(exr_cut_middle, "past the end of the file"));
   row("synthesize: tile size beyond the exemplar", synthesize(P(good_exr), {"--tile-size", "8", "--overlap", "1"}), 1,
       named(P(good_exr), "exemplar of 4x4 cannot hold the diamonds of 8x8 tiles"));
   row("synthesize: tile size 6", synthesize(P(big_exr), {"--tile-size", "6"}), 2, {"--tile-size"});
@@ -294,7 +294,7 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
   };
   row("tile: missing file", tile(missing, "16x16"), 1, named(missing, "does not exist"));
   row("tile: a compressed file (wrong kind)", tile(P(good_exr), "16x16"), 1, named(P(good_exr), "tile set"));
-  row("tile: a PNG (wrong kind)", tile(png_file, "16x16"), 1, named(png_file, "not a readable OpenEXR file"));
+  row("tile: a PNG (wrong kind)", tile(png_file, "16x16"), 1, named(png_file, "not an OpenEXR file"));
   row("tile: truncated tile set", tile(tiles_cut, "16x16"), 1, named(tiles_cut, "cannot read (truncated or corrupt file?)"));
   row("tile: tile size not a power of two", tile(tiles_size, "16x16"), 1, named(tiles_size, "tile size 6 is not a power of two"));
   row("tile: size 0x0", tile(P(tiles), "0x0"), 1, named(P(old_exr), "out of range"));

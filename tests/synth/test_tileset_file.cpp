@@ -56,7 +56,7 @@ TEST_CASE("synth tile-set file: header round trip, weights copied, validation", 
     CHECK_THROWS_WITH(synthesize_tile_set(out, dir / "again.exr", o), Catch::Contains(out.string() + ": is a tile set, not a compressed BTF"));
     CHECK_FALSE(std::filesystem::exists(dir / "again.exr"));
     test::write_bytes(dir / "junk.exr", {1, 2, 3, 4, 5, 6, 7, 8});
-    CHECK_THROWS_WITH(TileSet(dir / "junk.exr"), Catch::Contains("not a readable OpenEXR file"));
+    CHECK_THROWS_WITH(TileSet(dir / "junk.exr"), Catch::Contains("not an OpenEXR file"));
     CHECK_THROWS_WITH(TileSet(dir / "missing.exr"), Catch::Contains("does not exist"));
   }
   SECTION("truncated anywhere: an error naming the file, never a crash") {
