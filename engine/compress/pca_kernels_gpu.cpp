@@ -19,9 +19,13 @@ namespace {
 using gpu_interface::PcaInnerPush;
 constexpr std::uint32_t kTile = VKBTF_PCA_TILE;
 constexpr std::uint32_t kPairs = kTile * kTile;
-// Texels per chunk: each invocation accumulates 128 texels (512 products) in float before the
-// group's reduction; the chunks' partial sums are added in double.
-constexpr std::uint32_t kChunkTexels = VKBTF_PCA_GROUP_SIZE * 128;
+// Texels per chunk: each invocation accumulates 16 texels (64 products) in float before the
+// group's reduction; the chunks' partial sums are added in double. The shader takes the groups
+// chunk by chunk (every tile of one chunk, then the next chunk), so the 81 columns of one chunk
+// (81 · 1024 · 16 bytes = 1.3 MiB) stay in a core's cache while all their tiles are computed:
+// with the groups tile by tile (a tile's 16 columns streamed over all of P, again for every tile)
+// the Gram took about 1.3 times as long on lavapipe (measured on 2 loaded cores). Smaller chunks cost more per-group overhead.
+constexpr std::uint32_t kChunkTexels = VKBTF_PCA_GROUP_SIZE * 16;
 
 // Columns of a P-row matrix in a texel buffer, each padded to Q = ceil(P/4) RGBA32F texels.
 struct TexelColumns {

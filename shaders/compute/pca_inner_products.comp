@@ -3,7 +3,9 @@
 // projection B = ẼᵀX' and S = ẼᵀẼ (a = the stored eigen-textures). Each work group owns one
 // 8 × 8 tile of column pairs and one chunk of texels; each invocation accumulates its share in
 // float, the group reduces with subgroupAdd and one shared-memory stage, and writes 64 partial
-// sums. The CPU adds the partials of all chunks in double.
+// sums. The CPU adds the partials of all chunks in double. Groups are numbered chunk-major (all
+// tiles of chunk 0, then of chunk 1, …), so consecutive groups reuse the same chunk of every
+// column from the cache instead of streaming the whole view once per tile.
 #version 460
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
@@ -32,8 +34,9 @@ vec4 fetch_b(uint column, uint q) {
 void main() {
   const uint group = vkbtf_linear_group();
   if (group >= p.tiles_a * p.tiles_b * p.chunks) return;  // uniform over the group
-  const uint chunk = group % p.chunks;
-  const uint tile = group / p.chunks;
+  const uint tiles = p.tiles_a * p.tiles_b;
+  const uint tile = group % tiles;
+  const uint chunk = group / tiles;
   const uint ta = tile / p.tiles_b;
   const uint tb = tile % p.tiles_b;
   if (p.symmetric != 0u && ta > tb) return;  // uniform over the group

@@ -33,7 +33,7 @@ double frobenius_sq(const std::vector<Image>& a) {
   return s;
 }
 
-// Tolerances: the GPU sums each invocation's 512 products in float before the double reduction,
+// Tolerances: the GPU sums each invocation's 64 products in float before the double reduction,
 // so its Gram matrix carries relative errors of order 1e-6 of ‖G‖; eigenvalues are compared
 // against λ_1, the subspace of the C leading components (well separated from the rest) and the
 // reconstructions relative to ‖X‖.
