@@ -71,8 +71,26 @@ void check_images(const std::vector<Image>& images, const std::string& where) {
     const Image& im = images[l];
     VKBTF_CHECK(im.width == w && im.height == h && im.rgb.size() == im.texels() * 3,
                 where << ": image of light " << l << " is " << im.width << "x" << im.height << ", expected " << w << "x" << h);
-    for (float v : im.rgb) VKBTF_CHECK(std::isfinite(v), where << ": image of light " << l << " has a non-finite value");
   }
+  // In parallel over lights; parallel_for rethrows the failure of the lowest light.
+  parallel_for(images.size(), hardware_threads(), [&](std::size_t l) {
+    for (float v : images[l].rgb) VKBTF_CHECK(std::isfinite(v), where << ": image of light " << l << " has a non-finite value");
+  });
+}
+
+// Row ranges of a view processed separately (on the available cores) and combined in order.
+constexpr std::size_t kParts = 8;
+// Rows per block inside a part: the block's working set stays in cache.
+constexpr Eigen::Index kBlockRows = 4096;
+
+// Runs fn(begin, n) over the blocks of rows of each part, the parts on the available cores.
+template <class Fn>
+void for_row_blocks(Eigen::Index rows, Fn&& fn) {
+  parallel_for(kParts, hardware_threads(), [&](std::size_t part) {
+    const auto [begin, end] = part_range(static_cast<std::size_t>(rows), kParts, part);
+    for (auto r = static_cast<Eigen::Index>(begin); r < static_cast<Eigen::Index>(end); r += kBlockRows)
+      fn(part, r, std::min(kBlockRows, static_cast<Eigen::Index>(end) - r));
+  });
 }
 
 }  // namespace
@@ -97,14 +115,23 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
   // the PCA minimises the error of what the decompressor actually adds back.
   auto t = Clock::now();
   ViewMatrix x(p, lights);
-  for (Eigen::Index l = 0; l < lights; ++l)
-    x.col(l) = Eigen::Map<const Eigen::VectorXf>(images[static_cast<std::size_t>(l)].rgb.data(), p);
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(p);
-  for (Eigen::Index l = 0; l < lights; ++l) sum += x.col(l).cast<double>();
   out.mean.resize(static_cast<std::size_t>(p));
-  for (Eigen::Index i = 0; i < p; ++i)
-    out.mean[static_cast<std::size_t>(i)] = round_to_storage(static_cast<float>(sum(i) / static_cast<double>(lights)), options.storage);
-  x.colwise() -= Eigen::Map<const Eigen::VectorXf>(out.mean.data(), p);
+  for_row_blocks(p, [&](std::size_t, Eigen::Index r, Eigen::Index n) {
+    double sum[kBlockRows];
+    std::fill_n(sum, n, 0.0);
+    for (Eigen::Index l = 0; l < lights; ++l) {
+      const float* src = images[static_cast<std::size_t>(l)].rgb.data() + r;
+      for (Eigen::Index i = 0; i < n; ++i) sum[i] += src[i];
+    }
+    float* mean = out.mean.data() + r;
+    for (Eigen::Index i = 0; i < n; ++i)
+      mean[i] = round_to_storage(static_cast<float>(sum[i] / static_cast<double>(lights)), options.storage);
+    for (Eigen::Index l = 0; l < lights; ++l) {
+      const float* src = images[static_cast<std::size_t>(l)].rgb.data() + r;
+      float* dst = x.col(l).data() + r;
+      for (Eigen::Index i = 0; i < n; ++i) dst[i] = src[i] - mean[i];
+    }
+  });
   kernels.load_view(x);
   const Eigen::MatrixXd g = kernels.gram();
   sec.gram += seconds_since(t);
@@ -126,16 +153,35 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
 
   // E_k = X' u_k / sqrt(λ_k), in double block by block.
   for (int k = 0; k < candidates; ++k) u.col(k) /= std::sqrt(out.eigenvalues[static_cast<std::size_t>(k)]);
+  // One pass over the data, block by block: E = X'U in double, and per part the sums that the
+  // refinement below needs (‖X'‖_F², and per column ‖X'u_k‖² and Σ_p), combined in part order.
   Eigen::MatrixXd e_exact(p, candidates);
-  constexpr std::size_t kParts = 8;
-  parallel_for(kParts, hardware_threads(), [&](std::size_t part) {
-    const auto [begin, end] = part_range(static_cast<std::size_t>(p), kParts, part);
-    constexpr Eigen::Index kBlock = 4096;
-    for (auto r = static_cast<Eigen::Index>(begin); r < static_cast<Eigen::Index>(end); r += kBlock) {
-      const Eigen::Index n = std::min(kBlock, static_cast<Eigen::Index>(end) - r);
-      e_exact.middleRows(r, n).noalias() = x.middleRows(r, n).cast<double>() * u.leftCols(candidates);
+  std::vector<double> part_energy(kParts, 0.0);
+  std::vector<Eigen::VectorXd> part_norm(kParts, Eigen::VectorXd::Zero(candidates));
+  std::vector<Eigen::VectorXd> part_sum(kParts, Eigen::VectorXd::Zero(candidates));
+  for_row_blocks(p, [&](std::size_t part, Eigen::Index r, Eigen::Index n) {
+    auto e = e_exact.middleRows(r, n);
+    e.setZero();
+    double energy = 0;
+    Eigen::VectorXd column(n);
+    for (Eigen::Index l = 0; l < lights; ++l) {
+      column = x.col(l).segment(r, n).cast<double>();
+      energy += column.squaredNorm();
+      for (int k = 0; k < candidates; ++k) e.col(k) += u(l, k) * column;
+    }
+    part_energy[part] += energy;
+    for (int k = 0; k < candidates; ++k) {
+      part_norm[part](k) += e.col(k).squaredNorm();
+      part_sum[part](k) += e.col(k).sum();
     }
   });
+  double centred_energy = 0;
+  Eigen::VectorXd norm_sq = Eigen::VectorXd::Zero(candidates), column_sum = Eigen::VectorXd::Zero(candidates);
+  for (std::size_t part = 0; part < kParts; ++part) {
+    centred_energy += part_energy[part];
+    norm_sq += part_norm[part];
+    column_sum += part_sum[part];
+  }
   // The Gram matrix may carry float rounding (GPU), so the candidates' eigenvalues are refined in
   // double from the data: λ_k = ‖X'u_k‖² (a Rayleigh quotient: its error is second order in the
   // eigenvector's), and E_k is normalised exactly. Components are dropped on the refined values
@@ -143,27 +189,26 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
   // discarded energy is Σ_{k>kept} λ_k = trace(G) − Σ_{k≤kept} λ_k = ‖X'‖_F² − ‖X'U‖_F²
   // (U orthonormal), with ‖X'‖_F² summed in double from the data: the exact error of the
   // unrounded rank-C reconstruction with these eigenvectors, whatever the precision of G.
-  for (int k = 0; k < candidates; ++k) out.eigenvalues[static_cast<std::size_t>(k)] *= e_exact.col(k).squaredNorm();
+  for (int k = 0; k < candidates; ++k) out.eigenvalues[static_cast<std::size_t>(k)] *= norm_sq(k);
   const double lambda1 = out.eigenvalues[0];
   int kept = 0;
   while (kept < candidates && lambda1 > 0 && out.eigenvalues[static_cast<std::size_t>(kept)] >= options.drop_ratio * lambda1)
     ++kept;
   out.dropped = c - kept;
-  double centred_energy = 0;
-  for (Eigen::Index l = 0; l < lights; ++l) centred_energy += x.col(l).cast<double>().squaredNorm();
   double captured = 0;
-  for (int k = 0; k < kept; ++k) {
+  Eigen::VectorXd scale(kept);
+  for (int k = 0; k < kept; ++k) {  // normalised, with the sign rule Σ_p E_k(p) > 0
     captured += out.eigenvalues[static_cast<std::size_t>(k)];
-    e_exact.col(k).normalize();
+    scale(k) = (column_sum(k) < 0 ? -1.0 : 1.0) / std::sqrt(norm_sq(k));
   }
   out.discarded = std::max(0.0, centred_energy - captured);
   out.eigen.assign(static_cast<std::size_t>(p) * c, 0.0f);
   Eigen::Map<ViewMatrix> e_stored(out.eigen.data(), p, c);
-  for (int k = 0; k < kept; ++k) {  // sign rule: Σ_p E_k(p) > 0
-    const double sign = e_exact.col(k).sum() < 0 ? -1.0 : 1.0;
-    for (Eigen::Index i = 0; i < p; ++i)
-      e_stored(i, k) = round_to_storage(static_cast<float>(sign * e_exact(i, k)), options.storage);
-  }
+  for_row_blocks(p, [&](std::size_t, Eigen::Index r, Eigen::Index n) {
+    for (int k = 0; k < kept; ++k)
+      for (Eigen::Index i = r; i < r + n; ++i)
+        e_stored(i, k) = round_to_storage(static_cast<float>(scale(k) * e_exact(i, k)), options.storage);
+  });
   sec.eigen += seconds_since(t);
 
   // Weights: the least-squares projection onto the eigen-textures as stored. After rounding the
