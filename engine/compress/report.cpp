@@ -2,6 +2,8 @@
 #include "compress/report.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -21,41 +23,76 @@ double report_srgb_encode_255(double linear) {
 
 namespace {
 
-// report_srgb_encode_255 through a table of 2^16 segments over [0, 1], linearly interpolated
-// (std::pow per value would dominate the compressor's time). The interpolation error is below
-// 2e-5 of one 8-bit level (the curve's second derivative peaks at 2.4e3 where the power law
-// starts: h²/8 · f'' · 255 with h = 2^-16); equal inputs still give equal outputs.
+// report_srgb_encode_255 of a float through a table indexed by the float's exponent and top 10
+// mantissa bits (1024 segments per octave, linearly interpolated in the remaining bits), from
+// 2^-9 up to 1; below the curve's threshold 0.0031308 the linear part is evaluated directly.
+// Relative segment width ≤ 2^-10 gives an interpolation error below 3e-8 of the value (the power
+// law's h²/8 · |f''| / f = (2^-10)² / 8 · 0.417 · 0.583), under 1e-5 of one 8-bit level; the
+// table (147 KiB) stays in cache, where std::pow per value would dominate the compressor's time.
+// The segments are built from the power law alone (also below the threshold, never used there),
+// so no segment straddles the curve's kink. Equal inputs give equal outputs.
 class SrgbTable {
  public:
-  SrgbTable() : table_(kSegments + 1) {
-    for (std::size_t i = 0; i <= kSegments; ++i) table_[i] = report_srgb_encode_255(static_cast<double>(i) / kSegments);
+  SrgbTable() : segments_(kSegments) {
+    auto power_law = [](std::uint32_t bits) {
+      const double x = std::bit_cast<float>(bits);
+      return 255.0 * (1.055 * std::pow(x, 1.0 / 2.4) - 0.055);
+    };
+    for (std::uint32_t i = 0; i < kSegments; ++i) {
+      const std::uint32_t first = (kFirstIndex + i) << kFractionBits;
+      const double start = power_law(first), end = power_law(first + (1u << kFractionBits));
+      segments_[i] = {start, end - start};
+    }
   }
-  [[nodiscard]] double operator()(double linear) const {
-    const double t = std::clamp(linear, 0.0, 1.0) * kSegments;
-    const auto i = std::min(static_cast<std::size_t>(t), kSegments - 1);
-    const double f = t - static_cast<double>(i);
-    return table_[i] + f * (table_[i + 1] - table_[i]);
+  [[nodiscard]] double operator()(float linear) const {
+    if (linear >= 1.0f) return 255.0;
+    if (!(static_cast<double>(linear) > 0.0031308)) return linear > 0.0f ? 255.0 * (12.92 * static_cast<double>(linear)) : 0.0;
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(linear);
+    const Segment& s = segments_[(bits >> kFractionBits) - kFirstIndex];
+    constexpr double kScale = 1.0 / (1u << kFractionBits);
+    return s.start + static_cast<double>(bits & ((1u << kFractionBits) - 1)) * kScale * s.rise;
   }
 
  private:
-  static constexpr std::size_t kSegments = 1 << 16;
-  std::vector<double> table_;
+  struct Segment {
+    double start, rise;
+  };
+  static constexpr std::uint32_t kFractionBits = 13;                   // 23 mantissa bits − 10 index bits
+  static constexpr std::uint32_t kFirstIndex = (127u - 9u) << 10;      // exponent of 2^-9 < 0.0031308
+  static constexpr std::uint32_t kSegments = 9u << 10;                 // the octaves [2^-9, 1)
+  std::vector<Segment> segments_;
 };
 
 struct ImageError {
   double data = 0, sq = 0, rmse = 0, psnr = 0;
 };
 
-ImageError image_error(const Image& original, const Image& rec, const SrgbTable& srgb) {
+// The error of light `light`'s reconstruction, rebuilt block by block with exactly the float
+// arithmetic of ViewPca::reconstruct (mean, then + β_k E_k for k = 0.., zero weights skipped)
+// and summed in the same order as over a whole image.
+ImageError image_error(const Image& original, const ViewPca& pca, int light, const SrgbTable& srgb) {
   const std::vector<float>& a = original.rgb;
+  const std::size_t p = pca.mean.size();
+  constexpr std::size_t kBlock = 2048;
+  float rebuilt[kBlock];
   ImageError e;
   double sq_srgb = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const double x = a[i], y = rec.rgb[i];
-    e.data += x * x;
-    e.sq += (x - y) * (x - y);
-    const double d = srgb(x) - srgb(y);
-    sq_srgb += d * d;
+  for (std::size_t begin = 0; begin < p; begin += kBlock) {
+    const std::size_t n = std::min(kBlock, p - begin);
+    std::copy_n(pca.mean.data() + begin, n, rebuilt);
+    for (int k = 0; k < pca.components; ++k) {
+      const float b = pca.weights[static_cast<std::size_t>(light) * pca.components + k];
+      if (b == 0.0f) continue;
+      const float* column = pca.eigen.data() + static_cast<std::size_t>(k) * p + begin;
+      for (std::size_t i = 0; i < n; ++i) rebuilt[i] += b * column[i];
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const double x = a[begin + i], y = rebuilt[i];
+      e.data += x * x;
+      e.sq += (x - y) * (x - y);
+      const double d = srgb(a[begin + i]) - srgb(rebuilt[i]);
+      sq_srgb += d * d;
+    }
   }
   const double n = static_cast<double>(a.size());
   e.rmse = std::sqrt(e.sq / n);
@@ -71,7 +108,7 @@ void ReportAccumulator::add_view(const std::vector<Image>& originals, ViewPca& p
   static const SrgbTable srgb;
   std::vector<ImageError> errors(originals.size());
   parallel_for(originals.size(), hardware_threads(), [&](std::size_t l) {
-    errors[l] = image_error(originals[l], pca.reconstruct(static_cast<int>(l)), srgb);
+    errors[l] = image_error(originals[l], pca, static_cast<int>(l), srgb);
   });
   double view_data = 0, view_error = 0;
   for (const ImageError& e : errors) {  // in light order: deterministic
