@@ -1,6 +1,7 @@
 // The streaming compressor: reads one view, runs its PCA, measures its error from what is stored,
 // writes its part, and moves on; at the end the weights part and the report.
 #include <chrono>
+#include <future>
 
 #include <nlohmann/json.hpp>
 
@@ -53,9 +54,17 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
 
   StageSeconds sec;
   ReportAccumulator acc;
+  // With read_ahead the next view is read on its own thread (std::async: an exception reaches
+  // get(); a pending read is waited for when the loop is left by an error).
+  std::future<std::vector<Image>> next;
+  auto start_read = [&](std::size_t v) {
+    next = std::async(std::launch::async, [&source, v] { return source.read_view(v); });
+  };
+  if (options.read_ahead && info.views.size() > 0) start_read(0);
   for (std::size_t v = 0; v < info.views.size(); ++v) {
-    auto t = Clock::now();
-    const std::vector<Image> images = source.read_view(v);
+    auto t = Clock::now();  // read: the time spent reading, or waiting for the read ahead
+    const std::vector<Image> images = options.read_ahead ? next.get() : source.read_view(v);
+    if (options.read_ahead && v + 1 < info.views.size()) start_read(v + 1);
     sec.read += seconds_since(t);
     const std::string where = info.source + " (view " + std::to_string(v) + ")";
     VKBTF_CHECK(images.size() == info.lights.size(),

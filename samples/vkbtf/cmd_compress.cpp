@@ -80,6 +80,7 @@ CompressReport compress_to(BtfSource& source, const fs::path& out, int component
   opts.components = components;
   opts.storage = storage_from_string(storage);
   opts.backend = backend_from_string(backend);
+  opts.read_ahead = true;  // the inputs are files: the next view is decoded while this one is compressed
   check_components(components, source.info().lights.size());
   std::unique_ptr<gpu::Context> ctx;
   if (opts.backend == Backend::Gpu) {

@@ -165,3 +165,24 @@ TEST_CASE("pca: the report's sizes, ratios and JSON", "[compress]") {
     CHECK(json.find(key) != std::string::npos);
   CHECK(r.to_table().find("relative error") != std::string::npos);
 }
+
+TEST_CASE("pca: reading ahead gives the same file and report, and a failed read still fails cleanly", "[compress]") {
+  vkbtf::test::ScratchDir dir("pca-read-ahead");
+  SyntheticOptions so;
+  so.views = make_ring_set("test5", {{0, 1}, {30, 2}, {60, 2}});
+  SyntheticBtf btf(so);
+  CompressOptions o = cpu_options(4, Storage::Half);
+  const CompressReport plain = compress_btf_to_file(btf, o, dir / "plain.exr");
+  o.read_ahead = true;
+  const CompressReport ahead = compress_btf_to_file(btf, o, dir / "ahead.exr");
+  CHECK(btf.reads() == 10);  // every view read exactly once per compression
+  CHECK(ahead.relative_error == plain.relative_error);
+  CHECK(ahead.psnr_srgb_min == plain.psnr_srgb_min);
+  CHECK(vkbtf::test::read_bytes(dir / "ahead.exr") == vkbtf::test::read_bytes(dir / "plain.exr"));
+  for (int fail : {0, 2, 4}) {
+    btf.fail_at_view(fail);
+    const auto out = dir / "failed.exr";
+    CHECK_THROWS_WITH(compress_btf_to_file(btf, o, out), Catch::Contains("simulated read failure at view " + std::to_string(fail)));
+    CHECK(!std::filesystem::exists(out));
+  }
+}
