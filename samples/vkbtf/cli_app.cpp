@@ -71,6 +71,8 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   auto* bench_cmd = app.add_subcommand("bench", "Measure every stage; print a table and write JSON");
   bench_cmd->add_option("--json", bench.out_json, "Where to write the JSON results")->capture_default_str();
   bench_cmd->add_flag("--quick", bench.quick, "Smaller sizes (a smoke run, not the figures)");
+  bench_cmd->add_option("--only", bench.only, "Run one part only: compress (the PNG folder and both compression rows)")
+      ->check(CLI::IsMember({"compress"}));
   bench_cmd->add_option("--compression-table", bench.compression_table,
                         "Instead: relative error and PSNR for C = 1..16 of every built-in material, as Markdown");
   bench_cmd->add_option("--table-size", bench.table_size, "Texels per side for --compression-table")

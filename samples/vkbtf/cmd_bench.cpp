@@ -146,6 +146,7 @@ Row bench_compress(const fs::path& folder, const fs::path& out, Backend backend,
   opts.components = 5;
   opts.backend = backend;
   opts.gpu_context = ctx;
+  opts.read_ahead = true;  // as `vkbtf compress` does
   const double t0 = now_seconds();
   const CompressReport report = compress_btf_to_file(source, opts, out);
   const double t = now_seconds() - t0;
@@ -171,17 +172,22 @@ int run_bench(const BenchOptions& o) {
   const int small = o.quick ? 32 : 64;
   const int large = o.quick ? 64 : 256;
   const std::size_t all_views = bonn81().size();
+  const bool everything = o.only.empty();  // else only == "compress"
   std::fprintf(stderr, "bench: device %s\n", ctx->properties().deviceName);
-  rows.push_back(bench_generate(std::to_string(small) + "², 81x81, gpu, in memory", small, all_views,
-                                GeneratorBackend::Gpu, ctx.get(), nullptr));
-  rows.push_back(bench_generate(std::to_string(small) + "², 81x81, cpu, in memory", small, all_views,
-                                GeneratorBackend::Cpu, nullptr, nullptr));
-  const double ratio = rows[0].rate / rows[1].rate;
+  double ratio = 0;
+  if (everything) {
+    rows.push_back(bench_generate(std::to_string(small) + "², 81x81, gpu, in memory", small, all_views,
+                                  GeneratorBackend::Gpu, ctx.get(), nullptr));
+    rows.push_back(bench_generate(std::to_string(small) + "², 81x81, cpu, in memory", small, all_views,
+                                  GeneratorBackend::Cpu, nullptr, nullptr));
+    ratio = rows[0].rate / rows[1].rate;
+  }
   const fs::path scratch = fs::temp_directory_path() / ("vkbtf-bench-" + std::to_string(::getpid()));
   fs::create_directories(scratch);
   const fs::path folder = scratch / "generated";
   nlohmann::json render_extra;
-  for (Row& r : bench_render(*ctx, o.quick, scratch, render_extra)) rows.push_back(std::move(r));
+  if (everything)
+    for (Row& r : bench_render(*ctx, o.quick, scratch, render_extra)) rows.push_back(std::move(r));
   rows.push_back(bench_generate(std::to_string(large) + "², 81x81, gpu, PNG folder", large, all_views,
                                 GeneratorBackend::Gpu, ctx.get(), &folder));
   nlohmann::json compress_stages;
@@ -190,7 +196,7 @@ int run_bench(const BenchOptions& o) {
   const double compress_ratio = rows[rows.size() - 1].seconds / rows[rows.size() - 2].seconds;
   const fs::path synth_scratch = scratch / "synthesis";
   fs::create_directories(synth_scratch);
-  const nlohmann::json synthesis = bench_synthesis(*ctx, o.quick, synth_scratch);
+  const nlohmann::json synthesis = everything ? bench_synthesis(*ctx, o.quick, synth_scratch) : nlohmann::json();
   std::error_code ec;
   fs::remove_all(scratch, ec);
 
@@ -198,7 +204,7 @@ int run_bench(const BenchOptions& o) {
   for (const auto& r : rows)
     std::printf("%-10s %-40s %10.2f %10.1f %s %9.0f MiB\n", r.stage.c_str(), r.config.c_str(), r.seconds, r.rate,
                 r.unit.c_str(), static_cast<double>(r.peak_bytes) / (1 << 20));
-  std::printf("generator GPU/CPU throughput ratio at %d²: %.2f (same run)\n", small, ratio);
+  if (everything) std::printf("generator GPU/CPU throughput ratio at %d²: %.2f (same run)\n", small, ratio);
   std::printf("compress stages (s):");
   for (const auto& [backend, st] : compress_stages.items())
     std::printf("  %s: read %.2f gram %.2f eigen %.2f project %.2f error %.2f write %.2f;", backend.c_str(),
@@ -211,11 +217,12 @@ int run_bench(const BenchOptions& o) {
   j["device"] = ctx->properties().deviceName;
   j["cpu_threads"] = static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN));
   j["quick"] = o.quick;
-  j["generator_gpu_over_cpu"] = ratio;
+  if (!everything) j["only"] = o.only;
+  if (everything) j["generator_gpu_over_cpu"] = ratio;
   for (const auto& [k, v] : render_extra.items()) j[k] = v;
   j["compress_stages_seconds"] = compress_stages;
   j["compress_cpu_seconds_over_gpu_seconds"] = compress_ratio;
-  j["synthesis"] = synthesis;
+  if (everything) j["synthesis"] = synthesis;
   for (const auto& r : rows)
     j["rows"].push_back({{"stage", r.stage}, {"config", r.config}, {"seconds", r.seconds}, {"rate", r.rate},
                          {"unit", r.unit}, {"peak_resident_bytes", r.peak_bytes}});

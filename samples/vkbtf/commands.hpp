@@ -27,6 +27,7 @@ struct BenchOptions {
   bool quick = false;
   std::string compression_table;  // write the error-vs-C table (Markdown) here instead of the benchmark
   int table_size = 64;
+  std::string only;  // "compress": only the PNG folder and the compression rows; empty: everything
 };
 
 int run_generate(const GenerateOptions& o);
