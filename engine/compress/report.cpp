@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include "core/parallel_for.hpp"
@@ -68,35 +69,51 @@ struct ImageError {
 };
 
 // The error of light `light`'s reconstruction, rebuilt block by block with exactly the float
-// arithmetic of ViewPca::reconstruct (mean, then + β_k E_k for k = 0.., zero weights skipped)
-// and summed in the same order as over a whole image.
+// arithmetic of ViewPca::reconstruct (mean, then + β_k E_k for k = 0.., zero weights skipped).
 ImageError image_error(const Image& original, const ViewPca& pca, int light, const SrgbTable& srgb) {
   const std::vector<float>& a = original.rgb;
   const std::size_t p = pca.mean.size();
   constexpr std::size_t kBlock = 2048;
   float rebuilt[kBlock];
-  ImageError e;
-  double sq_srgb = 0;
+  // Four interleaved partial sums per quantity (added at the end) so the additions do not wait
+  // on each other; the order is fixed, so the result is the same on every run.
+  struct Sums {
+    double data = 0, sq = 0, sq_srgb = 0;
+    void add(float original_value, float rebuilt_value, const SrgbTable& table) {
+      const double x = original_value, y = rebuilt_value;
+      const double d = table(original_value) - table(rebuilt_value);
+      data += x * x;
+      sq += (x - y) * (x - y);
+      sq_srgb += d * d;
+    }
+  } s0, s1, s2, s3;
   for (std::size_t begin = 0; begin < p; begin += kBlock) {
     const std::size_t n = std::min(kBlock, p - begin);
-    std::copy_n(pca.mean.data() + begin, n, rebuilt);
+    Eigen::Map<Eigen::ArrayXf> block(rebuilt, static_cast<Eigen::Index>(n));
+    block = Eigen::Map<const Eigen::ArrayXf>(pca.mean.data() + begin, static_cast<Eigen::Index>(n));
     for (int k = 0; k < pca.components; ++k) {
       const float b = pca.weights[static_cast<std::size_t>(light) * pca.components + k];
       if (b == 0.0f) continue;
       const float* column = pca.eigen.data() + static_cast<std::size_t>(k) * p + begin;
-      for (std::size_t i = 0; i < n; ++i) rebuilt[i] += b * column[i];
+      block += b * Eigen::Map<const Eigen::ArrayXf>(column, static_cast<Eigen::Index>(n));  // float, no FMA
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      const double x = a[begin + i], y = rebuilt[i];
-      e.data += x * x;
-      e.sq += (x - y) * (x - y);
-      const double d = srgb(a[begin + i]) - srgb(rebuilt[i]);
-      sq_srgb += d * d;
+    const float* x = a.data() + begin;
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+      s0.add(x[i], rebuilt[i], srgb);
+      s1.add(x[i + 1], rebuilt[i + 1], srgb);
+      s2.add(x[i + 2], rebuilt[i + 2], srgb);
+      s3.add(x[i + 3], rebuilt[i + 3], srgb);
     }
+    for (; i < n; ++i) s0.add(x[i], rebuilt[i], srgb);
   }
+  ImageError e;
+  e.data = (s0.data + s1.data) + (s2.data + s3.data);
+  e.sq = (s0.sq + s1.sq) + (s2.sq + s3.sq);
+  const double sum_sq_srgb = (s0.sq_srgb + s1.sq_srgb) + (s2.sq_srgb + s3.sq_srgb);
   const double n = static_cast<double>(a.size());
   e.rmse = std::sqrt(e.sq / n);
-  const double mse_srgb = sq_srgb / n;
+  const double mse_srgb = sum_sq_srgb / n;
   e.psnr = mse_srgb > 0 ? std::min(CompressReport::kPsnrCapDb, 10.0 * std::log10(255.0 * 255.0 / mse_srgb))
                         : CompressReport::kPsnrCapDb;
   return e;
