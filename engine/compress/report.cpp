@@ -2,10 +2,13 @@
 #include "compress/report.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include "core/parallel_for.hpp"
@@ -21,45 +24,96 @@ double report_srgb_encode_255(double linear) {
 
 namespace {
 
-// report_srgb_encode_255 through a table of 2^16 segments over [0, 1], linearly interpolated
-// (std::pow per value would dominate the compressor's time). The interpolation error is below
-// 2e-5 of one 8-bit level (the curve's second derivative peaks at 2.4e3 where the power law
-// starts: h²/8 · f'' · 255 with h = 2^-16); equal inputs still give equal outputs.
+// report_srgb_encode_255 of a float through a table indexed by the float's exponent and top 10
+// mantissa bits (1024 segments per octave, linearly interpolated in the remaining bits), from
+// 2^-9 up to 1; below the curve's threshold 0.0031308 the linear part is evaluated directly.
+// Relative segment width ≤ 2^-10 gives an interpolation error below 3e-8 of the value (the power
+// law's h²/8 · |f''| / f = (2^-10)² / 8 · 0.417 · 0.583), under 1e-5 of one 8-bit level; the
+// table (147 KiB) stays in cache, where std::pow per value would dominate the compressor's time.
+// The segments are built from the power law alone (also below the threshold, never used there),
+// so no segment straddles the curve's kink. Equal inputs give equal outputs.
 class SrgbTable {
  public:
-  SrgbTable() : table_(kSegments + 1) {
-    for (std::size_t i = 0; i <= kSegments; ++i) table_[i] = report_srgb_encode_255(static_cast<double>(i) / kSegments);
+  SrgbTable() : segments_(kSegments) {
+    auto power_law = [](std::uint32_t bits) {
+      const double x = std::bit_cast<float>(bits);
+      return 255.0 * (1.055 * std::pow(x, 1.0 / 2.4) - 0.055);
+    };
+    for (std::uint32_t i = 0; i < kSegments; ++i) {
+      const std::uint32_t first = (kFirstIndex + i) << kFractionBits;
+      const double start = power_law(first), end = power_law(first + (1u << kFractionBits));
+      segments_[i] = {start, end - start};
+    }
   }
-  [[nodiscard]] double operator()(double linear) const {
-    const double t = std::clamp(linear, 0.0, 1.0) * kSegments;
-    const auto i = std::min(static_cast<std::size_t>(t), kSegments - 1);
-    const double f = t - static_cast<double>(i);
-    return table_[i] + f * (table_[i + 1] - table_[i]);
+  [[nodiscard]] double operator()(float linear) const {
+    if (linear >= 1.0f) return 255.0;
+    if (!(static_cast<double>(linear) > 0.0031308)) return linear > 0.0f ? 255.0 * (12.92 * static_cast<double>(linear)) : 0.0;
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(linear);
+    const Segment& s = segments_[(bits >> kFractionBits) - kFirstIndex];
+    constexpr double kScale = 1.0 / (1u << kFractionBits);
+    return s.start + static_cast<double>(bits & ((1u << kFractionBits) - 1)) * kScale * s.rise;
   }
 
  private:
-  static constexpr std::size_t kSegments = 1 << 16;
-  std::vector<double> table_;
+  struct Segment {
+    double start, rise;
+  };
+  static constexpr std::uint32_t kFractionBits = 13;                   // 23 mantissa bits − 10 index bits
+  static constexpr std::uint32_t kFirstIndex = (127u - 9u) << 10;      // exponent of 2^-9 < 0.0031308
+  static constexpr std::uint32_t kSegments = 9u << 10;                 // the octaves [2^-9, 1)
+  std::vector<Segment> segments_;
 };
 
 struct ImageError {
   double data = 0, sq = 0, rmse = 0, psnr = 0;
 };
 
-ImageError image_error(const Image& original, const Image& rec, const SrgbTable& srgb) {
+// The error of light `light`'s reconstruction, rebuilt block by block with exactly the float
+// arithmetic of ViewPca::reconstruct (mean, then + β_k E_k for k = 0.., zero weights skipped).
+ImageError image_error(const Image& original, const ViewPca& pca, int light, const SrgbTable& srgb) {
   const std::vector<float>& a = original.rgb;
-  ImageError e;
-  double sq_srgb = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const double x = a[i], y = rec.rgb[i];
-    e.data += x * x;
-    e.sq += (x - y) * (x - y);
-    const double d = srgb(x) - srgb(y);
-    sq_srgb += d * d;
+  const std::size_t p = pca.mean.size();
+  constexpr std::size_t kBlock = 2048;
+  float rebuilt[kBlock];
+  // Four interleaved partial sums per quantity (added at the end) so the additions do not wait
+  // on each other; the order is fixed, so the result is the same on every run.
+  struct Sums {
+    double data = 0, sq = 0, sq_srgb = 0;
+    void add(float original_value, float rebuilt_value, const SrgbTable& table) {
+      const double x = original_value, y = rebuilt_value;
+      const double d = table(original_value) - table(rebuilt_value);
+      data += x * x;
+      sq += (x - y) * (x - y);
+      sq_srgb += d * d;
+    }
+  } s0, s1, s2, s3;
+  for (std::size_t begin = 0; begin < p; begin += kBlock) {
+    const std::size_t n = std::min(kBlock, p - begin);
+    Eigen::Map<Eigen::ArrayXf> block(rebuilt, static_cast<Eigen::Index>(n));
+    block = Eigen::Map<const Eigen::ArrayXf>(pca.mean.data() + begin, static_cast<Eigen::Index>(n));
+    for (int k = 0; k < pca.components; ++k) {
+      const float b = pca.weights[static_cast<std::size_t>(light) * pca.components + k];
+      if (b == 0.0f) continue;
+      const float* column = pca.eigen.data() + static_cast<std::size_t>(k) * p + begin;
+      block += b * Eigen::Map<const Eigen::ArrayXf>(column, static_cast<Eigen::Index>(n));  // float, no FMA
+    }
+    const float* x = a.data() + begin;
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+      s0.add(x[i], rebuilt[i], srgb);
+      s1.add(x[i + 1], rebuilt[i + 1], srgb);
+      s2.add(x[i + 2], rebuilt[i + 2], srgb);
+      s3.add(x[i + 3], rebuilt[i + 3], srgb);
+    }
+    for (; i < n; ++i) s0.add(x[i], rebuilt[i], srgb);
   }
+  ImageError e;
+  e.data = (s0.data + s1.data) + (s2.data + s3.data);
+  e.sq = (s0.sq + s1.sq) + (s2.sq + s3.sq);
+  const double sum_sq_srgb = (s0.sq_srgb + s1.sq_srgb) + (s2.sq_srgb + s3.sq_srgb);
   const double n = static_cast<double>(a.size());
   e.rmse = std::sqrt(e.sq / n);
-  const double mse_srgb = sq_srgb / n;
+  const double mse_srgb = sum_sq_srgb / n;
   e.psnr = mse_srgb > 0 ? std::min(CompressReport::kPsnrCapDb, 10.0 * std::log10(255.0 * 255.0 / mse_srgb))
                         : CompressReport::kPsnrCapDb;
   return e;
@@ -71,7 +125,7 @@ void ReportAccumulator::add_view(const std::vector<Image>& originals, ViewPca& p
   static const SrgbTable srgb;
   std::vector<ImageError> errors(originals.size());
   parallel_for(originals.size(), hardware_threads(), [&](std::size_t l) {
-    errors[l] = image_error(originals[l], pca.reconstruct(static_cast<int>(l)), srgb);
+    errors[l] = image_error(originals[l], pca, static_cast<int>(l), srgb);
   });
   double view_data = 0, view_error = 0;
   for (const ImageError& e : errors) {  // in light order: deterministic

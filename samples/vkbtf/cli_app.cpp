@@ -84,12 +84,14 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   auto* bench_cmd = app.add_subcommand("bench", "Measure every stage; print a table and write JSON");
   bench_cmd->add_option("--json", bench.out_json, "Where to write the JSON results")->capture_default_str();
   bench_cmd->add_flag("--quick", bench.quick, "Smaller sizes (a smoke run, not the figures)");
+  bench_cmd->add_option("--only", bench.only,
+                        "Run one part only: render (the renderer's rows and its profile) or compress (the PNG folder "
+                        "and both compression rows)")
+      ->check(CLI::IsMember({"render", "compress"}));
   bench_cmd->add_option("--compression-table", bench.compression_table,
                         "Instead: relative error and PSNR for C = 1..16 of every built-in material, as Markdown");
   bench_cmd->add_option("--table-size", bench.table_size, "Texels per side for --compression-table")
       ->capture_default_str()->check(CLI::Range(8, 512));
-  bench_cmd->add_option("--only", bench.only, "Run only these rows: render (the renderer's rows and its profile)")
-      ->check(CLI::IsMember({"render"}));
 
   SynthesizeOptions& syn = line.synthesize;
   auto* synthesize = app.add_subcommand("synthesize", "Synthesize a Wang-tile set from a compressed BTF");

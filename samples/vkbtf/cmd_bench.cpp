@@ -202,6 +202,7 @@ Row bench_compress(const fs::path& folder, const fs::path& out, Backend backend,
   opts.components = 5;
   opts.backend = backend;
   opts.gpu_context = ctx;
+  opts.read_ahead = true;  // as `vkbtf compress` does
   const double t0 = now_seconds();
   const CompressReport report = compress_btf_to_file(source, opts, out);
   const double t = now_seconds() - t0;
@@ -227,13 +228,15 @@ int run_bench(const BenchOptions& o) {
   }
   auto ctx = gpu::Context::create();
   std::vector<Row> rows;
-  const bool all = o.only.empty();  // --only render: the render rows alone
   const int small = o.quick ? 32 : 64;
   const int large = o.quick ? 64 : 256;
   const std::size_t all_views = bonn81().size();
+  const bool everything = o.only.empty();  // --only render | compress: those rows alone
+  const bool with_render = everything || o.only == "render";
+  const bool with_compress = everything || o.only == "compress";
   std::fprintf(stderr, "bench: device %s\n", ctx->properties().deviceName);
   double ratio = 0, compress_ratio = 0;
-  if (all) {
+  if (everything) {
     rows.push_back(bench_generate(std::to_string(small) + "², 81x81, gpu, in memory", small, all_views,
                                   GeneratorBackend::Gpu, ctx.get(), nullptr));
     rows.push_back(bench_generate(std::to_string(small) + "², 81x81, cpu, in memory", small, all_views,
@@ -244,14 +247,17 @@ int run_bench(const BenchOptions& o) {
   fs::create_directories(scratch);
   const fs::path folder = scratch / "generated";
   nlohmann::json render_extra;
-  for (Row& r : bench_render(*ctx, o.quick, scratch, render_extra)) rows.push_back(std::move(r));
+  if (with_render)
+    for (Row& r : bench_render(*ctx, o.quick, scratch, render_extra)) rows.push_back(std::move(r));
   nlohmann::json compress_stages, synthesis;
-  if (all) {
+  if (with_compress) {
     rows.push_back(bench_generate(std::to_string(large) + "², 81x81, gpu, PNG folder", large, all_views,
                                   GeneratorBackend::Gpu, ctx.get(), &folder));
     rows.push_back(bench_compress(folder, scratch / "gpu.exr", Backend::Gpu, ctx.get(), compress_stages));
     rows.push_back(bench_compress(folder, scratch / "cpu.exr", Backend::Cpu, nullptr, compress_stages));
     compress_ratio = rows[rows.size() - 1].seconds / rows[rows.size() - 2].seconds;
+  }
+  if (everything) {
     const fs::path synth_scratch = scratch / "synthesis";
     fs::create_directories(synth_scratch);
     synthesis = bench_synthesis(*ctx, o.quick, synth_scratch);
@@ -263,8 +269,8 @@ int run_bench(const BenchOptions& o) {
   for (const auto& r : rows)
     std::printf("%-10s %-40s %10.2f %10.1f %s %9.0f MiB\n", r.stage.c_str(), r.config.c_str(), r.seconds, r.rate,
                 r.unit.c_str(), static_cast<double>(r.peak_bytes) / (1 << 20));
-  if (all) {
-    std::printf("generator GPU/CPU throughput ratio at %d²: %.2f (same run)\n", small, ratio);
+  if (everything) std::printf("generator GPU/CPU throughput ratio at %d²: %.2f (same run)\n", small, ratio);
+  if (with_compress) {
     std::printf("compress stages (s):");
     for (const auto& [backend, st] : compress_stages.items())
       std::printf("  %s: read %.2f gram %.2f eigen %.2f project %.2f error %.2f write %.2f;", backend.c_str(),
@@ -278,13 +284,15 @@ int run_bench(const BenchOptions& o) {
   j["device"] = ctx->properties().deviceName;
   j["cpu_threads"] = static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN));
   j["quick"] = o.quick;
-  j["only"] = o.only;
+  if (!everything) j["only"] = o.only;
   for (const auto& [k, v] : render_extra.items()) j[k] = v;
-  if (all) {
+  if (everything) {
     j["generator_gpu_over_cpu"] = ratio;
+    j["synthesis"] = synthesis;
+  }
+  if (with_compress) {
     j["compress_stages_seconds"] = compress_stages;
     j["compress_cpu_seconds_over_gpu_seconds"] = compress_ratio;
-    j["synthesis"] = synthesis;
   }
   for (const auto& r : rows)
     j["rows"].push_back({{"stage", r.stage}, {"config", r.config}, {"seconds", r.seconds}, {"rate", r.rate},
