@@ -188,7 +188,7 @@ Sampler::Sampler(const Context& ctx, const SamplerDesc& desc, const std::string&
   VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   info.magFilter = desc.filter;
   info.minFilter = desc.filter;
-  info.mipmapMode = desc.mipmaps ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  info.mipmapMode = desc.mipmaps ? desc.mipmap_mode : VK_SAMPLER_MIPMAP_MODE_NEAREST;
   info.addressModeU = info.addressModeV = info.addressModeW = desc.address;
   info.minLod = 0.0f;
   info.maxLod = desc.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f;

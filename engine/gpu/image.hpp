@@ -105,7 +105,8 @@ void generate_mipmaps(const Context& ctx, Image2D& image,
 
 struct SamplerDesc {
   VkFilter filter = VK_FILTER_LINEAR;
-  bool mipmaps = true;  // linear between levels, all levels; false: level 0 only
+  bool mipmaps = true;  // all levels; false: level 0 only
+  VkSamplerMipmapMode mipmap_mode = VK_SAMPLER_MIPMAP_MODE_LINEAR;  // between levels (with mipmaps)
   VkSamplerAddressMode address = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   float max_anisotropy = 1.0f;  // > 1 enables anisotropy where the device has it (clamped to its limit)
 };

@@ -66,9 +66,12 @@ CameraMatrices camera_matrices(const CameraParams& c, std::uint32_t width, std::
 namespace {
 
 // The renderer of one headless frame at a time, in the colour format of these images.
-RendererOptions single_frame_options(VkFormat depth_format, VkPipelineCache cache = VK_NULL_HANDLE) {
+RendererOptions single_frame_options(VkFormat depth_format, const SceneParams* scene = nullptr) {
   RendererOptions options;
-  options.pipeline_cache = cache;
+  if (scene != nullptr) {
+    options.pipeline_cache = scene->pipeline_cache;
+    options.nearest_mip_level = scene->nearest_mip_level;
+  }
   options.color_format = kColor;
   options.depth_format = depth_format;
   options.frames_in_flight = 1;
@@ -94,7 +97,7 @@ Image render_mesh_image(const gpu::Context& ctx, const MaterialGpu& material, co
                         const SceneParams& scene, RenderTiming* timing) {
   check_size(ctx, scene.width, scene.height);
   VKBTF_CHECK(!scene.lights.empty(), "render: at least one light is needed");
-  Renderer renderer(ctx, single_frame_options(kDepth, scene.pipeline_cache));
+  Renderer renderer(ctx, single_frame_options(kDepth, &scene));
   const MeshGpu gpu_mesh = upload_mesh(ctx, mesh);
   gpu::RenderTarget target(ctx, scene.width, scene.height, kColor, kDepth, "btf render");
   const CameraMatrices cam = camera_matrices(scene.camera, scene.width, scene.height);
@@ -135,7 +138,7 @@ FrameTiming time_mesh_frames(const gpu::Context& ctx, const MaterialGpu& materia
                              const SceneParams& scene, MeshShader shader, int warmup, int frames) {
   check_size(ctx, scene.width, scene.height);
   VKBTF_CHECK(frames >= 1 && warmup >= 0, "render timing: frames must be at least 1");
-  RendererOptions options = single_frame_options(kDepth);
+  RendererOptions options = single_frame_options(kDepth, &scene);
   switch (shader) {
     case MeshShader::ProfileGeometry: options.mesh_fragment_override = shaders::btf_profile_geometry_frag; break;
     case MeshShader::ProfileLocate: options.mesh_fragment_override = shaders::btf_profile_locate_frag; break;

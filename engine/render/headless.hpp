@@ -27,6 +27,7 @@ struct SceneParams {
   float uv_scale = 1.0f, uv_rotate_deg = 0.0f;
   std::array<float, 4> background{0.0f, 0.0f, 0.0f, 1.0f};
   VkPipelineCache pipeline_cache = VK_NULL_HANDLE;  // optional, for the renderer's pipelines
+  bool nearest_mip_level = false;                    // RendererOptions::nearest_mip_level
 };
 
 // Camera position and world → Vulkan clip matrix (looking at the origin; straight up or down

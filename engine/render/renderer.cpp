@@ -148,6 +148,7 @@ Renderer::Renderer(const gpu::Context& ctx, const RendererOptions& options) : ct
   gpu::SamplerDesc layers;
   layers.address = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   layers.max_anisotropy = options.max_anisotropy;
+  if (options.nearest_mip_level) layers.mipmap_mode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   layer_sampler_ = gpu::Sampler(ctx, layers, "btf layers");
   gpu::SamplerDesc lookup;
   lookup.filter = VK_FILTER_NEAREST;

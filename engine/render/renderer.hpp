@@ -65,6 +65,10 @@ struct RendererOptions {
   // Anisotropic filtering of the material layers (1: off). Off by default: on lavapipe (Mesa 22.3)
   // 8x anisotropy changed level-0 texel-centre samples, which breaks the exact texture-space path.
   float max_anisotropy = 1.0f;
+  // Mip filtering of the material layers: false (default) blends the two nearest levels
+  // (trilinear); true reads the nearest level only, one bilinear footprint per layer instead of
+  // two (on lavapipe the tile-set pass is ~25 % cheaper; level changes can be seen in motion).
+  bool nearest_mip_level = false;
   // The host's pipeline cache (or a gpu::PipelineCache's handle), used only while the constructor
   // builds the pipelines; VK_NULL_HANDLE: none.
   VkPipelineCache pipeline_cache = VK_NULL_HANDLE;

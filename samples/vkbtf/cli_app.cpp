@@ -153,6 +153,8 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   render_cmd->add_option("--exposure", render.exposure, "Exposure in stops (PNG only)")->capture_default_str()->check(kFinite);
   render_cmd->add_option("--tone-map", render.tone_map, "clamp | reinhard (PNG only)")->capture_default_str()
       ->check(CLI::IsMember({"clamp", "reinhard"}));
+  render_cmd->add_flag("--nearest-mip-level", render.nearest_mip_level,
+                       "Read the nearest mip level only instead of blending two (faster; levels switch visibly)");
   render_cmd->add_flag("--texture-space", render.texture_space, "The material's texel grid at forced local directions");
   render_cmd->add_option("--view", render.view, "THETA,PHI local view direction (texture space)")->capture_default_str()
       ->check(numbers(2, 2));

@@ -121,15 +121,19 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
     const render::MaterialGpu* material;
     render::MeshShader shader;
     std::string label, key;
+    bool nearest_mip_level = false;
   };
   const std::vector<Pass> passes = {
       {&tile_material, render::MeshShader::Btf, ", BTF tile set T=" + std::to_string(so.tile_size) + " C=5", "tile_set"},
       {&material, render::MeshShader::Btf, ", BTF compressed " + std::to_string(size) + "² C=5", "compressed"},
-      {&material, render::MeshShader::Plain, ", plain texture", "plain"}};
+      {&material, render::MeshShader::Plain, ", plain texture", "plain"},
+      {&tile_material, render::MeshShader::Btf, ", tile set, nearest mip level", "tile_set_nearest_level", true}};
   const std::string load_before = load_average();
   std::vector<double> gpu_ms, cpu_ms;
   for (const Pass& p : passes) {
-    const render::FrameTiming t = render::time_mesh_frames(ctx, *p.material, torus, scene, p.shader, warmup, frames);
+    render::SceneParams pass_scene = scene;
+    pass_scene.nearest_mip_level = p.nearest_mip_level;
+    const render::FrameTiming t = render::time_mesh_frames(ctx, *p.material, torus, pass_scene, p.shader, warmup, frames);
     Row r;
     r.stage = "render";
     r.config = where + p.label;
@@ -185,6 +189,10 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   extra["render_tile_set_over_plain_cpu_time"] = cpu_ms[0] / cpu_ms[2];
   std::printf("render: tile set / plain: frame time %.2f, GPU time %.2f, CPU time %.2f (same run)\n",
               rows[2].rate / rows[0].rate, gpu_ms[0] / gpu_ms[2], cpu_ms[0] / cpu_ms[2]);
+  extra["render_tile_set_nearest_level_over_plain_frame_time"] = rows[2].rate / rows[3].rate;
+  std::printf("render: tile set with the nearest mip level / plain: frame time %.2f, GPU time %.2f, CPU time %.2f"
+              " (same run; the default blends two levels)\n",
+              rows[2].rate / rows[3].rate, gpu_ms[3] / gpu_ms[2], cpu_ms[3] / cpu_ms[2]);
   extra["render_tile_set_gpu_bytes"] = tile_material.size().total_bytes();
   extra["render_materialised_1024_bytes"] = render::material_gpu_size(1024, 1024, 81, 81, 5).total_bytes();
   std::printf("render: tile-set material on the GPU %.2f MiB; a 1024² 81-view material at C=5 would need %.1f MiB\n",

@@ -106,6 +106,7 @@ int run_render(const RenderOptions& o) {
       if (texel_mm > 0) std::printf("uv scale %.6g from the texel size %.6g mm\n", double(scene.uv_scale), texel_mm);
     }
     scene.uv_rotate_deg = static_cast<float>(o.uv_rotate);
+    scene.nearest_mip_level = o.nearest_mip_level;
     image = render::render_mesh_image(*ctx, material, mesh, scene);
   }
   AtomicOutput output(out);

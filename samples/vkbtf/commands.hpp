@@ -112,6 +112,7 @@ struct RenderOptions {
   double uv_rotate = 0.0;
   double exposure = 0.0;                        // stops, PNG only
   std::string tone_map = "clamp";               // clamp | reinhard, PNG only
+  bool nearest_mip_level = false;               // RendererOptions::nearest_mip_level
   bool texture_space = false;
   std::string view = "0,0";                     // THETA,PHI (texture space)
   std::string out;
