@@ -6,10 +6,7 @@
 // message. Also: the gpu layer's live-allocation counter follows allocations exactly.
 #include <catch2/catch.hpp>
 
-#include <cstdio>
 #include <set>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -19,40 +16,6 @@
 #include "support.hpp"
 
 using nlohmann::json;
-
-namespace {
-
-struct ProgramResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-// Runs `program` with `args`, stdout and stderr into files of `scratch`.
-ProgramResult run_program(const std::string& program, const std::vector<std::string>& args,
-                          const vkbtf::test::ScratchDir& scratch) {
-  const std::string out_path = (scratch / "stdout.txt").string(), err_path = (scratch / "stderr.txt").string();
-  std::vector<std::string> argv_s{program};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (!std::freopen(out_path.c_str(), "w", stdout) || !std::freopen(err_path.c_str(), "w", stderr)) ::_exit(126);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ProgramResult r;
-  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-  const auto out = vkbtf::test::read_bytes(out_path), err = vkbtf::test::read_bytes(err_path);
-  r.out.assign(out.begin(), out.end());
-  r.err.assign(err.begin(), err.end());
-  return r;
-}
-
-}  // namespace
 
 TEST_CASE("gpu live-allocation counter follows every allocation and release", "[gpu][soak]") {
   auto& ctx = vkbtf::test::gpu_context();
@@ -79,9 +42,8 @@ TEST_CASE("gpu live-allocation counter follows every allocation and release", "[
 }
 
 TEST_CASE("soak: 1000 frames at 256x256 with material and mesh switched every 100 keep memory flat", "[gpu][soak]") {
-  vkbtf::test::ScratchDir scratch("soak");
-  const ProgramResult r = run_program(VKBTF_SOAK_PATH, {"--frames", "1000", "--size", "256x256", "--switch-every", "100"},
-                                      scratch);
+  const vkbtf::test::CliResult r =
+      vkbtf::test::run_program(VKBTF_SOAK_PATH, {"--frames", "1000", "--size", "256x256", "--switch-every", "100"});
   INFO("stderr: " << r.err << "\nstdout: " << r.out);
   REQUIRE(r.exit_code == 0);
   const json report = json::parse(r.out);
