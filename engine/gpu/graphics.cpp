@@ -51,6 +51,17 @@ GraphicsPipeline::GraphicsPipeline(const Context& ctx, const GraphicsPipelineDes
   depth.depthTestEnable = has_depth && desc.depth_test;
   depth.depthWriteEnable = has_depth && desc.depth_write;
   depth.depthCompareOp = desc.depth_compare;
+  const bool has_stencil = has_depth && has_stencil_aspect(desc.depth_format);
+  VKBTF_CHECK(!desc.stencil_test || has_stencil, "graphics pipeline '" << desc.debug_name
+                                                                      << "': stencil test without a stencil format");
+  depth.stencilTestEnable = desc.stencil_test ? VK_TRUE : VK_FALSE;
+  depth.front.compareOp = desc.stencil_compare;
+  depth.front.passOp = desc.stencil_pass_op;
+  depth.front.failOp = VK_STENCIL_OP_KEEP;
+  depth.front.depthFailOp = VK_STENCIL_OP_KEEP;
+  depth.front.compareMask = 0xff;
+  depth.front.writeMask = desc.stencil_pass_op == VK_STENCIL_OP_KEEP ? 0u : 0xffu;
+  depth.back = depth.front;
   VkPipelineColorBlendAttachmentState blend_attachment{};
   blend_attachment.colorWriteMask =
       VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
@@ -63,19 +74,23 @@ GraphicsPipeline::GraphicsPipeline(const Context& ctx, const GraphicsPipelineDes
     blend_attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
     blend_attachment.alphaBlendOp = VK_BLEND_OP_ADD;
   }
-  const bool has_color = desc.color_format != VK_FORMAT_UNDEFINED;
+  const std::uint32_t color_count = desc.color_format != VK_FORMAT_UNDEFINED ? desc.color_attachment_count : 0;
+  const std::vector<VkPipelineColorBlendAttachmentState> blend_attachments(color_count, blend_attachment);
+  const std::vector<VkFormat> color_formats(color_count, desc.color_format);
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = has_color ? 1 : 0;
-  blend.pAttachments = &blend_attachment;
-  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  blend.attachmentCount = color_count;
+  blend.pAttachments = blend_attachments.data();
+  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                           VK_DYNAMIC_STATE_STENCIL_REFERENCE};
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = 2;
+  dynamic.dynamicStateCount = desc.stencil_test ? 3 : 2;
   dynamic.pDynamicStates = dynamic_states;
 
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.colorAttachmentCount = has_color ? 1 : 0;
-  rendering.pColorAttachmentFormats = &desc.color_format;
+  rendering.colorAttachmentCount = color_count;
+  rendering.pColorAttachmentFormats = color_formats.data();
   rendering.depthAttachmentFormat = desc.depth_format;
+  rendering.stencilAttachmentFormat = has_stencil ? desc.depth_format : VK_FORMAT_UNDEFINED;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
   info.stageCount = 2;

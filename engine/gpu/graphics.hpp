@@ -32,7 +32,9 @@ struct GraphicsPipelineDesc {
   std::uint32_t push_constant_size = 0;     // visible to vertex and fragment stages
   VertexInput vertex_input;
   VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;  // VK_FORMAT_UNDEFINED: no colour attachment
-  VkFormat depth_format = VK_FORMAT_UNDEFINED;       // VK_FORMAT_UNDEFINED: no depth attachment
+  std::uint32_t color_attachment_count = 1;          // attachments of color_format (0 as UNDEFINED)
+  VkFormat depth_format = VK_FORMAT_UNDEFINED;       // VK_FORMAT_UNDEFINED: no depth attachment;
+                                                     // a format with stencil is also the stencil attachment
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
   VkCullModeFlags cull_mode = VK_CULL_MODE_NONE;
@@ -40,12 +42,18 @@ struct GraphicsPipelineDesc {
   bool depth_test = true;   // when there is a depth attachment
   bool depth_write = true;
   VkCompareOp depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
+  // Stencil test (depth_format with stencil): compare against the dynamic reference
+  // (vkCmdSetStencilReference), `stencil_pass_op` where the stencil and depth tests pass.
+  bool stencil_test = false;
+  VkCompareOp stencil_compare = VK_COMPARE_OP_ALWAYS;
+  VkStencilOp stencil_pass_op = VK_STENCIL_OP_KEEP;
   bool alpha_blend = false;  // src_alpha, one_minus_src_alpha
   VkPipelineCache cache = VK_NULL_HANDLE;  // optional; the caller keeps it alive during creation
   std::string debug_name;
 };
 
-// Viewport and scissor are dynamic state (RenderTarget::begin sets them to the whole target).
+// Viewport and scissor are dynamic state (RenderTarget::begin sets them to the whole target), and
+// with the stencil test its reference.
 class GraphicsPipeline : public Pipeline {
  public:
   GraphicsPipeline() = default;

@@ -109,7 +109,13 @@ Image2D::Image2D(const Context& ctx, const ImageDesc& desc) : desc_(desc) {
 std::uint32_t Image2D::level_width(std::uint32_t level) const { return std::max(1u, desc_.width >> level); }
 std::uint32_t Image2D::level_height(std::uint32_t level) const { return std::max(1u, desc_.height >> level); }
 
+bool has_stencil_aspect(VkFormat format) {
+  return format == VK_FORMAT_D16_UNORM_S8_UINT || format == VK_FORMAT_D24_UNORM_S8_UINT ||
+         format == VK_FORMAT_D32_SFLOAT_S8_UINT;
+}
+
 VkImageAspectFlags Image2D::aspect() const {
+  if (has_stencil_aspect(desc_.format)) return VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
   return is_depth_format(desc_.format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
 }
 

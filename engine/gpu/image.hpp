@@ -31,6 +31,8 @@ struct ImageDesc {
 // floor(log2(max(width, height))) + 1.
 [[nodiscard]] std::uint32_t full_mip_count(std::uint32_t width, std::uint32_t height);
 [[nodiscard]] bool is_depth_format(VkFormat format);
+// A depth format with a stencil aspect too (D16S8, D24S8, D32S8).
+[[nodiscard]] bool has_stencil_aspect(VkFormat format);
 // Bytes per 4x4 block of the BC1-BC7 formats; 0 for other formats.
 [[nodiscard]] std::uint32_t bc_block_bytes(VkFormat format);
 // Tightly packed bytes of a width x height level: texels, or 4x4 blocks for BC formats. Throws for

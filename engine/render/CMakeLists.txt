@@ -1,8 +1,11 @@
 # engine/render: direction triangulations and lookup cubemaps (CPU side), the GPU material, the
 # BTF renderer and headless rendering.
 target_sources(vkbtf_engine PRIVATE
+  deferred.cpp
   direction_lookup.cpp
   direction_triangulation.cpp
+  draw_slots.cpp
+  frame_uniforms.cpp
   headless.cpp
   material_gpu.cpp
   physical_scale.cpp

@@ -1,6 +1,7 @@
 // Headless rendering: an offscreen target, one renderer per image, readback to a float Image.
 #include "render/headless.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -10,6 +11,8 @@
 #include "core/error.hpp"
 #include "gpu/context.hpp"
 #include "gpu/timestamps.hpp"
+#include "render/deferred.hpp"
+#include "render_interface.h"
 #include "vkbtf_shaders.hpp"
 
 namespace vkbtf::render {
@@ -91,12 +94,66 @@ DrawParams draw_params(const SceneParams& scene, const CameraMatrices& cam) {
   return params;
 }
 
+DeferredOptions deferred_options(const SceneParams& scene) {
+  DeferredOptions options;
+  options.color_format = kColor;
+  options.width = scene.width;
+  options.height = scene.height;
+  options.max_lights = static_cast<std::uint32_t>(std::clamp<std::size_t>(scene.lights.size(), 1, VKBTF_RENDER_MAX_LIGHTS));
+  options.frames_in_flight = 1;
+  options.draws_per_frame = 1;
+  options.nearest_mip_level = scene.nearest_mip_level;
+  options.pipeline_cache = scene.pipeline_cache;
+  return options;
+}
+
+// Records one deferred frame into `target` (colour only): G-buffer pass, resolve, each timed
+// when `timer` has room (passes "geometry" and "resolve").
+void record_deferred(VkCommandBuffer cmd, DeferredRenderer& renderer, gpu::RenderTarget& target,
+                     const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& params,
+                     const std::array<float, 4>& background, gpu::GpuTimestamps& timer) {
+  timer.begin(cmd, "geometry");
+  renderer.begin_geometry(cmd);
+  renderer.draw_mesh(cmd, material, mesh, params);
+  renderer.end_geometry(cmd);
+  timer.end(cmd);
+  timer.begin(cmd, "resolve");
+  target.color().transition(cmd, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                            VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                            VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  renderer.resolve(cmd, target.color().view(), &background);
+  timer.end(cmd);
+}
+
+Image render_mesh_deferred(const gpu::Context& ctx, const MaterialGpu& material, const Mesh& mesh,
+                           const SceneParams& scene, RenderTiming* timing) {
+  DeferredRenderer renderer(ctx, deferred_options(scene));
+  const MeshGpu gpu_mesh = upload_mesh(ctx, mesh);
+  gpu::RenderTarget target(ctx, scene.width, scene.height, kColor, VK_FORMAT_UNDEFINED, "btf deferred render");
+  const DrawParams params = draw_params(scene, camera_matrices(scene.camera, scene.width, scene.height));
+  gpu::GpuTimestamps timer(ctx, 2);
+  renderer.begin_frame(0);
+  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+    timer.reset(cmd);
+    record_deferred(cmd, renderer, target, material, gpu_mesh, params, scene.background, timer);
+  });
+  if (timing) {
+    const auto times = timer.results();
+    timing->gpu_ms = times.size() == 2 ? times[0].ms + times[1].ms : -1.0;
+  }
+  return to_image(target.readback_color(ctx), scene.width, scene.height);
+}
+
 }  // namespace
 
 Image render_mesh_image(const gpu::Context& ctx, const MaterialGpu& material, const Mesh& mesh,
                         const SceneParams& scene, RenderTiming* timing) {
   check_size(ctx, scene.width, scene.height);
   VKBTF_CHECK(!scene.lights.empty(), "render: at least one light is needed");
+  VKBTF_CHECK(scene.lights.size() <= VKBTF_RENDER_MAX_LIGHTS,
+              "render: " << scene.lights.size() << " lights; at most " << VKBTF_RENDER_MAX_LIGHTS);
+  if (scene.shading == SceneParams::Shading::Deferred) return render_mesh_deferred(ctx, material, mesh, scene, timing);
   Renderer renderer(ctx, single_frame_options(kDepth, &scene));
   const MeshGpu gpu_mesh = upload_mesh(ctx, mesh);
   gpu::RenderTarget target(ctx, scene.width, scene.height, kColor, kDepth, "btf render");
@@ -134,10 +191,57 @@ Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& mat
   return to_image(target.readback_color(ctx), w, h);
 }
 
+namespace {
+
+FrameTiming time_deferred_frames(const gpu::Context& ctx, const MaterialGpu& material, const Mesh& mesh,
+                                 const SceneParams& scene, int warmup, int frames) {
+  DeferredRenderer renderer(ctx, deferred_options(scene));
+  const MeshGpu gpu_mesh = upload_mesh(ctx, mesh);
+  gpu::RenderTarget target(ctx, scene.width, scene.height, kColor, VK_FORMAT_UNDEFINED, "btf deferred timing");
+  const DrawParams params = draw_params(scene, camera_matrices(scene.camera, scene.width, scene.height));
+  gpu::GpuTimestamps timer(ctx, 2);
+  FrameTiming timing;
+  double geometry_sum = 0, resolve_sum = 0;
+  std::chrono::steady_clock::time_point start;
+  double cpu_start = 0;
+  for (int f = 0; f < warmup + frames; ++f) {
+    if (f == warmup) {
+      start = std::chrono::steady_clock::now();
+      cpu_start = process_cpu_ms();
+    }
+    renderer.begin_frame(0);
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+      timer.reset(cmd);
+      record_deferred(cmd, renderer, target, material, gpu_mesh, params, scene.background, timer);
+    });
+    if (f >= warmup && timer.supported()) {
+      const auto times = timer.results();
+      if (times.size() == 2) {
+        geometry_sum += times[0].ms;
+        resolve_sum += times[1].ms;
+      }
+    }
+  }
+  const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  timing.frames = frames;
+  timing.wall_ms = wall / frames;
+  timing.cpu_ms = (process_cpu_ms() - cpu_start) / frames;
+  if (timer.supported()) {
+    timing.geometry_gpu_ms = geometry_sum / frames;
+    timing.resolve_gpu_ms = resolve_sum / frames;
+    timing.gpu_ms = timing.geometry_gpu_ms + timing.resolve_gpu_ms;
+  }
+  return timing;
+}
+
+}  // namespace
+
 FrameTiming time_mesh_frames(const gpu::Context& ctx, const MaterialGpu& material, const Mesh& mesh,
                              const SceneParams& scene, MeshShader shader, int warmup, int frames) {
   check_size(ctx, scene.width, scene.height);
   VKBTF_CHECK(frames >= 1 && warmup >= 0, "render timing: frames must be at least 1");
+  if (shader == MeshShader::Btf && scene.shading == SceneParams::Shading::Deferred)
+    return time_deferred_frames(ctx, material, mesh, scene, warmup, frames);
   RendererOptions options = single_frame_options(kDepth, &scene);
   switch (shader) {
     case MeshShader::ProfileGeometry: options.mesh_fragment_override = shaders::btf_profile_geometry_frag; break;

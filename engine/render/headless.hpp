@@ -28,6 +28,10 @@ struct SceneParams {
   std::array<float, 4> background{0.0f, 0.0f, 0.0f, 1.0f};
   VkPipelineCache pipeline_cache = VK_NULL_HANDLE;  // optional, for the renderer's pipelines
   bool nearest_mip_level = false;                    // RendererOptions::nearest_mip_level
+  // The BTF shader's path: Deferred (default: a G-buffer pass, then the shading once per covered
+  // pixel, render/deferred.hpp) or Forward (shaded while rasterising, render/renderer.hpp, the
+  // path a host embeds). Same image; the deferred resolve always uses the stored mip level.
+  enum class Shading { Deferred, Forward } shading = Shading::Deferred;
 };
 
 // Camera position and world → Vulkan clip matrix (looking at the origin; straight up or down
@@ -51,7 +55,7 @@ struct RenderTiming {
 [[nodiscard]] Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& material,
                                                const Direction& view, const Direction& light, float intensity = 1.0f);
 
-// Btf: the material's shader; Plain: one fetch + Lambert (the benchmark's baseline); Profile*:
+// Btf: the material's shader (scene.shading: deferred or forward); Plain: one fetch + Lambert (the benchmark's baseline); Profile*:
 // the BTF shader cut after one part (shaders/glsl/btf_profile_*.frag, docs/rendering.md):
 // geometry only, + the tiling hash and locates, + the light-combined weights; ProfileImplicit:
 // the whole shader with implicit derivatives (wrong mip level where a quad straddles a tile border).
@@ -62,8 +66,10 @@ enum class MeshShader { Btf, Plain, ProfileGeometry, ProfileLocate, ProfileCoeff
 // cpu_ms: the process's CPU time per frame, all threads (on a CPU device such as lavapipe, the
 // work of its rasteriser threads; unlike wall-clock and timestamp times, it does not grow when
 // other programs share the cores).
+// Deferred shading also times its two passes: geometry_gpu_ms (the G-buffer) and resolve_gpu_ms.
 struct FrameTiming {
   double wall_ms = 0, gpu_ms = -1.0, cpu_ms = 0;
+  double geometry_gpu_ms = -1.0, resolve_gpu_ms = -1.0;
   int frames = 0;
 };
 [[nodiscard]] FrameTiming time_mesh_frames(const gpu::Context& ctx, const MaterialGpu& material, const Mesh& mesh,

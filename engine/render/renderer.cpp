@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "gpu/context.hpp"
+#include "render/frame_uniforms.hpp"
 #include "render_interface.h"
 #include "vkbtf_shaders.hpp"
 
@@ -18,31 +19,6 @@ using gpu_interface::RenderFrame;
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
-std::vector<gpu::DescriptorBinding> bindings() {
-  return {{VKBTF_RENDER_BINDING_LAYERS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-          {VKBTF_RENDER_BINDING_WEIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
-          {VKBTF_RENDER_BINDING_VIEW_GEOMETRY, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
-          {VKBTF_RENDER_BINDING_VIEW_LOOKUP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-          {VKBTF_RENDER_BINDING_LIGHT_GEOMETRY, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
-          {VKBTF_RENDER_BINDING_LIGHT_LOOKUP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-          {VKBTF_RENDER_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}};
-}
-
-void fill_material(RenderFrame& f, const MaterialGpu& m) {
-  f.counts.z = m.kind() == MaterialKind::TileSet ? VKBTF_MATERIAL_TILE_SET : VKBTF_MATERIAL_COMPRESSED;
-  f.counts.w = static_cast<std::uint32_t>(m.components());
-  f.material = {static_cast<std::uint32_t>(m.view_count()), static_cast<std::uint32_t>(m.light_count()),
-                layers_per_view(m.components()), weight_texels_per_pair(m.components())};
-  f.tiling = {static_cast<std::uint32_t>(m.tile_size()), m.seed32(), 4u * static_cast<std::uint32_t>(m.tile_size()),
-              0u};
-  const auto set_counts = [](const DirectionSetGpu& d) {
-    return glm::uvec4(static_cast<std::uint32_t>(d.lookup->triangle_count()),
-                      static_cast<std::uint32_t>(d.lookup->hull_edge_count()),
-                      static_cast<std::uint32_t>(d.lookup->face_size()), 0u);
-  };
-  f.view_set = set_counts(m.view_directions());
-  f.light_set = set_counts(m.light_directions());
-}
 
 bool format_has(const gpu::Context& ctx, VkFormat format, VkFormatFeatureFlags optimal, VkFormatFeatureFlags buffer) {
   VkFormatProperties p{};
@@ -110,7 +86,7 @@ Renderer::Renderer(const gpu::Context& ctx, const RendererOptions& options) : ct
   gpu::GraphicsPipelineDesc mesh;
   mesh.vertex_spirv = shaders::btf_mesh_vert;
   mesh.fragment_spirv = shaders::btf_mesh_frag;
-  mesh.bindings = bindings();
+  mesh.bindings = material_bindings();
   mesh.vertex_input.bindings = {{0, 12 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
   mesh.vertex_input.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
                                   {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)},
@@ -155,39 +131,13 @@ Renderer::Renderer(const gpu::Context& ctx, const RendererOptions& options) : ct
   lookup.mipmaps = false;
   lookup_sampler_ = gpu::Sampler(ctx, lookup, "btf direction lookup");
 
-  const VkDeviceSize align = ctx.limits().minUniformBufferOffsetAlignment;
-  uniform_stride_ = (sizeof(RenderFrame) + align - 1) / align * align;
-  slots_.resize(options.frames_in_flight);
-  for (std::uint32_t s = 0; s < options.frames_in_flight; ++s) {
-    slots_[s].uniforms = gpu::Buffer(ctx, uniform_stride_ * options.draws_per_frame, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                     gpu::MemoryUse::Upload, "btf frame uniforms " + std::to_string(s));
-    for (std::uint32_t d = 0; d < options.draws_per_frame; ++d) slots_[s].sets.push_back(mesh_pipeline_.make_descriptor_set(ctx));
-  }
+  slots_ = DrawSlots(ctx, mesh_pipeline_, options.frames_in_flight, options.draws_per_frame, "btf renderer");
 }
 
-void Renderer::begin_frame(std::uint32_t slot) {
-  VKBTF_CHECK(slot < slots_.size(), "BTF renderer: frame slot " << slot << " of " << slots_.size());
-  slot_ = slot;
-  slots_[slot].used = 0;
-}
+void Renderer::begin_frame(std::uint32_t slot) { slots_.begin_frame(slot); }
 
 gpu::DescriptorSet& Renderer::next_set(const MaterialGpu& m, const void* frame_data) {
-  Slot& slot = slots_[slot_];
-  VKBTF_CHECK(slot.used < slot.sets.size(), "BTF renderer: more than " << slot.sets.size()
-                                                                       << " draws in one frame (draws_per_frame)");
-  const VkDeviceSize offset = uniform_stride_ * slot.used;
-  slot.uniforms.write(frame_data, sizeof(RenderFrame), offset);
-  gpu::DescriptorSet& set = slot.sets[slot.used++];
-  set.combined_image_sampler(VKBTF_RENDER_BINDING_LAYERS, m.layers().view(), layer_sampler_.handle())
-      .uniform_texel_buffer(VKBTF_RENDER_BINDING_WEIGHTS, m.weights())
-      .uniform_texel_buffer(VKBTF_RENDER_BINDING_VIEW_GEOMETRY, m.view_directions().geometry_view)
-      .combined_image_sampler(VKBTF_RENDER_BINDING_VIEW_LOOKUP, m.view_directions().cubemap.view(),
-                              lookup_sampler_.handle())
-      .uniform_texel_buffer(VKBTF_RENDER_BINDING_LIGHT_GEOMETRY, m.light_directions().geometry_view)
-      .combined_image_sampler(VKBTF_RENDER_BINDING_LIGHT_LOOKUP, m.light_directions().cubemap.view(),
-                              lookup_sampler_.handle())
-      .uniform_buffer(VKBTF_RENDER_BINDING_FRAME, slot.uniforms, offset, sizeof(RenderFrame));
-  return set;
+  return slots_.next(frame_data, m, layer_sampler_.handle(), lookup_sampler_.handle());
 }
 
 void Renderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& p) {
@@ -201,24 +151,7 @@ void Renderer::draw_mesh_plain(VkCommandBuffer cmd, const MaterialGpu& material,
 
 void Renderer::record_mesh(VkCommandBuffer cmd, const gpu::GraphicsPipeline& pipeline, const MaterialGpu& material,
                            const MeshGpu& mesh, const DrawParams& p) {
-  VKBTF_CHECK(p.lights.size() <= VKBTF_RENDER_MAX_LIGHTS,
-              "BTF renderer: " << p.lights.size() << " lights; at most " << VKBTF_RENDER_MAX_LIGHTS);
-  RenderFrame f{};
-  f.view_projection = p.view_projection;
-  f.model = p.model;
-  f.camera_position = glm::vec4(p.camera_position, p.camera_at_infinity ? 0.0f : 1.0f);
-  for (std::size_t i = 0; i < p.lights.size(); ++i) {
-    f.light_vector[i] = glm::vec4(p.lights[i].type == LightType::Directional ? glm::normalize(p.lights[i].vector)
-                                                                             : p.lights[i].vector,
-                                  0.0f);
-    const float type = p.lights[i].type == LightType::Point ? float(VKBTF_LIGHT_POINT) : float(VKBTF_LIGHT_DIRECTIONAL);
-    f.light_radiance[i] = glm::vec4(p.lights[i].radiance, type);
-  }
-  const double r = p.uv_rotate_deg * kDegToRad;
-  f.uv_transform = glm::vec4(static_cast<float>(p.uv_scale * std::cos(r)), static_cast<float>(p.uv_scale * std::sin(r)),
-                             0.0f, 0.0f);
-  f.counts = {static_cast<std::uint32_t>(p.lights.size()), VKBTF_RENDER_MODE_MESH, 0u, 0u};
-  fill_material(f, material);
+  const RenderFrame f = mesh_frame(material, p);
   gpu::DescriptorSet& set = next_set(material, &f);
   pipeline.bind(cmd, set);
   const VkBuffer vb = mesh.vertices.handle();
@@ -230,13 +163,7 @@ void Renderer::record_mesh(VkCommandBuffer cmd, const gpu::GraphicsPipeline& pip
 
 void Renderer::draw_texture_space(VkCommandBuffer cmd, const MaterialGpu& material, glm::vec3 local_view,
                                   glm::vec3 local_light, float intensity) {
-  RenderFrame f{};
-  f.forced_view = glm::vec4(glm::normalize(local_view), 0.0f);
-  f.forced_light = glm::vec4(glm::normalize(local_light), intensity);
-  f.light_radiance[0] = glm::vec4(glm::vec3(intensity), float(VKBTF_LIGHT_DIRECTIONAL));
-  f.uv_transform = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
-  f.counts = {1u, VKBTF_RENDER_MODE_TEXTURE_SPACE, 0u, 0u};
-  fill_material(f, material);
+  const RenderFrame f = texture_space_frame(material, local_view, local_light, intensity);
   gpu::DescriptorSet& set = next_set(material, &f);
   texture_space_pipeline_.bind(cmd, set);
   vkCmdDraw(cmd, 3, 1, 0, 0);

@@ -18,6 +18,7 @@
 #include "gpu/graphics.hpp"
 #include "gpu/image.hpp"
 #include "io/mesh.hpp"
+#include "render/draw_slots.hpp"
 #include "render/material_gpu.hpp"
 
 namespace vkbtf::render {
@@ -102,11 +103,6 @@ class Renderer {
                           glm::vec3 local_light, float intensity = 1.0f);
 
  private:
-  struct Slot {
-    gpu::Buffer uniforms;
-    std::vector<gpu::DescriptorSet> sets;
-    std::uint32_t used = 0;
-  };
   gpu::DescriptorSet& next_set(const MaterialGpu& material, const void* frame_data);
   void record_mesh(VkCommandBuffer cmd, const gpu::GraphicsPipeline& pipeline, const MaterialGpu& material,
                    const MeshGpu& mesh, const DrawParams& params);
@@ -119,9 +115,7 @@ class Renderer {
   gpu::GraphicsPipeline tiled_pipeline_;
   gpu::Sampler layer_sampler_;
   gpu::Sampler lookup_sampler_;
-  std::vector<Slot> slots_;
-  std::uint32_t slot_ = 0;
-  VkDeviceSize uniform_stride_ = 0;
+  DrawSlots slots_;
 };
 
 }  // namespace vkbtf::render

@@ -18,6 +18,7 @@ VKBTF_INTERFACE_BEGIN
 #define VKBTF_RENDER_BINDING_LIGHT_GEOMETRY 4
 #define VKBTF_RENDER_BINDING_LIGHT_LOOKUP 5
 #define VKBTF_RENDER_BINDING_FRAME 6         // uniform block RenderFrame
+#define VKBTF_RENDER_BINDING_GBUFFER 7       // sampler2DArray RGBA32F: the deferred path's G-buffer (render_gbuffer.h)
 
 #define VKBTF_RENDER_MAX_LIGHTS 4
 #define VKBTF_RENDER_MAX_COMPONENTS 64

@@ -19,6 +19,7 @@
 #include "render_interface.h"
 #include "render_locate.h"
 #include "render_tiling.h"
+#include "render_lod.h"
 layout(set = 0, binding = VKBTF_RENDER_BINDING_LAYERS) uniform sampler2DArray layers;
 layout(set = 0, binding = VKBTF_RENDER_BINDING_WEIGHTS) uniform samplerBuffer weights;
 layout(set = 0, binding = VKBTF_RENDER_BINDING_VIEW_GEOMETRY) uniform samplerBuffer view_geometry;
@@ -26,10 +27,17 @@ layout(set = 0, binding = VKBTF_RENDER_BINDING_VIEW_LOOKUP) uniform usampler2DAr
 layout(set = 0, binding = VKBTF_RENDER_BINDING_LIGHT_GEOMETRY) uniform samplerBuffer light_geometry;
 layout(set = 0, binding = VKBTF_RENDER_BINDING_LIGHT_LOOKUP) uniform usampler2DArray light_lookup;
 layout(set = 0, binding = VKBTF_RENDER_BINDING_FRAME) uniform Frame { RenderFrame frame; };
+layout(location = 0) out vec4 out_color;
+#ifndef VKBTF_SHADING_FROM_GBUFFER
+// The forward passes: the vertex stage's varyings.
 layout(location = 0) in vec2 in_uv;
 layout(location = 1) in vec3 in_view;
 layout(location = 2) in vec3 in_light[VKBTF_RENDER_MAX_LIGHTS];
-layout(location = 0) out vec4 out_color;
+vec3 vkbtf_light_vector(int i) { return in_light[i]; }
+#else
+// The deferred resolve (btf_resolve.frag) defines it from the G-buffer.
+vec3 vkbtf_light_vector(int i);
+#endif
 
 // How layers are fetched is fixed per shader (VKBTF_FETCH_* defined before this include):
 // IMPLICIT: implicit derivatives (a compressed material: `coord` is the continuous uv itself);
@@ -75,7 +83,7 @@ void load_light(int i, out ivec3 id, out mat3 w) {
 // Locates every light (intensity 0 below the horizon) into the registers above.
 void locate_lights(int count) {
   for (int i = 0; i < count; ++i) {
-    vec3 lv = in_light[i];
+    vec3 lv = vkbtf_light_vector(i);
     vec3 intensity = frame.light_radiance[i].rgb;
     if (uint(frame.light_radiance[i].w) == VKBTF_LIGHT_POINT) intensity /= max(dot(lv, lv), 1e-20);
     vec3 l = normalize(lv);
@@ -154,19 +162,24 @@ vec3 shade(vec3 v, vec2 coord, int count) {
   return radiance;
 }
 
-void vkbtf_btf_main() {
+// The radiance at material uv `uv` (mesh mode: a tile set's uv is mapped through the hashed
+// tiling) seen from local direction `view`, with fetch_lod already set.
+vec3 vkbtf_shade_uv(vec2 uv, vec3 view) {
   bool texture_space = frame.counts.y == VKBTF_RENDER_MODE_TEXTURE_SPACE;
-  vec2 coord = in_uv;
   bool tile_set = frame.counts.z == VKBTF_MATERIAL_TILE_SET;
-  // λ = log2 of the longer screen-space footprint axis in texels (the Vulkan formula without anisotropy).
-  vec2 size = vec2(textureSize(layers, 0).xy);
-  vec2 dx = dFdx(in_uv) * size, dy = dFdy(in_uv) * size;
-  fetch_lod = 0.5 * log2(max(dot(dx, dx), dot(dy, dy)));
+  vec2 coord = uv;
   if (!texture_space && tile_set) {
     // uv 1 spans one atlas width (4T texels) of the infinite hashed tiling.
-    coord = vkbtf_atlas_coordinate(in_uv * float(frame.tiling.z), int(frame.tiling.x), frame.tiling.y);
+    coord = vkbtf_atlas_coordinate(uv * float(frame.tiling.z), int(frame.tiling.x), frame.tiling.y);
   }
-  out_color = vec4(shade(normalize(in_view), coord, int(frame.counts.x)), 1.0);
+  return shade(normalize(view), coord, int(frame.counts.x));
 }
+
+#ifndef VKBTF_SHADING_FROM_GBUFFER
+void vkbtf_btf_main() {
+  fetch_lod = vkbtf_uv_lod(in_uv, textureSize(layers, 0).xy);
+  out_color = vec4(vkbtf_shade_uv(in_uv, in_view), 1.0);
+}
+#endif
 
 #endif

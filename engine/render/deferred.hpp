@@ -1,0 +1,77 @@
+// Deferred BTF shading (docs/rendering.md): a G-buffer pass rasterises the meshes and stores the
+// BTF pass's exact varyings and mip level per pixel (shaders/include/render_gbuffer.h), with the
+// draw's number in the stencil; a resolve pass then runs the BTF shading once per covered pixel,
+// one full-target triangle per draw under a stencil test. Same image as the forward renderer
+// (renderer.hpp); on a CPU device such as lavapipe it avoids shading the lanes that small
+// triangles leave empty in each fragment block, and overdraw. The renderer owns the G-buffer;
+// the host owns the command buffer and the output image.
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "gpu/graphics.hpp"
+#include "gpu/image.hpp"
+#include "render/draw_slots.hpp"
+#include "render/renderer.hpp"
+
+namespace vkbtf::render {
+
+struct DeferredOptions {
+  VkFormat color_format = VK_FORMAT_R16G16B16A16_SFLOAT;  // the output image the resolve writes
+  std::uint32_t width = 0, height = 0;                    // the output's size (the G-buffer's)
+  std::uint32_t max_lights = 2;        // lights a draw may have (1..4): 1 or 2 lights store 3 layers, 3: 4, 4: 5
+  std::uint32_t frames_in_flight = 2;  // frame slots (uniform regions, descriptor sets)
+  std::uint32_t draws_per_frame = 4;   // draws per slot, at most 255 (their stencil numbers)
+  bool nearest_mip_level = false;      // as RendererOptions::nearest_mip_level
+  VkPipelineCache pipeline_cache = VK_NULL_HANDLE;  // used only while the constructor builds the pipelines
+};
+
+class DeferredRenderer {
+ public:
+  // Checks the device (Renderer::check_device, RGBA32F colour attachments, a depth-stencil format)
+  // and the options; builds the pipelines and the G-buffer.
+  DeferredRenderer(const gpu::Context& ctx, const DeferredOptions& options);
+
+  [[nodiscard]] const DeferredOptions& options() const { return options_; }
+  [[nodiscard]] VkFormat depth_stencil_format() const { return depth_stencil_.format(); }
+  // Device memory of the G-buffer and its depth-stencil image.
+  [[nodiscard]] VkDeviceSize gbuffer_bytes() const;
+
+  // Starts frame slot `slot` (< frames_in_flight): the GPU has finished the work last recorded
+  // with it. Forgets the previous frame's draws.
+  void begin_frame(std::uint32_t slot);
+  // Outside any rendering: starts the G-buffer pass (clears it; waits for the previous resolve's reads).
+  void begin_geometry(VkCommandBuffer cmd);
+  // Inside the G-buffer pass: rasterises the mesh; its pixels will be shaded with this material.
+  void draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& params);
+  // Ends the G-buffer pass and makes it readable by the resolve.
+  void end_geometry(VkCommandBuffer cmd);
+  // Outside any rendering: renders into `target` (a view of an image of color_format and the
+  // G-buffer's size, in COLOR_ATTACHMENT_OPTIMAL layout): cleared to `clear` when given, else
+  // loaded; every draw of the frame shaded where it is in front. Leaves the image in that layout.
+  void resolve(VkCommandBuffer cmd, VkImageView target, const std::array<float, 4>* clear = nullptr);
+
+ private:
+  struct Draw {
+    gpu::DescriptorSet* set;
+    std::uint32_t stencil;
+  };
+  const gpu::Context* ctx_;
+  DeferredOptions options_;
+  std::uint32_t gbuffer_layers_ = 0;
+  gpu::GraphicsPipeline geometry_pipeline_;
+  gpu::GraphicsPipeline resolve_pipeline_;
+  gpu::Sampler layer_sampler_;
+  gpu::Sampler lookup_sampler_;
+  gpu::Sampler gbuffer_sampler_;
+  gpu::Image2D gbuffer_;
+  std::vector<gpu::UniqueImageView> gbuffer_layer_views_;
+  gpu::Image2D depth_stencil_;
+  DrawSlots slots_;
+  std::vector<Draw> draws_;
+};
+
+}  // namespace vkbtf::render
