@@ -155,6 +155,10 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->check(CLI::IsMember({"clamp", "reinhard"}));
   render_cmd->add_flag("--nearest-mip-level", render.nearest_mip_level,
                        "Read the nearest mip level only instead of blending two (faster; levels switch visibly)");
+  render_cmd->add_option("--shading", render.shading,
+                         "deferred (a G-buffer pass, then BTF shading once per pixel) | forward (shaded while "
+                         "rasterising, as an embedding host draws); the same image")
+      ->capture_default_str()->check(CLI::IsMember({"deferred", "forward"}));
   render_cmd->add_flag("--texture-space", render.texture_space, "The material's texel grid at forced local directions");
   render_cmd->add_option("--view", render.view, "THETA,PHI local view direction (texture space)")->capture_default_str()
       ->check(numbers(2, 2));

@@ -107,6 +107,7 @@ int run_render(const RenderOptions& o) {
     }
     scene.uv_rotate_deg = static_cast<float>(o.uv_rotate);
     scene.nearest_mip_level = o.nearest_mip_level;
+    scene.shading = o.shading == "forward" ? render::SceneParams::Shading::Forward : render::SceneParams::Shading::Deferred;
     image = render::render_mesh_image(*ctx, material, mesh, scene);
   }
   AtomicOutput output(out);

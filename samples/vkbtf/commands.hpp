@@ -113,6 +113,7 @@ struct RenderOptions {
   double exposure = 0.0;                        // stops, PNG only
   std::string tone_map = "clamp";               // clamp | reinhard, PNG only
   bool nearest_mip_level = false;               // RendererOptions::nearest_mip_level
+  std::string shading = "deferred";             // deferred | forward (SceneParams::Shading)
   bool texture_space = false;
   std::string view = "0,0";                     // THETA,PHI (texture space)
   std::string out;

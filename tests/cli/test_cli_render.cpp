@@ -55,6 +55,26 @@ TEST_CASE("cli render: a built-in mesh under two lights as PNG and EXR", "[cli][
   }
 }
 
+TEST_CASE("cli render: --shading forward and deferred write the same image", "[cli][render][gpu]") {
+  test::ScratchDir dir("cli-render-shading");
+  const auto mat = test::make_compressed_material(dir / "m.exr", "leather", 16, test13(), 3, Storage::Half);
+  std::vector<Image> images;
+  for (const std::string shading : {"forward", "deferred"}) {
+    const fs::path out = dir / (shading + ".exr");
+    const auto r = run_cli({"--quiet", "render", "--material", mat.string(), "--mesh", "builtin:plane", "--size",
+                            "48x40", "--camera", "-90,70,2.5", "--light", "dir:40,50", "--light", "point:1,2,1,3",
+                            "--uv-scale", "0.5", "--shading", shading, "--out", out.string()});
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    images.push_back(read_image_file(out));
+  }
+  REQUIRE(test::mean_value(images[0]) > 1e-3);
+  CHECK(test::max_abs_difference(images[0], images[1]) <= 1e-5 * test::mean_value(images[0]));
+  CHECK(run_cli({"render", "--material", mat.string(), "--shading", "later", "--out", (dir / "x.exr").string()})
+            .exit_code == 2);
+  CHECK_FALSE(fs::exists(dir / "x.exr"));
+}
+
 TEST_CASE("cli render: bad arguments and inputs", "[cli][render]") {
   test::ScratchDir dir("cli-render-bad");
   const std::string out = (dir / "x.png").string();
