@@ -87,7 +87,10 @@ DeferredRenderer::DeferredRenderer(const gpu::Context& ctx, const DeferredOption
 
   gpu::GraphicsPipelineDesc resolve;
   resolve.vertex_spirv = shaders::btf_resolve_vert;
-  resolve.fragment_spirv = shaders::btf_resolve_frag;
+  resolve.fragment_spirv = options.profile == DeferredOptions::Profile::Locate ? shaders::btf_resolve_profile_locate_frag
+                           : options.profile == DeferredOptions::Profile::Coefficients
+                               ? shaders::btf_resolve_profile_coefficients_frag
+                               : shaders::btf_resolve_frag;
   resolve.bindings = bindings;
   resolve.color_format = options.color_format;
   resolve.depth_format = ds_format;
@@ -238,6 +241,7 @@ void DeferredRenderer::resolve(VkCommandBuffer cmd, VkImageView target, const st
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   const VkRect2D scissor{{0, 0}, {options_.width, options_.height}};
   vkCmdSetScissor(cmd, 0, 1, &scissor);
+  if (options_.profile == DeferredOptions::Profile::GeometryOnly) draws_.clear();
   for (const Draw& d : draws_) {
     resolve_pipeline_.bind(cmd, *d.set);
     vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, d.stencil);

@@ -27,6 +27,11 @@ struct DeferredOptions {
   std::uint32_t draws_per_frame = 4;   // draws per slot, at most 255 (their stencil numbers)
   bool nearest_mip_level = false;      // as RendererOptions::nearest_mip_level
   VkPipelineCache pipeline_cache = VK_NULL_HANDLE;  // used only while the constructor builds the pipelines
+  // Profiling (vkbtf bench): Full shades the material; the others stop the resolve after a part,
+  // so the image is not the material's: GeometryOnly draws nothing in the resolve, Locate stops
+  // after the G-buffer reads, tiling hash and direction locates, Coefficients after the lights'
+  // combined weights (everything but the layer fetches).
+  enum class Profile { Full, GeometryOnly, Locate, Coefficients } profile = Profile::Full;
 };
 
 class DeferredRenderer {

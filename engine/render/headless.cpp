@@ -194,8 +194,10 @@ Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& mat
 namespace {
 
 FrameTiming time_deferred_frames(const gpu::Context& ctx, const MaterialGpu& material, const Mesh& mesh,
-                                 const SceneParams& scene, int warmup, int frames) {
-  DeferredRenderer renderer(ctx, deferred_options(scene));
+                                 const SceneParams& scene, int warmup, int frames, DeferredOptions::Profile profile) {
+  DeferredOptions options = deferred_options(scene);
+  options.profile = profile;
+  DeferredRenderer renderer(ctx, options);
   const MeshGpu gpu_mesh = upload_mesh(ctx, mesh);
   gpu::RenderTarget target(ctx, scene.width, scene.height, kColor, VK_FORMAT_UNDEFINED, "btf deferred timing");
   const DrawParams params = draw_params(scene, camera_matrices(scene.camera, scene.width, scene.height));
@@ -237,19 +239,13 @@ FrameTiming time_deferred_frames(const gpu::Context& ctx, const MaterialGpu& mat
 }  // namespace
 
 FrameTiming time_mesh_frames(const gpu::Context& ctx, const MaterialGpu& material, const Mesh& mesh,
-                             const SceneParams& scene, MeshShader shader, int warmup, int frames) {
+                             const SceneParams& scene, MeshShader shader, int warmup, int frames,
+                             DeferredOptions::Profile profile) {
   check_size(ctx, scene.width, scene.height);
   VKBTF_CHECK(frames >= 1 && warmup >= 0, "render timing: frames must be at least 1");
   if (shader == MeshShader::Btf && scene.shading == SceneParams::Shading::Deferred)
-    return time_deferred_frames(ctx, material, mesh, scene, warmup, frames);
+    return time_deferred_frames(ctx, material, mesh, scene, warmup, frames, profile);
   RendererOptions options = single_frame_options(kDepth, &scene);
-  switch (shader) {
-    case MeshShader::ProfileGeometry: options.mesh_fragment_override = shaders::btf_profile_geometry_frag; break;
-    case MeshShader::ProfileLocate: options.mesh_fragment_override = shaders::btf_profile_locate_frag; break;
-    case MeshShader::ProfileCoefficients: options.mesh_fragment_override = shaders::btf_profile_coefficients_frag; break;
-    case MeshShader::ProfileImplicit: options.mesh_fragment_override = shaders::btf_profile_implicit_frag; break;
-    default: break;
-  }
   Renderer renderer(ctx, options);
   const MeshGpu gpu_mesh = upload_mesh(ctx, mesh);
   gpu::RenderTarget target(ctx, scene.width, scene.height, kColor, kDepth, "btf timing");

@@ -9,6 +9,7 @@
 
 #include "btf/directions.hpp"
 #include "core/image.hpp"
+#include "render/deferred.hpp"
 #include "render/renderer.hpp"
 
 namespace vkbtf::render {
@@ -55,11 +56,9 @@ struct RenderTiming {
 [[nodiscard]] Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& material,
                                                const Direction& view, const Direction& light, float intensity = 1.0f);
 
-// Btf: the material's shader (scene.shading: deferred or forward); Plain: one fetch + Lambert (the benchmark's baseline); Profile*:
-// the BTF shader cut after one part (shaders/glsl/btf_profile_*.frag, docs/rendering.md):
-// geometry only, + the tiling hash and locates, + the light-combined weights; ProfileImplicit:
-// the whole shader with implicit derivatives (wrong mip level where a quad straddles a tile border).
-enum class MeshShader { Btf, Plain, ProfileGeometry, ProfileLocate, ProfileCoefficients, ProfileImplicit };
+// Btf: the material's shader (scene.shading: deferred or forward); Plain: one fetch + Lambert
+// (the benchmark's baseline, forward).
+enum class MeshShader { Btf, Plain };
 // Frame times of rendering the scene repeatedly (one submission and wait per frame, after
 // `warmup` untimed frames): wall-clock milliseconds per frame and the pass's GPU milliseconds
 // (timestamps; negative when the queue has none), both averaged.
@@ -72,7 +71,9 @@ struct FrameTiming {
   double geometry_gpu_ms = -1.0, resolve_gpu_ms = -1.0;
   int frames = 0;
 };
+// `profile` (deferred Btf only): the resolve cut after a part (DeferredOptions::Profile).
 [[nodiscard]] FrameTiming time_mesh_frames(const gpu::Context& ctx, const MaterialGpu& material, const Mesh& mesh,
-                                           const SceneParams& scene, MeshShader shader, int warmup, int frames);
+                                           const SceneParams& scene, MeshShader shader, int warmup, int frames,
+                                           DeferredOptions::Profile profile = DeferredOptions::Profile::Full);
 
 }  // namespace vkbtf::render

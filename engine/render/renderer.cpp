@@ -97,12 +97,10 @@ Renderer::Renderer(const gpu::Context& ctx, const RendererOptions& options) : ct
   mesh.cull_mode = VK_CULL_MODE_BACK_BIT;
   mesh.debug_name = "btf mesh";
   mesh.cache = options.pipeline_cache;
-  const bool overridden = !options.mesh_fragment_override.empty();
-  if (overridden) mesh.fragment_spirv = options.mesh_fragment_override;
   mesh_pipeline_ = gpu::GraphicsPipeline(ctx, mesh);
 
   gpu::GraphicsPipelineDesc tiled = mesh;
-  tiled.fragment_spirv = overridden ? options.mesh_fragment_override : shaders::btf_tiled_frag;
+  tiled.fragment_spirv = shaders::btf_tiled_frag;
   tiled.debug_name = "btf mesh tile set";
   tiled_pipeline_ = gpu::GraphicsPipeline(ctx, tiled);
 

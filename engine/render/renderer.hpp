@@ -73,9 +73,6 @@ struct RendererOptions {
   // The host's pipeline cache (or a gpu::PipelineCache's handle), used only while the constructor
   // builds the pipelines; VK_NULL_HANDLE: none.
   VkPipelineCache pipeline_cache = VK_NULL_HANDLE;
-  // Profiling (vkbtf bench): when not empty, this fragment SPIR-V replaces the BTF mesh pass's
-  // (compressed and tile set alike), e.g. one of the btf_profile_* variants with parts removed.
-  std::span<const std::uint32_t> mesh_fragment_override;
 };
 
 class Renderer {

@@ -79,10 +79,11 @@ Row bench_generate(const std::string& label, int size, std::size_t views_to_run,
   return r;
 }
 
-// Rendering: frames per second of the BTF shader and, in the same run, of a one-fetch Lambert
-// shader on the same mesh and view; GPU time per pass from timestamps (2 warm-up frames, then the
-// mean of the timed ones; each frame one submission and wait); then the profile of the tile-set
-// pass from shader variants cut after each part.
+// Rendering: frames per second of the BTF shader (deferred, the default of `vkbtf render`, and
+// forward, the path a host embeds) and, in the same run, of a one-fetch Lambert shader on the
+// same mesh and view; GPU time per pass from timestamps (2 warm-up frames, then the mean of the
+// timed ones; each frame one submission and wait); then the profile of the deferred tile-set
+// frame from resolve variants cut after each part.
 std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scratch, nlohmann::json& extra) {
   const int size = quick ? 32 : 128;
   const fs::path file = scratch / "render-material.exr";
@@ -117,21 +118,28 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   std::vector<Row> rows;
   const std::string where = std::to_string(scene.width) + "x" + std::to_string(scene.height) + ", torus " +
                             std::to_string(torus.triangle_count()) + " tris";
+  using Shading = render::SceneParams::Shading;
   struct Pass {
     const render::MaterialGpu* material;
     render::MeshShader shader;
     std::string label, key;
+    Shading shading = Shading::Deferred;
     bool nearest_mip_level = false;
   };
+  // Row 0 is the headline (the tile set, deferred), row 3 the baseline.
   const std::vector<Pass> passes = {
       {&tile_material, render::MeshShader::Btf, ", BTF tile set T=" + std::to_string(so.tile_size) + " C=5", "tile_set"},
+      {&tile_material, render::MeshShader::Btf, ", tile set, forward", "tile_set_forward", Shading::Forward},
       {&material, render::MeshShader::Btf, ", BTF compressed " + std::to_string(size) + "² C=5", "compressed"},
-      {&material, render::MeshShader::Plain, ", plain texture", "plain"},
-      {&tile_material, render::MeshShader::Btf, ", tile set, nearest mip level", "tile_set_nearest_level", true}};
+      {&material, render::MeshShader::Plain, ", plain texture", "plain", Shading::Forward},
+      {&tile_material, render::MeshShader::Btf, ", tile set, nearest mip level", "tile_set_nearest_level",
+       Shading::Deferred, true}};
   const std::string load_before = load_average();
   std::vector<double> gpu_ms, cpu_ms;
+  std::vector<render::FrameTiming> timings;
   for (const Pass& p : passes) {
     render::SceneParams pass_scene = scene;
+    pass_scene.shading = p.shading;
     pass_scene.nearest_mip_level = p.nearest_mip_level;
     const render::FrameTiming t = render::time_mesh_frames(ctx, *p.material, torus, pass_scene, p.shader, warmup, frames);
     Row r;
@@ -145,21 +153,28 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
     extra["render_cpu_ms_" + p.key] = t.cpu_ms;
     gpu_ms.push_back(t.gpu_ms);
     cpu_ms.push_back(t.cpu_ms);
-    std::printf("render: %s: GPU %.2f ms per pass, %.2f fps (frame %.2f ms), CPU time %.2f ms per frame\n",
-                p.key.c_str(), t.gpu_ms, r.rate, t.wall_ms, t.cpu_ms);
+    timings.push_back(t);
+    std::printf("render: %s: GPU %.2f ms per frame", p.key.c_str(), t.gpu_ms);
+    if (t.geometry_gpu_ms >= 0) {
+      std::printf(" (G-buffer pass %.2f, resolve %.2f)", t.geometry_gpu_ms, t.resolve_gpu_ms);
+      extra["render_gpu_ms_geometry_" + p.key] = t.geometry_gpu_ms;
+      extra["render_gpu_ms_resolve_" + p.key] = t.resolve_gpu_ms;
+    }
+    std::printf(", %.2f fps (frame %.2f ms), CPU time %.2f ms per frame\n", r.rate, t.wall_ms, t.cpu_ms);
     rows.push_back(r);
   }
-  // Profile of the tile-set pass: the same draw with the shader cut after each part
-  // (shaders/glsl/btf_profile_*.frag). On a CPU device the parts are told apart by CPU time, which
-  // stays put when other programs share the cores (the GPU times are printed too).
-  const std::pair<render::MeshShader, const char*> variants[] = {{render::MeshShader::ProfileGeometry, "geometry"},
-                                                                 {render::MeshShader::ProfileLocate, "locate"},
-                                                                 {render::MeshShader::ProfileCoefficients, "coefficients"},
-                                                                 {render::MeshShader::ProfileImplicit, "implicit"}};
+  // Profile of the deferred tile-set frame: the same frame with the resolve cut after each part
+  // (DeferredOptions::Profile, shaders/glsl/btf_resolve_profile_*.frag). On a CPU device the parts
+  // are told apart by CPU time, which stays put when other programs share the cores (the GPU times
+  // are printed too).
+  using Profile = render::DeferredOptions::Profile;
+  const std::pair<Profile, const char*> variants[] = {
+      {Profile::GeometryOnly, "geometry"}, {Profile::Locate, "locate"}, {Profile::Coefficients, "coefficients"}};
   std::vector<double> profile;
   std::string profile_gpu;
-  for (const auto& [shader, key] : variants) {
-    const render::FrameTiming t = render::time_mesh_frames(ctx, tile_material, torus, scene, shader, warmup, frames);
+  for (const auto& [variant, key] : variants) {
+    const render::FrameTiming t =
+        render::time_mesh_frames(ctx, tile_material, torus, scene, render::MeshShader::Btf, warmup, frames, variant);
     extra[std::string("render_profile_gpu_ms_") + key] = t.gpu_ms;
     extra[std::string("render_profile_cpu_ms_") + key] = t.cpu_ms;
     profile.push_back(t.cpu_ms);
@@ -167,32 +182,32 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   }
   const std::string load_after = load_average();
   const double full = cpu_ms[0], geometry = profile[0], locate = profile[1] - profile[0],
-               coefficients = profile[2] - profile[1], fetches = full - profile[2], implicit = profile[3];
-  std::printf("render: profile of the tile-set pass (CPU ms per frame): geometry and raster %.1f, + tiling hash and"
-              " locates %.1f, + light-combined weights %.1f, + layer fetches %.1f = %.1f; with implicit derivatives"
-              " (all 3 views, wrong level at tile borders) %.1f (GPU ms of the variants: %s)\n",
-              geometry, locate, coefficients, fetches, full, implicit, profile_gpu.c_str());
-  const std::pair<double, const char*> parts[] = {{geometry, "geometry and rasterisation"},
+               coefficients = profile[2] - profile[1], fetches = full - profile[2];
+  std::printf("render: profile of the deferred tile-set frame (CPU ms per frame): G-buffer pass %.1f, + resolve's"
+              " G-buffer reads, tiling hash and locates %.1f, + light-combined weights %.1f, + layer fetches %.1f ="
+              " %.1f (GPU ms of the variants: %s)\n",
+              geometry, locate, coefficients, fetches, full, profile_gpu.c_str());
+  const std::pair<double, const char*> parts[] = {{geometry, "the G-buffer pass (geometry and rasterisation)"},
                                                   {locate, "the tiling hash and the direction locates"},
                                                   {coefficients, "the weight fetches"},
                                                   {fetches, "the layer fetches (trilinear)"}};
   const auto* top = &parts[0];
   for (const auto& part : parts)
     if (part.first > top->first) top = &part;
-  std::printf("render: limited by %s: %.0f %% of the tile-set pass's CPU time\n", top->second,
-              100.0 * top->first / full);
+  std::printf("render: limited by %s: %.0f %% of the tile-set frame's CPU time\n", top->second, 100.0 * top->first / full);
   std::printf("render: load average %s before the render rows, %s after\n", load_before.c_str(), load_after.c_str());
   extra["render_limited_by"] = top->second;
   extra["render_load_average"] = {load_before, load_after};
-  extra["render_tile_set_over_plain_frame_time"] = rows[2].rate / rows[0].rate;
-  extra["render_tile_set_over_plain_gpu_time"] = gpu_ms[0] / gpu_ms[2];
-  extra["render_tile_set_over_plain_cpu_time"] = cpu_ms[0] / cpu_ms[2];
-  std::printf("render: tile set / plain: frame time %.2f, GPU time %.2f, CPU time %.2f (same run)\n",
-              rows[2].rate / rows[0].rate, gpu_ms[0] / gpu_ms[2], cpu_ms[0] / cpu_ms[2]);
-  extra["render_tile_set_nearest_level_over_plain_frame_time"] = rows[2].rate / rows[3].rate;
-  std::printf("render: tile set with the nearest mip level / plain: frame time %.2f, GPU time %.2f, CPU time %.2f"
-              " (same run; the default blends two levels)\n",
-              rows[2].rate / rows[3].rate, gpu_ms[3] / gpu_ms[2], cpu_ms[3] / cpu_ms[2]);
+  const auto ratios = [&](std::size_t a, std::size_t b, const std::string& key, const char* what) {
+    extra["render_" + key + "_over_plain_frame_time"] = rows[b].rate / rows[a].rate;
+    extra["render_" + key + "_over_plain_gpu_time"] = gpu_ms[a] / gpu_ms[b];
+    extra["render_" + key + "_over_plain_cpu_time"] = cpu_ms[a] / cpu_ms[b];
+    std::printf("render: %s / plain: frame time %.2f, GPU time %.2f, CPU time %.2f (same run)\n", what,
+                rows[b].rate / rows[a].rate, gpu_ms[a] / gpu_ms[b], cpu_ms[a] / cpu_ms[b]);
+  };
+  ratios(0, 3, "tile_set", "tile set (deferred)");
+  ratios(1, 3, "tile_set_forward", "tile set (forward)");
+  ratios(4, 3, "tile_set_nearest_level", "tile set (deferred, nearest mip level)");
   extra["render_tile_set_gpu_bytes"] = tile_material.size().total_bytes();
   extra["render_materialised_1024_bytes"] = render::material_gpu_size(1024, 1024, 81, 81, 5).total_bytes();
   std::printf("render: tile-set material on the GPU %.2f MiB; a 1024² 81-view material at C=5 would need %.1f MiB\n",

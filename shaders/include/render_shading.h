@@ -1,6 +1,6 @@
 // The BTF renderer's fragment code, shared by btf_mesh.frag (compressed material on a mesh),
 // btf_tiled.frag (tile set on a mesh), btf_texture_space.frag (forced local directions) and the
-// benchmark's profile variants (btf_profile_*.frag): locates the view once and each light once,
+// deferred resolve (render_resolve.h) and its profile variants: locates the view once and each light once,
 // combines the lights first — per view v and component k, β'_vk = Σ_lights I_l Σ_j w_lj β_{v,l_j,k}
 // with the light's RGB intensity I_l, so one coefficient vector per colour channel — then fetches
 // each of the 3 views' packed mean + eigen-texture layers once and sums with the view weights
@@ -136,7 +136,7 @@ vec3 view_radiance(int view, vec2 coord, int count) {
   return acc;
 }
 
-// The benchmark's profile (btf_profile_*.frag) stops after one part: VKBTF_PROFILE_LOCATE after
+// The benchmark's profile (btf_resolve_profile_*.frag) stops after one part: VKBTF_PROFILE_LOCATE after
 // locating (output: the weights and indices, so nothing is optimised away), VKBTF_PROFILE_COEFFICIENTS
 // after combining the lights' coefficients (no layer fetches).
 vec3 shade(vec3 v, vec2 coord, int count) {
