@@ -48,6 +48,7 @@ struct GraphicsPipelineDesc {
   VkCompareOp stencil_compare = VK_COMPARE_OP_ALWAYS;
   VkStencilOp stencil_pass_op = VK_STENCIL_OP_KEEP;
   bool alpha_blend = false;  // src_alpha, one_minus_src_alpha
+  std::vector<SpecializationConstant> fragment_constants;  // of the fragment stage
   VkPipelineCache cache = VK_NULL_HANDLE;  // optional; the caller keeps it alive during creation
   std::string debug_name;
 };

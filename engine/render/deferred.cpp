@@ -101,7 +101,7 @@ DeferredRenderer::DeferredRenderer(const gpu::Context& ctx, const DeferredOption
   resolve.stencil_pass_op = VK_STENCIL_OP_KEEP;
   resolve.cache = options.pipeline_cache;
   resolve.debug_name = "btf deferred resolve";
-  resolve_pipeline_ = gpu::GraphicsPipeline(ctx, resolve);
+  resolve_desc_ = resolve;
 
   gpu::SamplerDesc layers;
   layers.address = VK_SAMPLER_ADDRESS_MODE_REPEAT;
@@ -141,6 +141,15 @@ VkDeviceSize DeferredRenderer::gbuffer_bytes() const {
   return texels * (16u * gbuffer_layers_ + (depth_stencil_.format() == VK_FORMAT_D32_SFLOAT_S8_UINT ? 8u : 4u));
 }
 
+const gpu::GraphicsPipeline& DeferredRenderer::resolve_pipeline(int components) {
+  auto it = resolve_pipelines_.find(components);
+  if (it != resolve_pipelines_.end()) return it->second;
+  gpu::GraphicsPipelineDesc desc = resolve_desc_;
+  desc.fragment_constants = {{VKBTF_RENDER_CONSTANT_COMPONENTS, static_cast<std::uint32_t>(components)}};
+  desc.debug_name += " C=" + std::to_string(components);
+  return resolve_pipelines_.emplace(components, gpu::GraphicsPipeline(*ctx_, desc)).first->second;
+}
+
 void DeferredRenderer::begin_frame(std::uint32_t slot) {
   slots_.begin_frame(slot);
   draws_.clear();
@@ -161,7 +170,7 @@ void DeferredRenderer::begin_geometry(VkCommandBuffer cmd) {
   for (std::uint32_t k = 0; k < gbuffer_layers_; ++k) {
     colors[k].imageView = gbuffer_layer_views_[k].get();
     colors[k].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    colors[k].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    colors[k].loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // read only where the stencil says a draw wrote
     colors[k].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   }
   VkRenderingAttachmentInfo ds{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -193,7 +202,7 @@ void DeferredRenderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& materia
   gpu::DescriptorSet& set = slots_.next(&f, material, layer_sampler_.handle(), lookup_sampler_.handle());
   set.combined_image_sampler(VKBTF_RENDER_BINDING_GBUFFER, gbuffer_.view(), gbuffer_sampler_.handle());
   const std::uint32_t stencil = slots_.used();  // 1, 2, ...: 0 is the cleared background
-  draws_.push_back({&set, stencil});
+  draws_.push_back({&set, &resolve_pipeline(material.components()), stencil});
   geometry_pipeline_.bind(cmd, set);
   vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, stencil);
   const VkBuffer vb = mesh.vertices.handle();
@@ -243,7 +252,7 @@ void DeferredRenderer::resolve(VkCommandBuffer cmd, VkImageView target, const st
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   if (options_.profile == DeferredOptions::Profile::GeometryOnly) draws_.clear();
   for (const Draw& d : draws_) {
-    resolve_pipeline_.bind(cmd, *d.set);
+    d.resolve->bind(cmd, *d.set);
     vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, d.stencil);
     vkCmdDraw(cmd, 3, 1, 0, 0);
   }

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "gpu/graphics.hpp"
@@ -26,7 +27,9 @@ struct DeferredOptions {
   std::uint32_t frames_in_flight = 2;  // frame slots (uniform regions, descriptor sets)
   std::uint32_t draws_per_frame = 4;   // draws per slot, at most 255 (their stencil numbers)
   bool nearest_mip_level = false;      // as RendererOptions::nearest_mip_level
-  VkPipelineCache pipeline_cache = VK_NULL_HANDLE;  // used only while the constructor builds the pipelines
+  // Optional; used by the constructor and by the draws that build a resolve pipeline, so it must
+  // outlive the renderer (externally synchronised with other users of the cache).
+  VkPipelineCache pipeline_cache = VK_NULL_HANDLE;
   // Profiling (vkbtf bench): Full shades the material; the others stop the resolve after a part,
   // so the image is not the material's: GeometryOnly draws nothing in the resolve, Locate stops
   // after the G-buffer reads, tiling hash and direction locates, Coefficients after the lights'
@@ -51,6 +54,8 @@ class DeferredRenderer {
   // Outside any rendering: starts the G-buffer pass (clears it; waits for the previous resolve's reads).
   void begin_geometry(VkCommandBuffer cmd);
   // Inside the G-buffer pass: rasterises the mesh; its pixels will be shaded with this material.
+  // The resolve is specialised for the material's component count: the first draw of a count not
+  // drawn before builds that pipeline (on lavapipe an LLVM compile of 0.1-0.4 s).
   void draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& params);
   // Ends the G-buffer pass and makes it readable by the resolve.
   void end_geometry(VkCommandBuffer cmd);
@@ -62,13 +67,17 @@ class DeferredRenderer {
  private:
   struct Draw {
     gpu::DescriptorSet* set;
+    const gpu::GraphicsPipeline* resolve;
     std::uint32_t stencil;
   };
+  // The resolve pipeline specialised for C components (built at the first draw that needs it).
+  const gpu::GraphicsPipeline& resolve_pipeline(int components);
   const gpu::Context* ctx_;
   DeferredOptions options_;
   std::uint32_t gbuffer_layers_ = 0;
   gpu::GraphicsPipeline geometry_pipeline_;
-  gpu::GraphicsPipeline resolve_pipeline_;
+  gpu::GraphicsPipelineDesc resolve_desc_;
+  std::map<int, gpu::GraphicsPipeline> resolve_pipelines_;
   gpu::Sampler layer_sampler_;
   gpu::Sampler lookup_sampler_;
   gpu::Sampler gbuffer_sampler_;

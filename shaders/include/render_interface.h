@@ -20,6 +20,9 @@ VKBTF_INTERFACE_BEGIN
 #define VKBTF_RENDER_BINDING_FRAME 6         // uniform block RenderFrame
 #define VKBTF_RENDER_BINDING_GBUFFER 7       // sampler2DArray RGBA32F: the deferred path's G-buffer (render_gbuffer.h)
 
+// Specialisation constant of the BTF fragment stages: the material's C, or 0 (read from the frame block).
+#define VKBTF_RENDER_CONSTANT_COMPONENTS 0
+
 #define VKBTF_RENDER_MAX_LIGHTS 4
 #define VKBTF_RENDER_MAX_COMPONENTS 64
 

@@ -80,6 +80,10 @@ void load_light(int i, out ivec3 id, out mat3 w) {
   w = i == 0 ? light_w0 : (i == 1 ? light_w1 : (i == 2 ? light_w2 : light_w3));
 }
 
+// Whether some light reaches the fragment (above the horizon, intensity not 0): where none does
+// the combined coefficients are all 0, so the radiance is exactly 0 without fetching anything.
+bool any_light = false;
+
 // Locates every light (intensity 0 below the horizon) into the registers above.
 void locate_lights(int count) {
   for (int i = 0; i < count; ++i) {
@@ -88,6 +92,7 @@ void locate_lights(int count) {
     if (uint(frame.light_radiance[i].w) == VKBTF_LIGHT_POINT) intensity /= max(dot(lv, lv), 1e-20);
     vec3 l = normalize(lv);
     intensity *= l.z > 0.0 ? 1.0 : 0.0;  // light below the horizon contributes 0
+    any_light = any_light || intensity != vec3(0.0);
     ivec3 id;
     vec3 w;
     vkbtf_locate(light_geometry, light_lookup, ivec3(frame.light_set.xyz), l, id, w);
@@ -114,9 +119,33 @@ mat4x3 light_coefficients(int view, int g, int count) {
   return transpose(mat3x4(cr, cg, cb));  // column k: component k's (R, G, B) coefficients
 }
 
+// C when the pipeline was built for one component count (the deferred resolve), else 0: the
+// generic code below reads C from the frame block.
+layout(constant_id = VKBTF_RENDER_CONSTANT_COMPONENTS) const int kSpecComponents = 0;
+const int kC = kSpecComponents > 0 ? kSpecComponents : 1;
+const int kPerView = (3 * (kC + 1) + 3) / 4;
+const int kGroups = (kC + 4) / 4;
+
+// C known when the pipeline is built: exactly ⌈3(C+1)/4⌉ layer fetches a view, every scalar of a
+// layer paired with its own component's coefficient (the loops unroll; all indices are constants).
+vec3 view_radiance_specialised(int view, vec2 coord, int count) {
+  mat4x3 c[kGroups];
+  for (int g = 0; g < kGroups; ++g) c[g] = light_coefficients(view, g, count);
+  vec3 acc = vec3(0.0);
+  for (int k = 0; k < kPerView; ++k) {
+    vec4 t = fetch_layer(coord, view * kPerView + k);
+    for (int i = 0; i < 4; ++i) {
+      int s = 4 * k + i, comp = s / 3, ch = s % 3;
+      if (comp <= kC) acc[ch] += c[comp / 4][comp % 4][ch] * t[i];
+    }
+  }
+  return acc;
+}
+
 // One view reconstructed under the combined coefficients: mean + Σ_k β'_k E_k per channel. Group
 // g's 12 scalars (4 components × RGB) fill layers 3g, 3g+1, 3g+2; the last group may be shorter.
 vec3 view_radiance(int view, vec2 coord, int count) {
+  if (kSpecComponents > 0) return view_radiance_specialised(view, coord, count);
   int per_view = int(frame.material.z), q = int(frame.material.w);
   int first_layer = view * per_view;
   vec3 acc = vec3(0.0);
@@ -154,7 +183,9 @@ vec3 shade(vec3 v, vec2 coord, int count) {
 #elif defined(VKBTF_FETCH_IMPLICIT)
   for (int i = 0; i < 3; ++i) radiance += view_w[i] * view_radiance(view_id[i], coord, count);
 #else
-  for (int i = 0; i < used_weights(view_w); ++i) {
+  // A per-lane count: a block of fragments that no light reaches leaves the loop at once.
+  int views = any_light ? used_weights(view_w) : 0;
+  for (int i = 0; i < views; ++i) {
     float wi = i == 0 ? view_w.x : (i == 1 ? view_w.y : view_w.z);
     radiance += wi * view_radiance(i == 0 ? view_id.x : (i == 1 ? view_id.y : view_id.z), coord, count);
   }

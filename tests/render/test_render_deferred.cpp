@@ -2,7 +2,8 @@
 // G-buffer keeps the forward pass's varyings exactly, so a tile set (both paths at the stored mip
 // level) renders the same image, a compressed material where it is magnified too (level 0 both
 // ways) and close to it where minified (implicit derivatives in the forward pass); the 3-, 4- and
-// 5-layer G-buffers (1-2, 3 and 4 lights) agree; several draws in one frame are each shaded with
+// 5-layer G-buffers (1-2, 3 and 4 lights) agree, and so does the resolve specialised for the
+// material's C (exact layer fetches) with the forward pass's generic code; several draws in one frame are each shaded with
 // their own material where they are in front; bad options are refused.
 #include <catch2/catch.hpp>
 
@@ -92,6 +93,25 @@ TEST_CASE("render deferred: the same image as the forward pass", "[render][gpu]"
       const Image deferred = render_with(ctx, compressed, plane, s, Shading::Deferred);
       const double mean = test::mean_value(forward);
       INFO(n << " lights");
+      REQUIRE(mean > 1e-3);
+      CHECK(test::max_abs_difference(forward, deferred) <= 1e-5 * mean);
+    }
+  }
+  SECTION("the resolve specialised for C = 1, 2, 4, 7, 8 (every short last group) equals the generic forward pass") {
+    for (int C : {1, 2, 4, 7, 8}) {
+      const CompressedBtf f(
+          test::make_compressed_material(dir / ("c" + std::to_string(C) + ".exr"), "pebbles", 16, test13(), C, Storage::Half));
+      const MaterialGpu m = MaterialGpu::from_compressed(ctx, f);
+      SceneParams s;
+      s.width = s.height = 40;
+      s.camera = {-90.0, 70.0, 2.5, 40.0, false, 1.0};
+      s.lights = lights(2);
+      s.uv_scale = 0.4f;
+      const Mesh plane = make_builtin_mesh("plane");
+      const Image forward = render_with(ctx, m, plane, s, Shading::Forward);
+      const Image deferred = render_with(ctx, m, plane, s, Shading::Deferred);
+      const double mean = test::mean_value(forward);
+      INFO("C = " << C);
       REQUIRE(mean > 1e-3);
       CHECK(test::max_abs_difference(forward, deferred) <= 1e-5 * mean);
     }
