@@ -17,7 +17,7 @@ void fill_material(RenderFrame& f, const MaterialGpu& m) {
   f.counts.z = m.kind() == MaterialKind::TileSet ? VKBTF_MATERIAL_TILE_SET : VKBTF_MATERIAL_COMPRESSED;
   f.counts.w = static_cast<std::uint32_t>(m.components());
   f.material = {static_cast<std::uint32_t>(m.view_count()), static_cast<std::uint32_t>(m.light_count()),
-                layers_per_view(m.components()), weight_texels_per_pair(m.components())};
+                layers_per_view(m.components()), static_cast<std::uint32_t>((m.components() + 4) / 4)};
   f.tiling = {static_cast<std::uint32_t>(m.tile_size()), m.seed32(), 4u * static_cast<std::uint32_t>(m.tile_size()),
               0u};
   const auto set_counts = [](const DirectionSetGpu& d) {

@@ -3,7 +3,10 @@
 #include "render/material_gpu.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
+
+#include <glm/gtc/packing.hpp>
 
 #include "compress/compressed_file.hpp"
 #include "core/error.hpp"
@@ -49,7 +52,7 @@ DirectionSetGpu upload_directions(const gpu::Context& ctx, const DirectionSet& s
 }  // namespace
 
 std::uint32_t layers_per_view(int components) { return static_cast<std::uint32_t>((3 * (components + 1) + 3) / 4); }
-std::uint32_t weight_texels_per_pair(int components) { return static_cast<std::uint32_t>((components + 4) / 4); }
+std::uint32_t weight_texels_per_pair(int components) { return static_cast<std::uint32_t>((components + 8) / 8); }
 
 std::uint64_t direction_set_gpu_bytes(const DirectionLookup& lookup) {
   const auto n = static_cast<std::uint64_t>(lookup.face_size());
@@ -174,17 +177,26 @@ MaterialGpu::MaterialGpu(const gpu::Context& ctx, const MaterialSource& src)
   VKBTF_CHECK(src.weights.size() == V * L * static_cast<std::size_t>(C),
               name_ << ": " << src.weights.size() << " weights, expected V·L·C = " << V * L * C);
 
-  // Weights: ceil((C+1)/4) RGBA32F texels per (view, light): 1 (the mean's coefficient), then
-  // β_1 … β_C, zero-padded.
+  // Weights: ceil((C+1)/8) RGBA32UI texels per (view, light), each holding 8 coefficients as
+  // halves (two a channel, the lower index in the low 16 bits): 1 (the mean's), then β_1 … β_C,
+  // zero-padded. NaN/Inf were refused when the file was read; a weight beyond half's range is refused here.
   const std::uint32_t q = weight_texels_per_pair(C);
-  std::vector<float> packed(static_cast<std::size_t>(size_.weight_texels) * 4, 0.0f);
+  std::vector<std::uint16_t> halves(static_cast<std::size_t>(size_.weight_texels) * 8, 0);
   for (std::size_t pair = 0; pair < V * L; ++pair) {
-    packed[pair * q * 4] = 1.0f;
-    for (int k = 0; k < C; ++k) packed[pair * q * 4 + 1 + k] = src.weights[pair * C + k];
+    halves[pair * q * 8] = glm::packHalf1x16(1.0f);
+    for (int k = 0; k < C; ++k) {
+      const float w = src.weights[pair * C + k];
+      VKBTF_CHECK(std::abs(w) <= 65504.0f, name_ << ": weight " << w << " of (view " << pair / L << ", light "
+                                                 << pair % L << ") is beyond the range of the GPU's half storage");
+      halves[pair * q * 8 + 1 + k] = glm::packHalf1x16(w);
+    }
   }
-  weights_ = gpu::create_buffer_with_data(ctx, std::span<const float>(packed), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
-                                          name_ + " weights");
-  weights_view_ = gpu::BufferView(ctx, weights_, VK_FORMAT_R32G32B32A32_SFLOAT, 0, VK_WHOLE_SIZE, name_ + " weights");
+  std::vector<std::uint32_t> packed(halves.size() / 2);
+  for (std::size_t i = 0; i < packed.size(); ++i)
+    packed[i] = std::uint32_t(halves[2 * i]) | (std::uint32_t(halves[2 * i + 1]) << 16);
+  weights_ = gpu::create_buffer_with_data(ctx, std::span<const std::uint32_t>(packed),
+                                          VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, name_ + " weights");
+  weights_view_ = gpu::BufferView(ctx, weights_, VK_FORMAT_R32G32B32A32_UINT, 0, VK_WHOLE_SIZE, name_ + " weights");
 
   // Layers: view v owns layers [v·per_view, (v+1)·per_view).
   const std::uint32_t per_view = layers_per_view(C);

@@ -33,9 +33,10 @@ enum class MaterialKind { Compressed, TileSet };
 // RGBA16F layers holding one view's 3(C + 1) scalars (mean RGB, then eigen-texture k's RGB, in
 // order; scalar s sits in layer s / 4, channel s % 4).
 [[nodiscard]] std::uint32_t layers_per_view(int components);
-// RGBA32F texels holding the coefficients of one (view, light): 1 for the mean, then the C
-// weights: ceil((C + 1) / 4). Texel g holds the coefficients of components 4g … 4g+3, whose RGB
-// scalars fill layers 3g … 3g+2 of the view exactly.
+// RGBA32UI texels holding the coefficients of one (view, light) as halves, 8 a texel: 1 for the
+// mean, then the C weights: ceil((C + 1) / 8). Texel t holds components 8t … 8t+7; its .xy are
+// the coefficient group 2t (components 8t … 8t+3, whose RGB scalars fill layers 6t … 6t+2 of the
+// view), .zw the group 2t+1.
 [[nodiscard]] std::uint32_t weight_texels_per_pair(int components);
 
 // What a material needs on the GPU, computed before any upload.
@@ -44,7 +45,7 @@ struct MaterialGpuSize {
   std::uint32_t layers = 0;             // V · layers_per_view(C)
   std::uint32_t mip_levels = 0;         // full chain
   std::uint64_t layer_bytes = 0;        // the array texture, every level
-  std::uint64_t weight_texels = 0;      // V · L · ceil((C + 1) / 4)
+  std::uint64_t weight_texels = 0;      // V · L · ceil((C + 1) / 8)
   std::uint64_t weight_bytes = 0;
   std::uint64_t direction_bytes = 0;    // both triangulations and lookup cubemaps
   [[nodiscard]] std::uint64_t total_bytes() const { return layer_bytes + weight_bytes + direction_bytes; }

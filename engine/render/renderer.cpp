@@ -76,7 +76,9 @@ void Renderer::check_device(const gpu::Context& ctx, VkFormat color_format, VkFo
   VKBTF_CHECK(format_has(ctx, VK_FORMAT_R32_UINT, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT, 0),
               dev << ": R32UI images must be sampleable (direction lookup cubemaps)");
   VKBTF_CHECK(format_has(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, 0, VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT),
-              dev << ": RGBA32F uniform texel buffers are needed (weights, direction geometry)");
+              dev << ": RGBA32F uniform texel buffers are needed (direction geometry)");
+  VKBTF_CHECK(format_has(ctx, VK_FORMAT_R32G32B32A32_UINT, 0, VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT),
+              dev << ": RGBA32UI uniform texel buffers are needed (weights)");
 }
 
 Renderer::Renderer(const gpu::Context& ctx, const RendererOptions& options) : ctx_(&ctx), options_(options) {

@@ -12,7 +12,7 @@ using glm::vec3;
 VKBTF_INTERFACE_BEGIN
 
 #define VKBTF_RENDER_BINDING_LAYERS 0        // sampler2DArray: packed mean + eigen-texture layers
-#define VKBTF_RENDER_BINDING_WEIGHTS 1       // samplerBuffer RGBA32F: β, ceil(C/4) texels per (view, light)
+#define VKBTF_RENDER_BINDING_WEIGHTS 1       // usamplerBuffer RGBA32UI: 1, β as halves, ceil((C+1)/8) texels per (view, light)
 #define VKBTF_RENDER_BINDING_VIEW_GEOMETRY 2 // samplerBuffer RGBA32F: view triangulation texels
 #define VKBTF_RENDER_BINDING_VIEW_LOOKUP 3   // usampler2DArray R32UI, 6 layers: view lookup cubemap faces
 #define VKBTF_RENDER_BINDING_LIGHT_GEOMETRY 4
@@ -45,7 +45,7 @@ VKBTF_STRUCT RenderFrame {
   vec4 forced_light;     // texture-space mode: local unit light direction (xyz), w = intensity
   vec4 uv_transform;     // (scale · cos r, scale · sin r, 0, 0): material uv = R(r) · s · mesh uv
   uvec4 counts;          // (light count, mode, material kind, components C)
-  uvec4 material;        // (views V, lights L, layers per view, weight texels per (view, light))
+  uvec4 material;        // (views V, lights L, layers per view, coefficient groups ceil((C+1)/4)); weight texels per (view, light): (groups + 1) / 2
   uvec4 tiling;          // tile set: (tile size T in texels, seed32, atlas width 4T, 0)
   uvec4 view_set;        // view directions: (triangles, hull edges, lookup cubemap face size, 0)
   uvec4 light_set;       // light directions: the same

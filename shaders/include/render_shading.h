@@ -21,7 +21,7 @@
 #include "render_tiling.h"
 #include "render_lod.h"
 layout(set = 0, binding = VKBTF_RENDER_BINDING_LAYERS) uniform sampler2DArray layers;
-layout(set = 0, binding = VKBTF_RENDER_BINDING_WEIGHTS) uniform samplerBuffer weights;
+layout(set = 0, binding = VKBTF_RENDER_BINDING_WEIGHTS) uniform usamplerBuffer weights;
 layout(set = 0, binding = VKBTF_RENDER_BINDING_VIEW_GEOMETRY) uniform samplerBuffer view_geometry;
 layout(set = 0, binding = VKBTF_RENDER_BINDING_VIEW_LOOKUP) uniform usampler2DArray view_lookup;
 layout(set = 0, binding = VKBTF_RENDER_BINDING_LIGHT_GEOMETRY) uniform samplerBuffer light_geometry;
@@ -110,7 +110,9 @@ mat4x3 light_coefficients(int view, int g, int count) {
     mat3 w;
     load_light(i, id, w);
     for (int j = 0; j < 3; ++j) {  // unrolled: a loop of 2 or 3 steps costs more here than a fetch of weight 0
-      vec4 beta = texelFetch(weights, (view * L + id[j]) * q + g);
+      uvec4 t = texelFetch(weights, (view * L + id[j]) * ((q + 1) / 2) + g / 2);
+      uvec2 h = (g & 1) == 0 ? t.xy : t.zw;
+      vec4 beta = vec4(unpackHalf2x16(h.x), unpackHalf2x16(h.y));
       cr += w[j].r * beta;
       cg += w[j].g * beta;
       cb += w[j].b * beta;
@@ -129,8 +131,32 @@ const int kGroups = (kC + 4) / 4;
 // C known when the pipeline is built: exactly ⌈3(C+1)/4⌉ layer fetches a view, every scalar of a
 // layer paired with its own component's coefficient (the loops unroll; all indices are constants).
 vec3 view_radiance_specialised(int view, vec2 coord, int count) {
+  // All groups' coefficients at once: one weight texel (8 halves, 2 groups) per light direction.
+  const int kTexels = (kGroups + 1) / 2;
+  int L = int(frame.material.y);
+  vec4 cr[kGroups], cg[kGroups], cb[kGroups];
+  for (int g = 0; g < kGroups; ++g) cr[g] = cg[g] = cb[g] = vec4(0.0);
+  for (int i = 0; i < count; ++i) {
+    ivec3 id;
+    mat3 w;
+    load_light(i, id, w);
+    for (int j = 0; j < 3; ++j)
+      for (int t = 0; t < kTexels; ++t) {
+        uvec4 u = texelFetch(weights, (view * L + id[j]) * kTexels + t);
+        for (int half_pair = 0; half_pair < 2; ++half_pair) {
+          int g = 2 * t + half_pair;
+          if (g < kGroups) {
+            uvec2 h = half_pair == 0 ? u.xy : u.zw;
+            vec4 beta = vec4(unpackHalf2x16(h.x), unpackHalf2x16(h.y));
+            cr[g] += w[j].r * beta;
+            cg[g] += w[j].g * beta;
+            cb[g] += w[j].b * beta;
+          }
+        }
+      }
+  }
   mat4x3 c[kGroups];
-  for (int g = 0; g < kGroups; ++g) c[g] = light_coefficients(view, g, count);
+  for (int g = 0; g < kGroups; ++g) c[g] = transpose(mat3x4(cr[g], cg[g], cb[g]));
   vec3 acc = vec3(0.0);
   for (int k = 0; k < kPerView; ++k) {
     vec4 t = fetch_layer(coord, view * kPerView + k);

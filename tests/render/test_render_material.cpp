@@ -28,16 +28,17 @@ TEST_CASE("render material: layers per view and sizes", "[render]") {
   CHECK(layers_per_view(1) == 2);   // 6 scalars
   CHECK(layers_per_view(5) == 5);   // 18 scalars: 5 layers instead of 6
   CHECK(layers_per_view(16) == 13);
-  CHECK(weight_texels_per_pair(3) == 1);  // mean + 3 weights
-  CHECK(weight_texels_per_pair(4) == 2);
-  CHECK(weight_texels_per_pair(7) == 2);
+  CHECK(weight_texels_per_pair(3) == 1);  // mean + 3 weights, 8 halves a texel
+  CHECK(weight_texels_per_pair(7) == 1);
+  CHECK(weight_texels_per_pair(8) == 2);
+  CHECK(weight_texels_per_pair(64) == 9);
   const MaterialGpuSize s = material_gpu_size(64, 32, 81, 81, 5, 1000);
   CHECK(s.layers == 81 * 5);
   CHECK(s.mip_levels == 7);
   // 64x32 + 32x16 + ... + 1x1 texels, 8 bytes each, per layer.
   const std::uint64_t texels = 2048 + 512 + 128 + 32 + 8 + 2 + 1;
   CHECK(s.layer_bytes == texels * 8 * 81 * 5);
-  CHECK(s.weight_bytes == 81u * 81u * 2u * 16u);
+  CHECK(s.weight_bytes == 81u * 81u * 1u * 16u);  // C = 5: 6 halves in one RGBA32UI texel per (view, light)
   CHECK(s.total_bytes() == s.layer_bytes + s.weight_bytes + 1000);
   // A materialised 1024² BTF at 81 views and C = 5 is ≈ 3.8 GiB... of layers (design.md §6 names
   // the 81 × 81-image case; here the per-view PCA layers of a 1024² material are 4.2 GiB with mips).

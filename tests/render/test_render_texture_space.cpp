@@ -1,5 +1,6 @@
 // Renderer exactness: the texture-space pass at sampled directions reproduces the decompressed
-// image (CompressedBtf::reconstruct) within the half storage rounding, and a flat quad seen
+// image (CompressedBtf::reconstruct) within the half storage rounding (layers and weights are
+// halves on the GPU), and a flat quad seen
 // straight down by an orthographic camera, lit by a directional light at sampled directions,
 // renders it within a stated rasterisation + filtering tolerance.
 #include <catch2/catch.hpp>
@@ -117,19 +118,30 @@ TEST_CASE("render texture space: between samples the render equals the CPU blend
   for (const auto& [v, l] : pairs) {
     const auto wv = views.locate(glm::dvec3(local_direction(v)));
     const auto wl = lights.locate(glm::dvec3(local_direction(l)));
-    Image want(16, 16);
+    Image want(16, 16), mag(16, 16);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         const double w = wv.weight[i] * wl.weight[j];
         if (w == 0) continue;
-        const Image img = file.reconstruct(static_cast<std::size_t>(wv.vertex[i]), static_cast<std::size_t>(wl.vertex[j]));
-        for (std::size_t k = 0; k < img.rgb.size(); ++k) want.rgb[k] += static_cast<float>(w * img.rgb[k]);
+        const auto vi = static_cast<std::size_t>(wv.vertex[i]), lj = static_cast<std::size_t>(wl.vertex[j]);
+        const Image img = file.reconstruct(vi, lj);
+        const Image m = stored_magnitude(file, vi, lj);
+        for (std::size_t k = 0; k < img.rgb.size(); ++k) {
+          want.rgb[k] += static_cast<float>(w * img.rgb[k]);
+          mag.rgb[k] += static_cast<float>(w * m.rgb[k]);
+        }
       }
     const Image got = render_texture_space_image(ctx, material, v, l);
-    const double tol = 1e-3 * test::mean_value(want) + 1e-6;
+    // The half storage rounding of the blended terms (layers and weights are halves on the GPU),
+    // and 1e-4 of the mean for the blend weights computed in float on the GPU, in double here.
+    const double mean = test::mean_value(want);
     INFO("view " << v.theta_deg << ", " << v.phi_deg << " light " << l.theta_deg << ", " << l.phi_deg << ": max |diff| "
-                 << test::max_abs_difference(got, want) << ", mean " << test::mean_value(want));
-    CHECK(test::max_abs_difference(got, want) <= tol);
+                 << test::max_abs_difference(got, want) << ", mean " << mean);
+    for (std::size_t k = 0; k < want.rgb.size(); ++k) {
+      const double d = std::abs(double(got.rgb[k]) - double(want.rgb[k]));
+      INFO("value " << k << ": " << got.rgb[k] << " vs " << want.rgb[k]);
+      REQUIRE(d <= kHalfUnit * mag.rgb[k] + 1e-4 * mean + 1e-6);
+    }
   }
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
