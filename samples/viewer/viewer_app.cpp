@@ -4,6 +4,7 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,7 @@
 #include "io/mesh.hpp"
 #include "io/srgb.hpp"
 #include "orbit_camera.hpp"
+#include "render/deferred.hpp"
 #include "render/headless.hpp"
 #include "render/renderer.hpp"
 #include "swapchain.hpp"
@@ -164,6 +166,21 @@ int run_viewer(const ViewerOptions& o) {
     ropt.frames_in_flight = o.frames_in_flight;
     ropt.draws_per_frame = 1;
     render::Renderer renderer(*ctx, ropt);
+    // The deferred renderer's G-buffer has the swapchain's size: rebuilt with it.
+    std::unique_ptr<render::DeferredRenderer> deferred;
+    auto make_deferred = [&] {
+      deferred.reset();
+      if (!o.deferred) return;
+      render::DeferredOptions dopt;
+      dopt.color_format = format.format;
+      dopt.width = swapchain.extent().width;
+      dopt.height = swapchain.extent().height;
+      dopt.max_lights = 1;
+      dopt.frames_in_flight = o.frames_in_flight;
+      dopt.draws_per_frame = 1;
+      deferred = std::make_unique<render::DeferredRenderer>(*ctx, dopt);
+    };
+    make_deferred();
     std::vector<render::MaterialGpu> materials;
     for (const std::string& m : o.materials) materials.push_back(open_material(*ctx, m));
     std::vector<render::MeshGpu> meshes;
@@ -206,8 +223,9 @@ int run_viewer(const ViewerOptions& o) {
         glfwWaitEvents();
         glfwGetFramebufferSize(window, &w, &h);
       }
-      swapchain.recreate(std::uint32_t(w), std::uint32_t(h));
+      swapchain.recreate(std::uint32_t(w), std::uint32_t(h));  // waits for the device to be idle
       make_present_semaphores();
+      make_deferred();
       input.resized = false;
     };
 
@@ -245,6 +263,7 @@ int run_viewer(const ViewerOptions& o) {
       VKBTF_CHECK(acquired == VK_SUCCESS || acquired == VK_SUBOPTIMAL_KHR, "Vulkan: cannot acquire a swapchain image");
       VKBTF_VK_CHECK(vkResetFences(ctx->device(), 1, &slot.done), "Vulkan: cannot reset a fence");
       renderer.begin_frame(std::uint32_t(frame % slots.size()));
+      if (deferred) deferred->begin_frame(std::uint32_t(frame % slots.size()));
 
       const VkExtent2D extent = swapchain.extent();
       const auto now = std::chrono::steady_clock::now();
@@ -291,7 +310,18 @@ int run_viewer(const ViewerOptions& o) {
       FrameTargets targets{swapchain.image(image), swapchain.view(image), swapchain.depth().handle(),
                            swapchain.depth().view(), extent};
       record_frame(slot.cmd, targets, overlay, last_frame ? &screenshot : nullptr, [&](VkCommandBuffer cmd) {
-        renderer.draw_mesh(cmd, materials[material], meshes[mesh], params);
+        if (deferred) {
+          deferred->begin_geometry(cmd);
+          deferred->draw_mesh(cmd, materials[material], meshes[mesh], params);
+          deferred->end_geometry(cmd);
+          const std::array<float, 4> clear{kBackground.float32[0], kBackground.float32[1], kBackground.float32[2],
+                                           kBackground.float32[3]};
+          deferred->resolve(cmd, targets.color_view, &clear);
+        } else {
+          record_forward_pass(cmd, targets, [&](VkCommandBuffer c) {
+            renderer.draw_mesh(c, materials[material], meshes[mesh], params);
+          });
+        }
       });
       VKBTF_VK_CHECK(vkEndCommandBuffer(slot.cmd), "Vulkan: cannot record a frame");
 

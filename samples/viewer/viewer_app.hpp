@@ -24,6 +24,7 @@ struct ViewerOptions {
   std::uint32_t resize_width = 0, resize_height = 0;  // resize the window to this at frame `frames / 2` (tests)
   bool vsync = true;
   std::uint32_t frames_in_flight = 2;
+  bool deferred = true;  // render::DeferredRenderer (G-buffer + resolve) or the forward render::Renderer
 };
 
 // Returns the process exit code: 0, or 3 when validation was on and reported messages.

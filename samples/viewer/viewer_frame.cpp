@@ -11,12 +11,8 @@ constexpr VkImageSubresourceRange kDepthRange{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0
 constexpr std::int32_t kOverlayOffset = 8;
 }  // namespace
 
-void record_frame(VkCommandBuffer cmd, const FrameTargets& t, const OverlayCopy& overlay, const gpu::Buffer* screenshot,
-                  const std::function<void(VkCommandBuffer)>& draw) {
+void record_forward_pass(VkCommandBuffer cmd, const FrameTargets& t, const std::function<void(VkCommandBuffer)>& draw) {
   using gpu::image_barrier;
-  image_barrier(cmd, t.color, kColorRange, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
   const VkPipelineStageFlags2 depth_stages =
       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
   image_barrier(cmd, t.depth, kDepthRange, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
@@ -28,7 +24,7 @@ void record_frame(VkCommandBuffer cmd, const FrameTargets& t, const OverlayCopy&
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  color.clearValue.color = {{0.02f, 0.02f, 0.025f, 1.0f}};
+  color.clearValue.color = kBackground;
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = t.depth_view;
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -48,6 +44,15 @@ void record_frame(VkCommandBuffer cmd, const FrameTargets& t, const OverlayCopy&
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   draw(cmd);
   vkCmdEndRendering(cmd);
+}
+
+void record_frame(VkCommandBuffer cmd, const FrameTargets& t, const OverlayCopy& overlay, const gpu::Buffer* screenshot,
+                  const std::function<void(VkCommandBuffer)>& render) {
+  using gpu::image_barrier;
+  image_barrier(cmd, t.color, kColorRange, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+  render(cmd);
 
   image_barrier(cmd, t.color, kColorRange, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,

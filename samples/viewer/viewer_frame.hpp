@@ -23,12 +23,20 @@ struct OverlayCopy {
   std::uint32_t width = 0, height = 0;  // already clipped to the target
 };
 
+// The viewer's clear colour (linear).
+inline constexpr VkClearColorValue kBackground{{0.02f, 0.02f, 0.025f, 1.0f}};
+
 // Records: swapchain image UNDEFINED → COLOR_ATTACHMENT_OPTIMAL (after the acquire semaphore's
-// wait at COLOR_ATTACHMENT_OUTPUT), depth UNDEFINED → DEPTH_ATTACHMENT_OPTIMAL (after the previous
-// frame's depth tests), vkCmdBeginRendering with clears, viewport and scissor, `draw`,
-// vkCmdEndRendering; then → TRANSFER_DST for the overlay at (8, 8); with `screenshot` the image
-// → TRANSFER_SRC and a copy into it (then a barrier to host reads); finally → PRESENT_SRC_KHR.
+// wait at COLOR_ATTACHMENT_OUTPUT), `render` (the passes that fill it, leaving it in that layout);
+// then → TRANSFER_DST for the overlay at (8, 8); with `screenshot` the image → TRANSFER_SRC and a
+// copy into it (then a barrier to host reads); finally → PRESENT_SRC_KHR.
 void record_frame(VkCommandBuffer cmd, const FrameTargets& targets, const OverlayCopy& overlay,
-                  const gpu::Buffer* screenshot, const std::function<void(VkCommandBuffer)>& draw);
+                  const gpu::Buffer* screenshot, const std::function<void(VkCommandBuffer)>& render);
+
+// The forward pass for record_frame: depth UNDEFINED → DEPTH_ATTACHMENT_OPTIMAL (after the
+// previous frame's depth tests), vkCmdBeginRendering with clears, viewport and scissor, `draw`
+// (the BTF renderer's draws), vkCmdEndRendering.
+void record_forward_pass(VkCommandBuffer cmd, const FrameTargets& targets,
+                         const std::function<void(VkCommandBuffer)>& draw);
 
 }  // namespace vkbtf::viewer

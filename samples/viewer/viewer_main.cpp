@@ -27,10 +27,14 @@ int main(int argc, char** argv) {
   std::string resize;
   app.add_option("--resize-to", resize, "WxH: resize the window half-way through --frames (exercises resizing)");
   app.add_option("--frames-in-flight", o.frames_in_flight, "frame slots")->check(CLI::Range(1u, 4u));
+  std::string shading = "deferred";
+  app.add_option("--shading", shading, "deferred (G-buffer, then BTF shading once per pixel) | forward")
+      ->check(CLI::IsMember({"deferred", "forward"}));
   bool no_vsync = false;
   app.add_flag("--no-vsync", no_vsync, "present with mailbox/immediate mode when available");
   CLI11_PARSE(app, argc, argv);
   o.vsync = !no_vsync;
+  o.deferred = shading == "deferred";
   if (!resize.empty() && (std::sscanf(resize.c_str(), "%ux%u", &o.resize_width, &o.resize_height) != 2 ||
                           o.resize_width < 16 || o.resize_height < 16 || o.frames == 0)) {
     std::fprintf(stderr, "vkbtf-viewer: --resize-to must be WxH (at least 16x16) and needs --frames N\n");
