@@ -128,10 +128,10 @@ const int kC = kSpecComponents > 0 ? kSpecComponents : 1;
 const int kPerView = (3 * (kC + 1) + 3) / 4;
 const int kGroups = (kC + 4) / 4;
 
-// C known when the pipeline is built: exactly ⌈3(C+1)/4⌉ layer fetches a view, every scalar of a
-// layer paired with its own component's coefficient (the loops unroll; all indices are constants).
-vec3 view_radiance_specialised(int view, vec2 coord, int count) {
-  // All groups' coefficients at once: one weight texel (8 halves, 2 groups) per light direction.
+// The light-combined coefficients of every group of a view when C is known (below): one weight
+// texel (8 halves, 2 groups) per light direction.
+mat4x3 spec_coefficients[kGroups];
+void combine_lights_specialised(int view, int count) {
   const int kTexels = (kGroups + 1) / 2;
   int L = int(frame.material.y);
   vec4 cr[kGroups], cg[kGroups], cb[kGroups];
@@ -155,14 +155,19 @@ vec3 view_radiance_specialised(int view, vec2 coord, int count) {
         }
       }
   }
-  mat4x3 c[kGroups];
-  for (int g = 0; g < kGroups; ++g) c[g] = transpose(mat3x4(cr[g], cg[g], cb[g]));
+  for (int g = 0; g < kGroups; ++g) spec_coefficients[g] = transpose(mat3x4(cr[g], cg[g], cb[g]));
+}
+
+// C known when the pipeline is built: exactly ⌈3(C+1)/4⌉ layer fetches a view, every scalar of a
+// layer paired with its own component's coefficient (the loops unroll; all indices are constants).
+vec3 view_radiance_specialised(int view, vec2 coord, int count) {
+  combine_lights_specialised(view, count);
   vec3 acc = vec3(0.0);
   for (int k = 0; k < kPerView; ++k) {
     vec4 t = fetch_layer(coord, view * kPerView + k);
     for (int i = 0; i < 4; ++i) {
       int s = 4 * k + i, comp = s / 3, ch = s % 3;
-      if (comp <= kC) acc[ch] += c[comp / 4][comp % 4][ch] * t[i];
+      if (comp <= kC) acc[ch] += spec_coefficients[comp / 4][comp % 4][ch] * t[i];
     }
   }
   return acc;
@@ -203,9 +208,18 @@ vec3 shade(vec3 v, vec2 coord, int count) {
 #if defined(VKBTF_PROFILE_LOCATE)
   radiance = view_w * vec3(view_id) + light_w0 * vec3(light_id0) + vec3(coord, 0.0);
 #elif defined(VKBTF_PROFILE_COEFFICIENTS)
-  for (int i = 0; i < 3; ++i)
-    for (int g = 0; g < int(frame.material.w); ++g)
-      radiance += view_w[i] * (light_coefficients(view_id[i], g, count) * vec4(1.0)) + vec3(coord, 0.0);
+  int views = any_light ? used_weights(view_w) : 0;  // the views of the full shader, without their layers
+  for (int i = 0; i < views; ++i) {
+    float wi = i == 0 ? view_w.x : (i == 1 ? view_w.y : view_w.z);
+    int v = i == 0 ? view_id.x : (i == 1 ? view_id.y : view_id.z);
+    if (kSpecComponents > 0) {
+      combine_lights_specialised(v, count);
+      for (int g = 0; g < kGroups; ++g) radiance += wi * (spec_coefficients[g] * vec4(1.0));
+    } else {
+      for (int g = 0; g < int(frame.material.w); ++g) radiance += wi * (light_coefficients(v, g, count) * vec4(1.0));
+    }
+  }
+  radiance += vec3(coord, 0.0);
 #elif defined(VKBTF_FETCH_IMPLICIT)
   for (int i = 0; i < 3; ++i) radiance += view_w[i] * view_radiance(view_id[i], coord, count);
 #else
