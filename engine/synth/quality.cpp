@@ -34,7 +34,8 @@ double gradient_magnitude(const ImageView& image, int x, int y) {
   return std::sqrt(sum);
 }
 
-double boundary_gradient_ratio(const ImageView& image, std::span<const unsigned char> mask) {
+std::optional<double> boundary_gradient_ratio_if_defined(const ImageView& image, std::span<const unsigned char> mask,
+                                                         std::string& why) {
   check_image(image, "boundary-gradient ratio");
   VKBTF_CHECK(mask.size() == static_cast<std::size_t>(image.width) * image.height,
               "boundary-gradient ratio: mask of " << mask.size() << " texels for a " << image.width << "x"
@@ -52,11 +53,23 @@ double boundary_gradient_ratio(const ImageView& image, std::span<const unsigned 
         ++n_off;
       }
     }
-  VKBTF_CHECK(n_on > 0 && n_off > 0, "boundary-gradient ratio: the mask covers " << n_on << " and leaves " << n_off
-                                                                                 << " texels with a gradient");
+  if (n_on == 0 || n_off == 0) {
+    why = "the mask covers " + std::to_string(n_on) + " and leaves " + std::to_string(n_off) + " texels with a gradient";
+    return std::nullopt;
+  }
   const double interior = off / static_cast<double>(n_off);
-  VKBTF_CHECK(interior > 0, "boundary-gradient ratio: the interior has no gradient");
+  if (!(interior > 0)) {
+    why = "the texels outside the mask have no gradient";
+    return std::nullopt;
+  }
   return on / static_cast<double>(n_on) / interior;
+}
+
+double boundary_gradient_ratio(const ImageView& image, std::span<const unsigned char> mask) {
+  std::string why;
+  const std::optional<double> ratio = boundary_gradient_ratio_if_defined(image, mask, why);
+  VKBTF_CHECK(ratio.has_value(), "boundary-gradient ratio: " << why);
+  return *ratio;
 }
 
 std::vector<unsigned char> dilate(std::span<const unsigned char> mask, int width, int height, int radius) {

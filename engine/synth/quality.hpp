@@ -3,7 +3,9 @@
 // to the exemplar. All work on any multi-channel float image.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "synth/atlas.hpp"
@@ -26,6 +28,10 @@ struct ImageView {
 // others (only texels with a defined gradient count). 1 means the masked boundaries are as
 // smooth as the rest. Throws vkbtf::Error when either set is empty or the mask size is wrong.
 [[nodiscard]] double boundary_gradient_ratio(const ImageView& image, std::span<const unsigned char> mask);
+// The same ratio, or nothing where it is undefined (the mask covers every texel with a gradient or
+// none, or the unmasked texels have no gradient); `why` then says which. Throws only on a wrong mask size.
+[[nodiscard]] std::optional<double> boundary_gradient_ratio_if_defined(const ImageView& image,
+                                                                       std::span<const unsigned char> mask, std::string& why);
 
 // Texels within Chebyshev distance `radius` of a non-zero texel of `mask` (width × height).
 [[nodiscard]] std::vector<unsigned char> dilate(std::span<const unsigned char> mask, int width, int height, int radius);

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <span>
+#include <string>
 
 #include "compress/compressed_file.hpp"
 #include "core/error.hpp"
@@ -33,7 +36,15 @@ struct Accumulator {
     hi = std::max(hi, x);
     ++n;
   }
-  [[nodiscard]] Statistic get() const { return n ? Statistic{sum / static_cast<double>(n), lo, hi} : Statistic{}; }
+  std::string why_not;  // why a value could not be measured (the first reason)
+  [[nodiscard]] Statistic get() const {
+    return n ? Statistic{sum / static_cast<double>(n), lo, hi, true} : Statistic{0, 0, 0, false};
+  }
+  void add_ratio(const ImageView& image, std::span<const unsigned char> mask) {
+    std::string why;
+    if (const std::optional<double> r = boundary_gradient_ratio_if_defined(image, mask, why)) add(*r);
+    else if (why_not.empty()) why_not = why;
+  }
 };
 
 std::vector<double> luminance(const Image& im) {
@@ -103,8 +114,8 @@ QualityReport measure_quality(const TileSet& tiles, const TileMap& map, const Co
     const Image source = exemplar.reconstruct(p.view, p.light);
     const ImageView tv{size, size, 3, tiling.rgb};
     const ImageView sv{source.width, source.height, 3, source.rgb};
-    seam.add(boundary_gradient_ratio(tv, seam_mask));
-    edge.add(boundary_gradient_ratio(tv, edge_mask));
+    seam.add_ratio(tv, seam_mask);
+    edge.add_ratio(tv, edge_mask);
     corr.add(autocorrelation_at_lag(tv, t));
     hist.add(histogram_distance(tv, sv));
     if (i == 0) {
@@ -119,6 +130,17 @@ QualityReport measure_quality(const TileSet& tiles, const TileMap& map, const Co
   }
   r.seam_gradient_ratio = seam.get();
   r.edge_gradient_ratio = edge.get();
+  auto note = [&](const char* figure, const char* mask, const Accumulator& a) {
+    if (a.why_not.empty()) return;
+    const std::size_t measured = a.n;
+    r.notes.push_back(std::string(figure) + (measured ? " measured at " + std::to_string(measured) + " of " +
+                                                            std::to_string(pairs.size()) + " pairs"
+                                                      : std::string(" not measurable")) +
+                      ": on the " + std::to_string(size) + "^2 tiling of tile size " + std::to_string(t) + ", " + mask +
+                      " (" + std::to_string(r.mask_radius) + " texels either side): " + a.why_not);
+  };
+  note("seam boundary-gradient ratio", "the seam mask", seam);
+  note("tile-edge boundary-gradient ratio", "the tile-edge mask", edge);
   r.autocorrelation = corr.get();
   r.histogram_distance = hist.get();
   return r;

@@ -31,6 +31,7 @@ struct DirectionPair {
 
 struct Statistic {
   double mean = 0, min = 0, max = 0;
+  bool measured = true;  // false: not defined on this tiling (QualityReport::notes says why)
 };
 
 struct QualityReport {
@@ -50,10 +51,14 @@ struct QualityReport {
   // exemplar and of the tiling over their common range [lo, hi].
   std::vector<double> exemplar_histogram, tiling_histogram;
   double histogram_lo = 0, histogram_hi = 0;
+  // One line per figure that could not be measured and why (e.g. at T = 8 the seam mask, 2 texels
+  // either side of every seam, covers the whole tiling, so there is no "elsewhere" to compare with).
+  std::vector<std::string> notes;
 };
 
 // Measures the tile set read back from its file against the compressed exemplar it came from;
-// `map` is the synthesis's TileMap (for the seam mask). `seed` chooses the tiling.
+// `map` is the synthesis's TileMap (for the seam mask). `seed` chooses the tiling. A boundary-gradient
+// ratio that is undefined on this tiling is left unmeasured with a note, not an error.
 [[nodiscard]] QualityReport measure_quality(const TileSet& tiles, const TileMap& map, const CompressedBtf& exemplar,
                                             std::uint64_t seed);
 

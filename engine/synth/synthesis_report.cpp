@@ -9,7 +9,10 @@
 namespace vkbtf::synth {
 namespace {
 
-nlohmann::json stat_json(const Statistic& s) { return {{"mean", s.mean}, {"min", s.min}, {"max", s.max}}; }
+nlohmann::json stat_json(const Statistic& s) {
+  if (!s.measured) return nullptr;
+  return {{"mean", s.mean}, {"min", s.min}, {"max", s.max}};
+}
 
 std::string line(const char* fmt, auto... args) {
   char b[512];
@@ -55,7 +58,8 @@ std::string SynthesisReport::to_json() const {
                     {"same_source_fraction_lag_T", q.same_source_fraction},
                     {"histogram_distance", stat_json(q.histogram_distance)},
                     {"histogram_figure", {{"luminance_lo", q.histogram_lo}, {"luminance_hi", q.histogram_hi},
-                                          {"exemplar", q.exemplar_histogram}, {"tiling", q.tiling_histogram}}}};
+                                          {"exemplar", q.exemplar_histogram}, {"tiling", q.tiling_histogram}}},
+                    {"notes", q.notes}};
   }
   j["scorer_gpu_seconds"] = scorer_gpu_seconds;
   j["seconds"] = {{"features", seconds.features}, {"search", seconds.search}, {"seams", seconds.seams},
@@ -90,12 +94,16 @@ std::string SynthesisReport::to_table() const {
   if (quality_measured) {
     const QualityReport& q = quality;
     s += line("quality on a %d^2 hashed tiling at %zu view/light pairs (mean [min, max]):\n", q.tiling_size, q.pairs);
-    auto row = [&](const char* name, const Statistic& st) { s += line("  %-32s %.4f [%.4f, %.4f]\n", name, st.mean, st.min, st.max); };
+    auto row = [&](const char* name, const Statistic& st) {
+      if (st.measured) s += line("  %-32s %.4f [%.4f, %.4f]\n", name, st.mean, st.min, st.max);
+      else s += line("  %-32s not measurable (see the note)\n", name);
+    };
     row("seam boundary-gradient ratio", q.seam_gradient_ratio);
     row("tile-edge boundary-gradient ratio", q.edge_gradient_ratio);
     row("autocorrelation at lag T", q.autocorrelation);
     row("histogram distance to exemplar", q.histogram_distance);
     s += line("  %-32s %.4f\n", "same-source fraction at lag T", q.same_source_fraction);
+    for (const std::string& n : q.notes) s += "  note: " + n + "\n";
   }
   s += line("pictures at view %zu (theta %g, phi %g), light %zu (theta %g, phi %g)\n", picture_pair.view, picture_pair.view_theta,
             picture_pair.view_phi, picture_pair.light, picture_pair.light_theta, picture_pair.light_phi);

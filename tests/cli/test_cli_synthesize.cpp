@@ -118,3 +118,40 @@ TEST_CASE("cli synthesize: bad inputs give clear errors and leave no output", "[
   for (const auto& e : fs::directory_iterator(dir.path())) left += e.path().filename() != "junk.exr";
   CHECK(left == 0);
 }
+
+TEST_CASE("cli synthesize: T = 8 on a 32^2 exemplar keeps the tile set and says which quality figure is not measurable",
+          "[cli][synth]") {
+  const fs::path input = test::compressed_material("leather", 32);
+  test::ScratchDir dir("cli-synth-t8");
+  const fs::path tiles = dir / "tiles.exr", report = dir / "report.json";
+  const auto r = run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "8", "--overlap", "1",
+                          "--tries", "8", "--seed", "2", "--backend", "cpu", "--report", report.string()});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const synth::TileSet set(tiles);
+  CHECK(set.tile_size() == 8);
+  std::ifstream in(report);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json& q = j["quality"];
+  REQUIRE(q["notes"].is_array());
+  REQUIRE_FALSE(q["notes"].empty());
+  // Every figure left null has its note (table, stderr and JSON); the others are numbers.
+  int unmeasured = 0;
+  for (const char* figure : {"seam_gradient_ratio", "edge_gradient_ratio"}) {
+    INFO(figure);
+    const std::string name = std::string(figure) == "seam_gradient_ratio" ? "seam boundary-gradient ratio"
+                                                                          : "tile-edge boundary-gradient ratio";
+    if (q[figure].is_null()) {
+      ++unmeasured;
+      CHECK(r.out.find(name + " not measurable:") != std::string::npos);
+      CHECK(r.err.find("note: " + name + " not measurable:") != std::string::npos);
+      CHECK(r.out.find("not measurable (see the note)") != std::string::npos);
+    } else {
+      CHECK(q[figure]["mean"].get<double>() > 0);
+    }
+  }
+  CHECK(unmeasured >= 1);
+  CHECK(static_cast<int>(q["notes"].size()) >= unmeasured);
+  CHECK(q["histogram_distance"]["mean"].get<double>() >= 0);
+  CHECK(q["autocorrelation_lag_T"]["mean"].is_number());
+}

@@ -31,6 +31,23 @@ TEST_CASE("synth quality: boundary-gradient ratio of a ramp with a step", "[synt
   CHECK(gradient_magnitude({W, H, 1, step}, 9, 0) == Approx(3.5));
   const std::vector<unsigned char> all(W * H, 1);
   CHECK_THROWS_WITH(boundary_gradient_ratio({W, H, 1, ramp}, all), Catch::Contains("leaves 0"));
+  // Where the ratio is undefined the _if_defined form says why instead of throwing.
+  std::string why;
+  CHECK(boundary_gradient_ratio_if_defined({W, H, 1, step}, mask, why) == Approx(2.5).epsilon(1e-12));
+  CHECK(why.empty());
+  CHECK_FALSE(boundary_gradient_ratio_if_defined({W, H, 1, ramp}, all, why).has_value());
+  CHECK(why == "the mask covers " + std::to_string((W - 1) * (H - 1)) + " and leaves 0 texels with a gradient");
+  const std::vector<unsigned char> none(W * H, 0);
+  CHECK_FALSE(boundary_gradient_ratio_if_defined({W, H, 1, ramp}, none, why).has_value());
+  CHECK(why.find("covers 0 and leaves") != std::string::npos);
+  const std::vector<float> flat_outside = [&] {
+    std::vector<float> v(W * H, 1.0f);
+    for (int y = 0; y < H; ++y) v[y * W + 9] = 2.0f;  // a gradient only inside the mask
+    return v;
+  }();
+  CHECK_FALSE(boundary_gradient_ratio_if_defined({W, H, 1, flat_outside}, mask, why).has_value());
+  CHECK(why == "the texels outside the mask have no gradient");
+  CHECK_THROWS_WITH(boundary_gradient_ratio({W, H, 1, flat_outside}, mask), Catch::Contains("no gradient"));
   const auto rows = tile_edge_mask(8, 12, 4, 1);  // column edge at 4, row edges at 4 and 8
   for (int y = 0; y < 12; ++y)
     for (int x = 0; x < 8; ++x) CHECK(rows[y * 8 + x] == (x == 3 || x == 4 || y == 3 || y == 4 || y == 7 || y == 8));
