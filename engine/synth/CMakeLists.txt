@@ -19,6 +19,7 @@ target_sources(vkbtf_engine PRIVATE
   tile_geometry.cpp
   tile_set.cpp
   tileset_reader.cpp
+  tileset_summary.cpp
   tileset_writer.cpp
   tiling.cpp
   tiling_output.cpp)

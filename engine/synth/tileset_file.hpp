@@ -99,6 +99,9 @@ class TileSet {
   // The atlas decompressed at one direction pair: m + Σ_k β(v,l,k) E_k in float, k = 1..C in order
   // (the compressed file's arithmetic).
   [[nodiscard]] Image reconstruct_atlas(std::size_t view, std::size_t light) const;
+  // A few lines for `vkbtf info`: kind and versions, T, colours, seed, atlas size, directions,
+  // components and storage, sizes in bytes, exemplar and diamonds, texel size, source and settings.
+  [[nodiscard]] std::string summary_text() const;
 
  private:
   struct State;

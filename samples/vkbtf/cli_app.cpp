@@ -46,7 +46,7 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   InfoOptions& info = line.info;
   auto* info_cmd = app.add_subcommand("info", "Describe the Vulkan device or a BTF file");
   info_cmd->add_flag("--device", info.device, "Print the device, driver, API version and the limits vkbtf relies on");
-  info_cmd->add_option("file", info.file, "A BTF file or image folder");
+  info_cmd->add_option("file", info.file, "A BTF file or image folder, a compressed file or a tile set");
 
   CompressCliOptions& comp = line.compress;
   auto* compress = app.add_subcommand("compress", "Per-view PCA of a BTF into a vkbtf compressed file");

@@ -1,5 +1,5 @@
 // `vkbtf info`: the Vulkan device and the limits the engine relies on (--device), or a summary of
-// a BTF (image folder, Bonn .btf).
+// a BTF (image folder, Bonn .btf, compressed file) or of a tile set.
 #include <cstdio>
 #include <filesystem>
 
@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "gpu/context.hpp"
+#include "synth/tileset_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -36,6 +37,10 @@ int run_info(const InfoOptions& o) {
     std::fputs(ctx->device_report().c_str(), stdout);
   }
   if (!o.file.empty()) {
+    if (synth::is_tile_set_file(o.file)) {
+      std::fputs(synth::TileSet(o.file).summary_text().c_str(), stdout);
+      return 0;
+    }
     const BtfFileKind kind = detect_btf_kind(o.file);
     if (kind == BtfFileKind::Compressed) {
       std::fputs(CompressedBtf(o.file).summary_text().c_str(), stdout);
