@@ -105,6 +105,11 @@ class CompressedBtf {
 // validation; never throws).
 [[nodiscard]] bool is_compressed_file(const std::filesystem::path& path);
 
+// For a file that starts with the OpenEXR magic number but cannot be opened as (multi-part)
+// OpenEXR, e.g. a truncated one: "PATH: problem" as the readers of compressed files and tile sets
+// would report it. Empty when the file opens, or is not an OpenEXR file at all (never throws).
+[[nodiscard]] std::string openexr_damage(const std::filesystem::path& path);
+
 // The decompressed BTF as a dataset: read_view(v) reconstructs the L images of view v.
 class CompressedBtfSource : public BtfSource {
  public:

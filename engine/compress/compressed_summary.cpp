@@ -1,14 +1,17 @@
-// Summaries of a compressed file for people and scripts (`vkbtf info FILE`), and the cheap
-// content check used to recognise a compressed file.
+// Summaries of a compressed file for people and scripts (`vkbtf info FILE`), the cheap content
+// check used to recognise a compressed file, and what is wrong with an OpenEXR file that does not open.
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfMultiPartInputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "compress/compressed_file.hpp"
 #include "compress/compressed_layout.hpp"
+#include "compress/layer_parts.hpp"
+#include "core/error.hpp"
 
 namespace vkbtf {
 namespace {
@@ -93,6 +96,23 @@ bool is_compressed_file(const std::filesystem::path& path) {
     return kind && kind->value() == compressed_layout::kKind;
   } catch (...) {
     return false;
+  }
+}
+
+std::string openexr_damage(const std::filesystem::path& path) {
+  try {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return {};
+    std::ifstream f(path, std::ios::binary);
+    unsigned char magic[4] = {0, 0, 0, 0};
+    f.read(reinterpret_cast<char*>(magic), 4);
+    if (f.gcount() != 4 || magic[0] != 0x76 || magic[1] != 0x2f || magic[2] != 0x31 || magic[3] != 0x01) return {};
+    (void)open_multipart_input(path);
+    return {};
+  } catch (const Error& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return path.string() + ": not a readable OpenEXR file: " + e.what();
   }
 }
 

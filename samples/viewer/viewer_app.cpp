@@ -35,7 +35,11 @@ constexpr std::uint32_t kOverlayMaxBytes = 64 * 1024 * 4;
 
 render::MaterialGpu open_material(const gpu::Context& ctx, const std::string& path) {
   if (synth::is_tile_set_file(path)) return render::MaterialGpu::from_tile_set(ctx, synth::TileSet(path));
-  VKBTF_CHECK(is_compressed_file(path), path << ": not a vkbtf compressed BTF or tile set (vkbtf.kind = compressed | tileset)");
+  if (!is_compressed_file(path)) {
+    const std::string damage = openexr_damage(path);  // a truncated or corrupt OpenEXR file says so
+    if (!damage.empty()) throw Error(damage);
+    throw file_error(path, "not a vkbtf compressed BTF or tile set (vkbtf.kind = compressed | tileset)");
+  }
   return render::MaterialGpu::from_compressed(ctx, CompressedBtf(path));
 }
 

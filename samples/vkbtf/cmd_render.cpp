@@ -64,8 +64,11 @@ int run_render(const RenderOptions& o) {
       VKBTF_CHECK(l.find(':') != std::string::npos, "render: light '" << l << "' must be dir:AZ,EL or point:X,Y,Z");
   VKBTF_CHECK(std::filesystem::exists(o.material), o.material << ": file not found");
   const bool tile_set = synth::is_tile_set_file(o.material);
-  VKBTF_CHECK(tile_set || is_compressed_file(o.material),
-              o.material << ": not a vkbtf compressed BTF or tile set (vkbtf.kind = compressed | tileset)");
+  if (!tile_set && !is_compressed_file(o.material)) {
+    const std::string damage = openexr_damage(o.material);  // a truncated or corrupt OpenEXR file says so
+    if (!damage.empty()) throw Error(damage);
+    throw file_error(o.material, "not a vkbtf compressed BTF or tile set (vkbtf.kind = compressed | tileset)");
+  }
   auto ctx = gpu::Context::create();
   std::unique_ptr<CompressedBtf> compressed;
   std::unique_ptr<synth::TileSet> tiles;

@@ -313,7 +313,10 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
   row("render: missing material", render(missing, {}), 1, named(missing, "not found"));
   row("render: a DFMF material (wrong kind)", render(P(good_btf), {}), 1, named(P(good_btf), "not a vkbtf compressed BTF or tile set"));
   row("render: a PNG material (wrong kind)", render(png_file, {}), 1, named(png_file, "not a vkbtf compressed BTF or tile set"));
-  row("render: truncated material", render(exr_cut_middle, {}), 1, named(exr_cut_middle, "not a vkbtf compressed BTF or tile set"));
+  row("render: truncated material", render(exr_cut_middle, {}), 1, named(exr_cut_middle, "OpenEXR header"));
+  row("render: material one byte short", render(exr_cut_end, {}), 1,
+      named(exr_cut_end, "weights part: cannot read (truncated or corrupt file?)"));
+  row("render: truncated tile set", render(tiles_cut, {}), 1, named(tiles_cut, "truncated"));
   row("render: NaN weights", render(exr_nan, {}), 1, named(exr_nan, "non-finite"));
   row("render: a material of 2 views (cannot be triangulated)", render(P(good_exr), {}), 1,
       named(P(good_exr), "2 directions cannot be triangulated"));
