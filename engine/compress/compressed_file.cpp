@@ -37,8 +37,8 @@ std::vector<Imf::Header> make_headers(const CompressedHeader& h) {
       header.insert(layout::kAttrWidth, Imf::IntAttribute(h.info.width));
       header.insert(layout::kAttrHeight, Imf::IntAttribute(h.info.height));
       insert_layer_attributes(header, h.info.views, h.info.lights, h.components, h.storage);
-      header.insert(layout::kAttrSource, Imf::StringAttribute(h.info.source));
-      header.insert(layout::kAttrSettings, Imf::StringAttribute(h.settings));
+      header.insert(layout::kAttrSource, Imf::StringAttribute(valid_utf8_text(h.info.source)));
+      header.insert(layout::kAttrSettings, Imf::StringAttribute(valid_utf8_text(h.settings)));
       if (h.info.texel_size_mm > 0) header.insert(layout::kAttrTexelSize, Imf::DoubleAttribute(h.info.texel_size_mm));
     }
     headers.push_back(std::move(header));

@@ -52,7 +52,8 @@ std::string CompressedBtf::summary_json() const {
   j["dropped_components"] = total_dropped(*this);
   if (error_known(*this)) j["relative_error"] = relative_error();
   else j["relative_error"] = nullptr;
-  return j.dump(2);
+  // Paths and sources need not be UTF-8 (a file name is bytes): invalid bytes become U+FFFD.
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string CompressedBtf::summary_text() const {

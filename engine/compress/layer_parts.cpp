@@ -41,32 +41,38 @@ const A& attribute(const fs::path& path, const Imf::Header& h, const char* name,
   return *a;
 }
 
-// RFC 3629 UTF-8: no overlong forms, no surrogates, nothing past U+10FFFF.
+// The length of the RFC 3629 UTF-8 sequence at s[i] (no overlong forms, no surrogates, nothing
+// past U+10FFFF), 0 where none starts.
+std::size_t utf8_sequence_at(const std::string& s, std::size_t i) {
+  const auto b = static_cast<unsigned char>(s[i]);
+  std::size_t n = 0;              // continuation bytes
+  std::uint32_t cp = b, min = 0;  // code point, smallest one allowed for that length
+  if (b >= 0x80) {
+    if ((b & 0xE0) == 0xC0) {
+      n = 1, cp = b & 0x1Fu, min = 0x80;
+    } else if ((b & 0xF0) == 0xE0) {
+      n = 2, cp = b & 0x0Fu, min = 0x800;
+    } else if ((b & 0xF8) == 0xF0) {
+      n = 3, cp = b & 0x07u, min = 0x10000;
+    } else {
+      return 0;
+    }
+  }
+  if (n > s.size() - i - 1) return 0;
+  for (std::size_t k = 1; k <= n; ++k) {
+    const auto c = static_cast<unsigned char>(s[i + k]);
+    if ((c & 0xC0) != 0x80) return 0;
+    cp = (cp << 6) | (c & 0x3Fu);
+  }
+  if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
+  return n + 1;
+}
+
 bool valid_utf8(const std::string& s) {
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const auto b = static_cast<unsigned char>(s[i]);
-    std::size_t n = 0;            // continuation bytes
-    std::uint32_t cp = b, min = 0;  // code point, smallest one allowed for that length
-    if (b >= 0x80) {
-      if ((b & 0xE0) == 0xC0) {
-        n = 1, cp = b & 0x1Fu, min = 0x80;
-      } else if ((b & 0xF0) == 0xE0) {
-        n = 2, cp = b & 0x0Fu, min = 0x800;
-      } else if ((b & 0xF8) == 0xF0) {
-        n = 3, cp = b & 0x07u, min = 0x10000;
-      } else {
-        return false;
-      }
-    }
-    if (n > s.size() - i - 1) return false;
-    for (std::size_t k = 1; k <= n; ++k) {
-      const auto c = static_cast<unsigned char>(s[i + k]);
-      if ((c & 0xC0) != 0x80) return false;
-      cp = (cp << 6) | (c & 0x3Fu);
-    }
-    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
-    i += n + 1;
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = utf8_sequence_at(s, i);
+    if (n == 0) return false;
+    i += n;
   }
   return true;
 }
@@ -103,6 +109,22 @@ DirectionSet parse_directions(const fs::path& path, const std::string& text, int
   if (!in.eof() || static_cast<int>(dirs.size()) != count)
     throw file_error(path, std::string(what) + " list does not hold " + std::to_string(count) + " directions");
   return DirectionSet(name, std::move(dirs));
+}
+
+std::string valid_utf8_text(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8_sequence_at(text, i);
+    if (n == 0) {
+      out += "\xEF\xBF\xBD";  // U+FFFD for the byte that starts no sequence
+      ++i;
+    } else {
+      out.append(text, i, n);
+      i += n;
+    }
+  }
+  return out;
 }
 
 int int_attribute(const fs::path& path, const Imf::Header& h, const char* name) {

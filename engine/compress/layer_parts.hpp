@@ -48,6 +48,10 @@ inline constexpr const char* kChannelSuffix[3] = {".R", ".G", ".B"};
 [[nodiscard]] DirectionSet parse_directions(const std::filesystem::path& path, const std::string& text, int count,
                                             const std::string& name, const char* what);
 
+// `text` with every byte that starts no valid UTF-8 sequence replaced by U+FFFD: the text
+// attributes are written through it (a path is bytes; the readers accept only UTF-8).
+[[nodiscard]] std::string valid_utf8_text(const std::string& text);
+
 // Typed attributes of a header: vkbtf::Error "PATH: missing or mistyped attribute NAME (TYPE)";
 // a string that is not UTF-8 is "PATH: attribute NAME is not UTF-8 text".
 [[nodiscard]] int int_attribute(const std::filesystem::path& path, const Imf::Header& h, const char* name);

@@ -190,7 +190,7 @@ std::string CompressReport::to_json() const {
   j["seconds"] = {{"read", seconds.read},       {"gram", seconds.gram},   {"eigen", seconds.eigen},
                   {"project", seconds.project}, {"error", seconds.error}, {"write", seconds.write},
                   {"total", seconds.total}};
-  return j.dump(2);
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);  // a non-UTF-8 source: U+FFFD
 }
 
 std::string CompressReport::to_table() const {

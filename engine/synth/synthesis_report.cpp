@@ -66,7 +66,7 @@ std::string SynthesisReport::to_json() const {
                   {"interiors", seconds.interiors},
                   {"atlas", seconds.atlas},       {"write", seconds.write},   {"quality", seconds.quality},
                   {"pictures", seconds.pictures}, {"total", seconds.total}};
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";  // non-UTF-8 paths: U+FFFD
 }
 
 std::string SynthesisReport::to_table() const {

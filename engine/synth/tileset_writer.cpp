@@ -43,10 +43,10 @@ void insert_file_attributes(Imf::Header& header, const TileSetHeader& h) {
   header.insert(layout::kAttrExemplarWidth, Imf::IntAttribute(h.exemplar_width));
   header.insert(layout::kAttrExemplarHeight, Imf::IntAttribute(h.exemplar_height));
   insert_layer_attributes(header, h.views, h.lights, h.components, h.storage);
-  header.insert(layout::kAttrSource, Imf::StringAttribute(h.source));
-  header.insert(layout::kAttrSourceBtf, Imf::StringAttribute(h.source_btf));
+  header.insert(layout::kAttrSource, Imf::StringAttribute(valid_utf8_text(h.source)));
+  header.insert(layout::kAttrSourceBtf, Imf::StringAttribute(valid_utf8_text(h.source_btf)));
   if (h.texel_size_mm > 0) header.insert(layout::kAttrTexelSize, Imf::DoubleAttribute(h.texel_size_mm));
-  header.insert(layout::kAttrSettings, Imf::StringAttribute(h.settings));
+  header.insert(layout::kAttrSettings, Imf::StringAttribute(valid_utf8_text(h.settings)));
 }
 
 void check_header(const fs::path& target, const TileSetHeader& h) {

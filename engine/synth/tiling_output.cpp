@@ -40,7 +40,7 @@ std::size_t write_tiling(const TileSet& tiles, int width, int height, std::uint6
   settings["hash_version"] = th.hash_version;
   settings["tile_size"] = th.tile_size;
   settings["exemplar_source"] = th.source;
-  header.settings = settings.dump();
+  header.settings = settings.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);  // non-UTF-8 paths: U+FFFD
   CompressedWriter writer(out, header);
   const std::vector<std::uint32_t> map = tiling_atlas_map(th.tile_size, width, height, seed);
   const std::size_t lights = th.lights.size();

@@ -155,3 +155,28 @@ TEST_CASE("cli synthesize: T = 8 on a 32^2 exemplar keeps the tile set and says 
   CHECK(q["histogram_distance"]["mean"].get<double>() >= 0);
   CHECK(q["autocorrelation_lag_T"]["mean"].is_number());
 }
+
+TEST_CASE("cli synthesize and tile: file names that are not UTF-8 reach the JSON report and settings as U+FFFD", "[cli][synth]") {
+  test::ScratchDir dir("cli-synth-utf8");
+  const fs::path input = dir / std::string("leather-\xfd.exr");
+  fs::copy_file(test::compressed_material("leather", 32), input);
+  const fs::path tiles = dir / std::string("tiles-\xff.exr"), report = dir / "report.json";
+  const auto r = run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "8", "--overlap", "1",
+                          "--tries", "4", "--backend", "cpu", "--report", report.string()});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(report);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  CHECK(j["output"] == (dir / "tiles-\xef\xbf\xbd.exr").string());
+  CHECK(j["input"] == (dir / "leather-\xef\xbf\xbd.exr").string());
+  // The tile set's text attributes are UTF-8 (its reader refuses anything else).
+  CHECK(synth::TileSet(tiles).header().source == (dir / "leather-\xef\xbf\xbd.exr").string());
+  const fs::path tiled = dir / std::string("tiled-\xfe.exr");
+  const auto t = run_cli({"--quiet", "tile", tiles.string(), "--size", "16x16", "--out", tiled.string()});
+  INFO(t.out << t.err);
+  REQUIRE(t.exit_code == 0);
+  const CompressedBtf file(tiled);
+  const nlohmann::json settings = nlohmann::json::parse(file.header().settings);
+  CHECK(settings["tile_set"] == (dir / "tiles-\xef\xbf\xbd.exr").string());
+  CHECK(nlohmann::json::parse(file.summary_json())["path"] == (dir / "tiled-\xef\xbf\xbd.exr").string());
+}

@@ -7,8 +7,11 @@
 #include <cstring>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "compress/compressed_file.hpp"
 #include "compress/pca.hpp"
+#include "compress/report.hpp"
 #include "core/error.hpp"
 #include "support.hpp"
 #include "synthetic_btf.hpp"
@@ -230,4 +233,25 @@ TEST_CASE("compressed file: failed writes leave no file and an existing output u
     CHECK(read_text(out) == "old contents");
     CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 1);
   }
+}
+
+TEST_CASE("compressed file: the JSON summary and report of a file whose name is not UTF-8 do not throw", "[compress]") {
+  ScratchDir dir("cfile-utf8");
+  SyntheticBtf btf;
+  // Latin-1 "café" and a lone 0xff: valid file-name bytes on Linux, invalid UTF-8.
+  const fs::path out = dir.path() / std::string("caf\xe9-\xff.exr");
+  const CompressReport report = compress_btf_to_file(btf, cpu_options(2, Storage::Half), out);
+  const CompressedBtf f(out);
+  std::string text;
+  REQUIRE_NOTHROW(text = f.summary_json());
+  const nlohmann::json j = nlohmann::json::parse(text);  // valid UTF-8 JSON
+  const std::string replacement = "\xef\xbf\xbd";        // U+FFFD for each invalid byte
+  CHECK(j["path"].get<std::string>() == (dir.path() / ("caf" + replacement + "-" + replacement + ".exr")).string());
+  CHECK(j["components"] == 2);
+  // The compression report of a source named with invalid bytes, too.
+  CompressReport named = report;
+  named.source = std::string("scan-\xff.btf");
+  std::string report_json;
+  REQUIRE_NOTHROW(report_json = named.to_json());
+  CHECK(nlohmann::json::parse(report_json)["source"] == "scan-" + replacement + ".btf");
 }
