@@ -1,11 +1,13 @@
-// vkbtf-viewer under a virtual X server (xvfb-run; the test is skipped with a message where it is
-// absent): a few frames with validation on, switching materials and meshes; the screenshot shows
-// the object over the clear colour and the frame-time overlay, and no validation message arrived.
+// vkbtf-viewer under a virtual X server (xvfb-run; where it is absent the test is skipped with a
+// message, or fails when VKBTF_REQUIRE_XVFB=1, as in CI): a few frames with validation on,
+// switching materials and meshes; the screenshot shows the object over the clear colour and the
+// frame-time overlay, and no validation message arrived.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <string>
 
 #include "compress/compressed_file.hpp"
 #include "io/image_io.hpp"
@@ -27,10 +29,16 @@ bool on_path(const std::string& name) {
   return false;
 }
 
+bool xvfb_required() {
+  const char* v = std::getenv("VKBTF_REQUIRE_XVFB");
+  return v != nullptr && std::string(v) == "1";
+}
+
 }  // namespace
 
 TEST_CASE("viewer: frames under Xvfb with two materials and meshes, screenshot and clean validation", "[viewer][gpu]") {
   if (!on_path("xvfb-run")) {
+    if (xvfb_required()) FAIL("xvfb-run is not installed (Debian package xvfb) and VKBTF_REQUIRE_XVFB=1 requires the viewer test");
     WARN("skipped: xvfb-run is not installed (Debian package xvfb)");
     return;
   }
@@ -67,4 +75,20 @@ TEST_CASE("viewer: frames under Xvfb with two materials and meshes, screenshot a
   for (int y = 8; y < 8 + 14; ++y)
     for (int x = 8; x < 200; ++x) white += pixel(x, y, 0) == 1.0f && pixel(x, y, 1) == 1.0f;
   CHECK(white > 100);
+}
+
+TEST_CASE("viewer: without xvfb-run the viewer test is skipped, or fails when VKBTF_REQUIRE_XVFB=1", "[viewer]") {
+  // This test program again, running only the viewer test, with a PATH that holds no xvfb-run
+  // (the compact reporter: one line per message, unwrapped).
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string only = "viewer: frames under Xvfb*";  // the test above (a comma would split the filter)
+  const test::CliResult skipped = test::run_program("env", {"-u", "VKBTF_REQUIRE_XVFB", "PATH=/nonexistent", self, only, "-r", "compact"});
+  INFO("skipped:\n" << skipped.out << skipped.err);
+  CHECK(skipped.exit_code == 0);
+  CHECK(skipped.out.find("skipped: xvfb-run is not installed") != std::string::npos);
+  const test::CliResult required = test::run_program("env", {"VKBTF_REQUIRE_XVFB=1", "PATH=/nonexistent", self, only, "-r", "compact"});
+  INFO("required:\n" << required.out << required.err);
+  CHECK(required.signal == 0);
+  CHECK(required.exit_code != 0);
+  CHECK(required.out.find("VKBTF_REQUIRE_XVFB=1 requires the viewer test") != std::string::npos);
 }
