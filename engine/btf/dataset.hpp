@@ -31,6 +31,11 @@ class BtfSource {
   [[nodiscard]] virtual std::vector<Image> read_view(std::size_t view) = 0;
   // One image; the default reads the whole view.
   [[nodiscard]] virtual Image read_image(std::size_t view, std::size_t light);
+  // True when read_view may be called from a thread other than the caller's while the caller goes
+  // on with other work, one call at a time (what a reader that decodes the next view ahead needs):
+  // file readers. False (the default) where it must not, e.g. a source that submits to the GPU
+  // device its consumer also uses.
+  [[nodiscard]] virtual bool concurrent_reads() const { return false; }
 };
 
 // Receives a BTF one view at a time, in any order; finish() makes the output whole (atomically).

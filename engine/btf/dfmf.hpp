@@ -57,6 +57,7 @@ class DfmfSource : public BtfSource {
   // One image, decoding only its U rows.
   [[nodiscard]] Image read_image(std::size_t view, std::size_t light) override;
   [[nodiscard]] const DfmfHeader& header() const;
+  [[nodiscard]] bool concurrent_reads() const override { return true; }  // a memory-mapped file
 
  private:
   struct Impl;

@@ -37,6 +37,7 @@ class ImageFolderSource : public BtfSource {
   [[nodiscard]] std::vector<Image> read_view(std::size_t view) override;
   [[nodiscard]] Image read_image(std::size_t view, std::size_t light) override;
   [[nodiscard]] const std::filesystem::path& image_path(std::size_t view, std::size_t light) const;
+  [[nodiscard]] bool concurrent_reads() const override { return true; }  // files decoded on the CPU
 
  private:
   Image read_checked(std::size_t view, std::size_t light) const;

@@ -54,17 +54,19 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
 
   StageSeconds sec;
   ReportAccumulator acc;
-  // With read_ahead the next view is read on its own thread (std::async: an exception reaches
-  // get(); a pending read is waited for when the loop is left by an error).
+  // Reading ahead, the next view is read on its own thread (std::async: an exception reaches
+  // get(); a pending read is waited for when the loop is left by an error); only where the
+  // source allows read_view on another thread.
+  const bool ahead = options.read_ahead && source.concurrent_reads();
   std::future<std::vector<Image>> next;
   auto start_read = [&](std::size_t v) {
     next = std::async(std::launch::async, [&source, v] { return source.read_view(v); });
   };
-  if (options.read_ahead && info.views.size() > 0) start_read(0);
+  if (ahead && info.views.size() > 0) start_read(0);
   for (std::size_t v = 0; v < info.views.size(); ++v) {
     auto t = Clock::now();  // read: the time spent reading, or waiting for the read ahead
-    const std::vector<Image> images = options.read_ahead ? next.get() : source.read_view(v);
-    if (options.read_ahead && v + 1 < info.views.size()) start_read(v + 1);
+    const std::vector<Image> images = ahead ? next.get() : source.read_view(v);
+    if (ahead && v + 1 < info.views.size()) start_read(v + 1);
     sec.read += seconds_since(t);
     const std::string where = info.source + " (view " + std::to_string(v) + ")";
     VKBTF_CHECK(images.size() == info.lights.size(),

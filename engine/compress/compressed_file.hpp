@@ -118,6 +118,7 @@ class CompressedBtfSource : public BtfSource {
   [[nodiscard]] std::vector<Image> read_view(std::size_t view) override;
   [[nodiscard]] Image read_image(std::size_t view, std::size_t light) override;
   [[nodiscard]] const CompressedBtf& file() const { return file_; }
+  [[nodiscard]] bool concurrent_reads() const override { return true; }  // one open file, one call at a time
 
  private:
   CompressedBtf file_;

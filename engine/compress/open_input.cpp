@@ -29,6 +29,7 @@ class PvfSource : public BtfSource {
     for (std::size_t l = 0; l < info().lights.size(); ++l) images.push_back(pca.reconstruct(static_cast<int>(l)));
     return images;
   }
+  [[nodiscard]] bool concurrent_reads() const override { return true; }  // a file decoded on the CPU
 
  private:
   PvfReader reader_;

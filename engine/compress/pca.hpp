@@ -38,9 +38,9 @@ struct CompressOptions {
   double drop_ratio = 1e-7;      // components with λ_k < drop_ratio · λ_1 are dropped
   gpu::Context* gpu_context = nullptr;  // the device of the GPU backend; null: one from the environment
   // Reads view v + 1 on a second thread while view v is compressed (two views' images in memory
-  // instead of one). The source's read_view is then called from that thread, one call at a time;
-  // leave it off for a source that must be read from the calling thread.
-  bool read_ahead = false;
+  // instead of one) where the source allows it (BtfSource::concurrent_reads: its read_view is then
+  // called from that thread, one call at a time). false: always read on the calling thread.
+  bool read_ahead = true;
 };
 
 // Throws vkbtf::Error "components must be in 1..L-1 (L = n)" when C is out of range.

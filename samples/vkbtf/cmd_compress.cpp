@@ -80,7 +80,6 @@ CompressReport compress_to(BtfSource& source, const fs::path& input, const fs::p
   opts.components = components;
   opts.storage = storage_from_string(storage);
   opts.backend = backend_from_string(backend);
-  opts.read_ahead = true;  // the inputs are files: the next view is decoded while this one is compressed
   try {
     check_components(components, source.info().lights.size());
   } catch (const Error& e) {

@@ -50,6 +50,7 @@ void round_trip(const fs::path& p, int w, int h, const DirectionSet& views, cons
     writer.finish();
   }
   DfmfSource src(p);
+  CHECK(src.concurrent_reads());  // a file: may be read ahead on another thread
   CHECK(src.info().width == w);
   CHECK(src.info().height == h);
   CHECK(src.info().views == views);

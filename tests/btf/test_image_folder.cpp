@@ -70,6 +70,7 @@ TEST_CASE("image folder: EXR writer -> reader is exact, with the names of format
   CHECK(fs::is_regular_file(dir / "btf" / "tv030_pv060" / "tl000_pl000_tv030_pv060.exr"));
   CHECK(fs::is_regular_file(dir / "btf" / "tv000_pv000" / "tl060_pl300_tv000_pv000.exr"));
   ImageFolderSource src(dir / "btf");
+  CHECK(src.concurrent_reads());  // files: may be read ahead on another thread
   REQUIRE(src.info().width == 5);
   REQUIRE(src.info().height == 4);
   CHECK(src.info().views == test13());

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <mutex>
+#include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "btf/dataset.hpp"
@@ -44,6 +47,10 @@ class SyntheticBtf : public BtfSource {
   }
   const BtfInfo& info() const override { return info_; }
   std::vector<Image> read_view(std::size_t view) override {
+    {
+      const std::lock_guard<std::mutex> lock(threads_mutex_);
+      reader_threads_.insert(std::this_thread::get_id());
+    }
     ++reads_;
     if (fail_at_view_ >= 0 && view == static_cast<std::size_t>(fail_at_view_))
       throw Error(info_.source + ": simulated read failure at view " + std::to_string(view));
@@ -54,6 +61,18 @@ class SyntheticBtf : public BtfSource {
   // Makes read_view(v) throw a vkbtf::Error (a source that fails part-way).
   void fail_at_view(int v) { fail_at_view_ = v; }
   int reads() const { return reads_; }
+  // What concurrent_reads() says (false by default, as for BtfSource).
+  void allow_concurrent_reads(bool allow) { concurrent_ = allow; }
+  bool concurrent_reads() const override { return concurrent_; }
+  // The threads read_view was called on since the last clear.
+  std::set<std::thread::id> reader_threads() const {
+    const std::lock_guard<std::mutex> lock(threads_mutex_);
+    return reader_threads_;
+  }
+  void clear_reader_threads() {
+    const std::lock_guard<std::mutex> lock(threads_mutex_);
+    reader_threads_.clear();
+  }
 
   Image image(std::size_t view, std::size_t light) const {
     const glm::dvec3 d = info_.lights[light].vec();
@@ -80,6 +99,9 @@ class SyntheticBtf : public BtfSource {
   BtfInfo info_;
   int fail_at_view_ = -1;
   int reads_ = 0;
+  bool concurrent_ = false;
+  mutable std::mutex threads_mutex_;
+  std::set<std::thread::id> reader_threads_;
 };
 
 }  // namespace vkbtf::test

@@ -82,6 +82,7 @@ TEST_CASE("compressed file: write then read gives identical arrays and attribute
     CHECK(f.relative_error() == Approx(report.relative_error).epsilon(1e-5));
 
     CompressedBtfSource decompressed(out);
+    CHECK(decompressed.concurrent_reads());
     double sum_rmse = 0, max_rmse = 0;
     for (std::size_t v = 0; v < btf.info().views.size(); ++v) {
       const std::vector<Image> images = btf.read_view(v);

@@ -4,6 +4,8 @@
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <set>
+#include <thread>
 
 #include "compress/compressed_file.hpp"
 #include "compress/pca.hpp"
@@ -171,11 +173,28 @@ TEST_CASE("pca: reading ahead gives the same file and report, and a failed read 
   SyntheticOptions so;
   so.views = make_ring_set("test5", {{0, 1}, {30, 2}, {60, 2}});
   SyntheticBtf btf(so);
+  const std::thread::id caller = std::this_thread::get_id();
   CompressOptions o = cpu_options(4, Storage::Half);
+  CHECK(o.read_ahead);  // on by default, used where the source allows it
+  // A source that forbids reads from another thread is read on the calling thread only.
+  REQUIRE_FALSE(btf.concurrent_reads());
   const CompressReport plain = compress_btf_to_file(btf, o, dir / "plain.exr");
-  o.read_ahead = true;
+  CHECK(btf.reader_threads() == std::set<std::thread::id>{caller});
+  // One that allows them is read ahead, on another thread; the results are byte-identical.
+  btf.allow_concurrent_reads(true);
+  btf.clear_reader_threads();
   const CompressReport ahead = compress_btf_to_file(btf, o, dir / "ahead.exr");
-  CHECK(btf.reads() == 10);  // every view read exactly once per compression
+  REQUIRE(btf.reader_threads().size() >= 1);
+  CHECK(btf.reader_threads().count(caller) == 0);
+  // read_ahead = false overrides: the calling thread again.
+  CompressOptions off = o;
+  off.read_ahead = false;
+  btf.clear_reader_threads();
+  const CompressReport not_ahead = compress_btf_to_file(btf, off, dir / "not-ahead.exr");
+  CHECK(btf.reader_threads() == std::set<std::thread::id>{caller});
+  CHECK(vkbtf::test::read_bytes(dir / "not-ahead.exr") == vkbtf::test::read_bytes(dir / "plain.exr"));
+  CHECK(not_ahead.relative_error == plain.relative_error);
+  CHECK(btf.reads() == 15);  // every view read exactly once per compression
   CHECK(ahead.relative_error == plain.relative_error);
   CHECK(ahead.psnr_srgb_min == plain.psnr_srgb_min);
   CHECK(vkbtf::test::read_bytes(dir / "ahead.exr") == vkbtf::test::read_bytes(dir / "plain.exr"));

@@ -39,6 +39,9 @@ TEST_CASE("generator: the GPU backend equals the CPU reference", "[generator][gp
     INFO(name);
     GeneratedBtf gpu_btf({name, 2, 24}, test13(), test13(), GeneratorBackend::Gpu, &ctx);
     GeneratedBtf cpu_btf({name, 2, 24}, test13(), test13(), GeneratorBackend::Cpu);
+    // Only the CPU backend may be read ahead on another thread (the GPU one shares the device).
+    CHECK_FALSE(gpu_btf.concurrent_reads());
+    CHECK(cpu_btf.concurrent_reads());
     double max_rel = 0, sum_abs = 0;
     std::size_t values = 0, outliers = 0;
     for (const std::size_t v : {std::size_t{0}, std::size_t{4}, std::size_t{9}}) {

@@ -118,6 +118,7 @@ GeneratedBtf::~GeneratedBtf() = default;
 const BtfInfo& GeneratedBtf::info() const { return impl_->info; }
 const ProceduralMaterial& GeneratedBtf::material() const { return impl_->material; }
 GeneratorBackend GeneratedBtf::backend() const { return impl_->backend; }
+bool GeneratedBtf::concurrent_reads() const { return impl_->backend == GeneratorBackend::Cpu; }
 
 std::vector<Image> GeneratedBtf::read_view(std::size_t view) {
   Impl& m = *impl_;
