@@ -105,6 +105,11 @@ class CompressedBtf {
 // validation; never throws).
 [[nodiscard]] bool is_compressed_file(const std::filesystem::path& path);
 
+// For a file that starts with the OpenEXR magic number but cannot be opened as (multi-part)
+// OpenEXR, e.g. a truncated one: "PATH: problem" as the readers of compressed files and tile sets
+// would report it. Empty when the file opens, or is not an OpenEXR file at all (never throws).
+[[nodiscard]] std::string openexr_damage(const std::filesystem::path& path);
+
 // The decompressed BTF as a dataset: read_view(v) reconstructs the L images of view v.
 class CompressedBtfSource : public BtfSource {
  public:
@@ -113,6 +118,7 @@ class CompressedBtfSource : public BtfSource {
   [[nodiscard]] std::vector<Image> read_view(std::size_t view) override;
   [[nodiscard]] Image read_image(std::size_t view, std::size_t light) override;
   [[nodiscard]] const CompressedBtf& file() const { return file_; }
+  [[nodiscard]] bool concurrent_reads() const override { return true; }  // one open file, one call at a time
 
  private:
   CompressedBtf file_;
