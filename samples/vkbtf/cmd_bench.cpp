@@ -225,7 +225,6 @@ Row bench_compress(const fs::path& folder, const fs::path& out, Backend backend,
   opts.components = 5;
   opts.backend = backend;
   opts.gpu_context = ctx;
-  opts.read_ahead = true;  // as `vkbtf compress` does
   const double t0 = now_seconds();
   const CompressReport report = compress_btf_to_file(source, opts, out);
   const double t = now_seconds() - t0;
