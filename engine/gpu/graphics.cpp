@@ -28,18 +28,8 @@ GraphicsPipeline::GraphicsPipeline(const Context& ctx, const GraphicsPipelineDes
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = frag.get();
   stages[1].pName = "main";
-  std::vector<VkSpecializationMapEntry> entries;
-  std::vector<std::uint32_t> values;
-  for (const SpecializationConstant& c : desc.fragment_constants) {
-    entries.push_back({c.id, static_cast<std::uint32_t>(values.size() * sizeof(std::uint32_t)), sizeof(std::uint32_t)});
-    values.push_back(c.value);
-  }
-  VkSpecializationInfo spec{};
-  spec.mapEntryCount = static_cast<std::uint32_t>(entries.size());
-  spec.pMapEntries = entries.data();
-  spec.dataSize = values.size() * sizeof(std::uint32_t);
-  spec.pData = values.data();
-  if (!entries.empty()) stages[1].pSpecializationInfo = &spec;
+  const SpecializationData spec(desc.fragment_constants);
+  stages[1].pSpecializationInfo = spec.info();
 
   VkPipelineVertexInputStateCreateInfo vertex{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vertex.vertexBindingDescriptionCount = static_cast<std::uint32_t>(desc.vertex_input.bindings.size());

@@ -7,6 +7,17 @@
 
 namespace vkbtf::gpu {
 
+SpecializationData::SpecializationData(const std::vector<SpecializationConstant>& constants) {
+  for (const SpecializationConstant& c : constants) {
+    entries_.push_back({c.id, static_cast<std::uint32_t>(values_.size() * sizeof(std::uint32_t)), sizeof(std::uint32_t)});
+    values_.push_back(c.value);
+  }
+  info_.mapEntryCount = static_cast<std::uint32_t>(entries_.size());
+  info_.pMapEntries = entries_.data();
+  info_.dataSize = values_.size() * sizeof(std::uint32_t);
+  info_.pData = values_.data();
+}
+
 UniqueShaderModule create_shader_module(const Context& ctx, std::span<const std::uint32_t> spirv,
                                         const std::string& debug_name) {
   VKBTF_CHECK(!spirv.empty() && spirv[0] == 0x07230203u, "shader '" << debug_name << "': not SPIR-V");
@@ -45,24 +56,14 @@ ComputePipeline::ComputePipeline(const Context& ctx, std::span<const std::uint32
                                    VK_SHADER_STAGE_COMPUTE_BIT);
   const UniqueShaderModule module = create_shader_module(ctx, spirv, debug_name);
 
-  std::vector<VkSpecializationMapEntry> entries;
-  std::vector<std::uint32_t> values;
-  for (const SpecializationConstant& c : constants) {
-    entries.push_back({c.id, static_cast<std::uint32_t>(values.size() * sizeof(std::uint32_t)), sizeof(std::uint32_t)});
-    values.push_back(c.value);
-  }
-  VkSpecializationInfo spec{};
-  spec.mapEntryCount = static_cast<std::uint32_t>(entries.size());
-  spec.pMapEntries = entries.data();
-  spec.dataSize = values.size() * sizeof(std::uint32_t);
-  spec.pData = values.data();
+  const SpecializationData spec(constants);
 
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   info.stage.module = module.get();
   info.stage.pName = "main";
-  info.stage.pSpecializationInfo = constants.empty() ? nullptr : &spec;
+  info.stage.pSpecializationInfo = spec.info();
   info.layout = layout_.get();
   VkPipeline pipeline = VK_NULL_HANDLE;
   VKBTF_VK_CHECK(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),

@@ -23,6 +23,21 @@ struct SpecializationConstant {
   std::uint32_t value = 0;
 };
 
+// The VkSpecializationInfo of a list of constants (pointing into this object: keep it alive and
+// unmoved while the pipeline is created); info() is nullptr for an empty list.
+class SpecializationData {
+ public:
+  explicit SpecializationData(const std::vector<SpecializationConstant>& constants);
+  SpecializationData(const SpecializationData&) = delete;
+  SpecializationData& operator=(const SpecializationData&) = delete;
+  [[nodiscard]] const VkSpecializationInfo* info() const { return entries_.empty() ? nullptr : &info_; }
+
+ private:
+  std::vector<VkSpecializationMapEntry> entries_;
+  std::vector<std::uint32_t> values_;
+  VkSpecializationInfo info_{};
+};
+
 [[nodiscard]] UniqueShaderModule create_shader_module(const Context& ctx, std::span<const std::uint32_t> spirv,
                                                       const std::string& debug_name);
 // A layout with the set (may be VK_NULL_HANDLE for none) and one push-constant range of push_size

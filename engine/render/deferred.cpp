@@ -33,6 +33,14 @@ VkFormat choose_depth_stencil(const gpu::Context& ctx) {
   return chosen;
 }
 
+// Viewport and scissor over the whole w x h target.
+void set_viewport(VkCommandBuffer cmd, std::uint32_t w, std::uint32_t h) {
+  const VkViewport viewport{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  const VkRect2D scissor{{0, 0}, {w, h}};
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
 std::span<const std::uint32_t> geometry_shader(std::uint32_t layers) {
   if (layers == 3) return shaders::btf_gbuffer_3_frag;
   if (layers == 4) return shaders::btf_gbuffer_4_frag;
@@ -103,15 +111,9 @@ DeferredRenderer::DeferredRenderer(const gpu::Context& ctx, const DeferredOption
   resolve.debug_name = "btf deferred resolve";
   resolve_desc_ = resolve;
 
-  gpu::SamplerDesc layers;
-  layers.address = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-  if (options.nearest_mip_level) layers.mipmap_mode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  layer_sampler_ = gpu::Sampler(ctx, layers, "btf deferred layers");
-  gpu::SamplerDesc nearest;
-  nearest.filter = VK_FILTER_NEAREST;
-  nearest.mipmaps = false;
-  lookup_sampler_ = gpu::Sampler(ctx, nearest, "btf deferred direction lookup");
-  gbuffer_sampler_ = gpu::Sampler(ctx, nearest, "btf deferred g-buffer");
+  layer_sampler_ = gpu::Sampler(ctx, layer_sampler_desc(options.nearest_mip_level, 1.0f), "btf deferred layers");
+  lookup_sampler_ = gpu::Sampler(ctx, texel_sampler_desc(), "btf deferred direction lookup");
+  gbuffer_sampler_ = gpu::Sampler(ctx, texel_sampler_desc(), "btf deferred g-buffer");
 
   gpu::ImageDesc g;
   g.width = options.width;
@@ -187,10 +189,7 @@ void DeferredRenderer::begin_geometry(VkCommandBuffer cmd) {
   info.pDepthAttachment = &ds;
   info.pStencilAttachment = &ds;
   vkCmdBeginRendering(cmd, &info);
-  const VkViewport viewport{0.0f, 0.0f, float(options_.width), float(options_.height), 0.0f, 1.0f};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  const VkRect2D scissor{{0, 0}, {options_.width, options_.height}};
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  set_viewport(cmd, options_.width, options_.height);
 }
 
 void DeferredRenderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh,
@@ -246,10 +245,7 @@ void DeferredRenderer::resolve(VkCommandBuffer cmd, VkImageView target, const st
   info.pDepthAttachment = &ds;
   info.pStencilAttachment = &ds;
   vkCmdBeginRendering(cmd, &info);
-  const VkViewport viewport{0.0f, 0.0f, float(options_.width), float(options_.height), 0.0f, 1.0f};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  const VkRect2D scissor{{0, 0}, {options_.width, options_.height}};
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  set_viewport(cmd, options_.width, options_.height);
   if (options_.profile == DeferredOptions::Profile::GeometryOnly) draws_.clear();
   for (const Draw& d : draws_) {
     d.resolve->bind(cmd, *d.set);

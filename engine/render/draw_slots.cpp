@@ -17,6 +17,21 @@ std::vector<gpu::DescriptorBinding> material_bindings() {
           {VKBTF_RENDER_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}};
 }
 
+gpu::SamplerDesc layer_sampler_desc(bool nearest_mip_level, float max_anisotropy) {
+  gpu::SamplerDesc d;
+  d.address = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  d.max_anisotropy = max_anisotropy;
+  if (nearest_mip_level) d.mipmap_mode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  return d;
+}
+
+gpu::SamplerDesc texel_sampler_desc() {
+  gpu::SamplerDesc d;
+  d.filter = VK_FILTER_NEAREST;
+  d.mipmaps = false;
+  return d;
+}
+
 DrawSlots::DrawSlots(const gpu::Context& ctx, const gpu::Pipeline& layout_of, std::uint32_t frames,
                      std::uint32_t draws, const std::string& name) {
   VKBTF_CHECK(frames >= 1 && draws >= 1, name << ": frames in flight and draws per frame must be at least 1");

@@ -1,5 +1,6 @@
 // The per-draw state both BTF renderers (renderer.hpp, deferred.hpp) keep: frame slots, each a
-// uniform region per draw and a descriptor set per draw, written with a material's bindings.
+// uniform region per draw and a descriptor set per draw, written with a material's bindings; and
+// the samplers of those bindings.
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -9,6 +10,7 @@
 
 #include "gpu/buffer.hpp"
 #include "gpu/descriptors.hpp"
+#include "gpu/image.hpp"
 #include "gpu/pipeline.hpp"
 #include "render/material_gpu.hpp"
 
@@ -16,6 +18,11 @@ namespace vkbtf::render {
 
 // The material bindings 0..6 of render_interface.h (layers, weights, direction sets, frame block).
 [[nodiscard]] std::vector<gpu::DescriptorBinding> material_bindings();
+
+// The material layers' sampler: linear, repeating (tilings), trilinear or the nearest level.
+[[nodiscard]] gpu::SamplerDesc layer_sampler_desc(bool nearest_mip_level, float max_anisotropy);
+// Nearest texels of level 0 (direction lookup cubemaps, the G-buffer).
+[[nodiscard]] gpu::SamplerDesc texel_sampler_desc();
 
 class DrawSlots {
  public:

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <functional>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -193,6 +194,41 @@ Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& mat
 
 namespace {
 
+// Times `frames` frames after `warmup` untimed ones: `record` records one frame (its timed
+// passes into `timer`); the GPU times of the passes are averaged per frame, in order.
+FrameTiming time_frames(const gpu::Context& ctx, int warmup, int frames, gpu::GpuTimestamps& timer,
+                        const std::function<void()>& begin_frame, const std::function<void(VkCommandBuffer)>& record,
+                        std::vector<double>& pass_ms) {
+  FrameTiming timing;
+  std::chrono::steady_clock::time_point start;
+  double cpu_start = 0;
+  for (int f = 0; f < warmup + frames; ++f) {
+    if (f == warmup) {
+      start = std::chrono::steady_clock::now();
+      cpu_start = process_cpu_ms();
+    }
+    begin_frame();
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+      timer.reset(cmd);
+      record(cmd);
+    });
+    if (f >= warmup && timer.supported()) {
+      const auto times = timer.results();
+      pass_ms.resize(std::max(pass_ms.size(), times.size()), 0.0);
+      for (std::size_t i = 0; i < times.size(); ++i) pass_ms[i] += times[i].ms / frames;
+    }
+  }
+  const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  timing.frames = frames;
+  timing.wall_ms = wall / frames;
+  timing.cpu_ms = (process_cpu_ms() - cpu_start) / frames;
+  if (timer.supported() && !pass_ms.empty()) {
+    timing.gpu_ms = 0;
+    for (double ms : pass_ms) timing.gpu_ms += ms;
+  }
+  return timing;
+}
+
 FrameTiming time_deferred_frames(const gpu::Context& ctx, const MaterialGpu& material, const Mesh& mesh,
                                  const SceneParams& scene, int warmup, int frames, DeferredOptions::Profile profile) {
   DeferredOptions options = deferred_options(scene);
@@ -202,36 +238,16 @@ FrameTiming time_deferred_frames(const gpu::Context& ctx, const MaterialGpu& mat
   gpu::RenderTarget target(ctx, scene.width, scene.height, kColor, VK_FORMAT_UNDEFINED, "btf deferred timing");
   const DrawParams params = draw_params(scene, camera_matrices(scene.camera, scene.width, scene.height));
   gpu::GpuTimestamps timer(ctx, 2);
-  FrameTiming timing;
-  double geometry_sum = 0, resolve_sum = 0;
-  std::chrono::steady_clock::time_point start;
-  double cpu_start = 0;
-  for (int f = 0; f < warmup + frames; ++f) {
-    if (f == warmup) {
-      start = std::chrono::steady_clock::now();
-      cpu_start = process_cpu_ms();
-    }
-    renderer.begin_frame(0);
-    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-      timer.reset(cmd);
-      record_deferred(cmd, renderer, target, material, gpu_mesh, params, scene.background, timer);
-    });
-    if (f >= warmup && timer.supported()) {
-      const auto times = timer.results();
-      if (times.size() == 2) {
-        geometry_sum += times[0].ms;
-        resolve_sum += times[1].ms;
-      }
-    }
-  }
-  const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  timing.frames = frames;
-  timing.wall_ms = wall / frames;
-  timing.cpu_ms = (process_cpu_ms() - cpu_start) / frames;
-  if (timer.supported()) {
-    timing.geometry_gpu_ms = geometry_sum / frames;
-    timing.resolve_gpu_ms = resolve_sum / frames;
-    timing.gpu_ms = timing.geometry_gpu_ms + timing.resolve_gpu_ms;
+  std::vector<double> pass_ms;
+  FrameTiming timing = time_frames(
+      ctx, warmup, frames, timer, [&] { renderer.begin_frame(0); },
+      [&](VkCommandBuffer cmd) {
+        record_deferred(cmd, renderer, target, material, gpu_mesh, params, scene.background, timer);
+      },
+      pass_ms);
+  if (pass_ms.size() == 2) {
+    timing.geometry_gpu_ms = pass_ms[0];
+    timing.resolve_gpu_ms = pass_ms[1];
   }
   return timing;
 }
@@ -245,44 +261,25 @@ FrameTiming time_mesh_frames(const gpu::Context& ctx, const MaterialGpu& materia
   VKBTF_CHECK(frames >= 1 && warmup >= 0, "render timing: frames must be at least 1");
   if (shader == MeshShader::Btf && scene.shading == SceneParams::Shading::Deferred)
     return time_deferred_frames(ctx, material, mesh, scene, warmup, frames, profile);
-  RendererOptions options = single_frame_options(kDepth, &scene);
-  Renderer renderer(ctx, options);
+  Renderer renderer(ctx, single_frame_options(kDepth, &scene));
   const MeshGpu gpu_mesh = upload_mesh(ctx, mesh);
   gpu::RenderTarget target(ctx, scene.width, scene.height, kColor, kDepth, "btf timing");
-  const CameraMatrices cam = camera_matrices(scene.camera, scene.width, scene.height);
-  const DrawParams params = draw_params(scene, cam);
+  const DrawParams params = draw_params(scene, camera_matrices(scene.camera, scene.width, scene.height));
   gpu::GpuTimestamps timer(ctx, 2);
-  FrameTiming timing;
-  double gpu_sum = 0;
-  std::chrono::steady_clock::time_point start;
-  double cpu_start = 0;
-  for (int f = 0; f < warmup + frames; ++f) {
-    if (f == warmup) {
-      start = std::chrono::steady_clock::now();
-      cpu_start = process_cpu_ms();
-    }
-    renderer.begin_frame(0);
-    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-      timer.reset(cmd);
-      timer.begin(cmd, "frame");
-      target.begin(cmd, scene.background, 1.0f);
-      if (shader == MeshShader::Plain)
-        renderer.draw_mesh_plain(cmd, material, gpu_mesh, params);
-      else
-        renderer.draw_mesh(cmd, material, gpu_mesh, params);
-      target.end(cmd);
-      timer.end(cmd);
-    });
-    if (f >= warmup && timer.supported()) {
-      const auto times = timer.results();
-      if (!times.empty()) gpu_sum += times[0].ms;
-    }
-  }
-  const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  timing.frames = frames;
-  timing.wall_ms = wall / frames;
-  timing.cpu_ms = (process_cpu_ms() - cpu_start) / frames;
-  if (timer.supported()) timing.gpu_ms = gpu_sum / frames;
+  std::vector<double> pass_ms;
+  const FrameTiming timing = time_frames(
+      ctx, warmup, frames, timer, [&] { renderer.begin_frame(0); },
+      [&](VkCommandBuffer cmd) {
+        timer.begin(cmd, "frame");
+        target.begin(cmd, scene.background, 1.0f);
+        if (shader == MeshShader::Plain)
+          renderer.draw_mesh_plain(cmd, material, gpu_mesh, params);
+        else
+          renderer.draw_mesh(cmd, material, gpu_mesh, params);
+        target.end(cmd);
+        timer.end(cmd);
+      },
+      pass_ms);
   return timing;
 }
 

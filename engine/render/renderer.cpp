@@ -121,15 +121,9 @@ Renderer::Renderer(const gpu::Context& ctx, const RendererOptions& options) : ct
   ts.debug_name = "btf texture space";
   texture_space_pipeline_ = gpu::GraphicsPipeline(ctx, ts);
 
-  gpu::SamplerDesc layers;
-  layers.address = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-  layers.max_anisotropy = options.max_anisotropy;
-  if (options.nearest_mip_level) layers.mipmap_mode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  layer_sampler_ = gpu::Sampler(ctx, layers, "btf layers");
-  gpu::SamplerDesc lookup;
-  lookup.filter = VK_FILTER_NEAREST;
-  lookup.mipmaps = false;
-  lookup_sampler_ = gpu::Sampler(ctx, lookup, "btf direction lookup");
+  layer_sampler_ =
+      gpu::Sampler(ctx, layer_sampler_desc(options.nearest_mip_level, options.max_anisotropy), "btf layers");
+  lookup_sampler_ = gpu::Sampler(ctx, texel_sampler_desc(), "btf direction lookup");
 
   slots_ = DrawSlots(ctx, mesh_pipeline_, options.frames_in_flight, options.draws_per_frame, "btf renderer");
 }
