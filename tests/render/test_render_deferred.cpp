@@ -140,9 +140,9 @@ TEST_CASE("render deferred: several draws in one frame, each shaded with its own
   test::ScratchDir dir("render_deferred_draws");
   const CompressedBtf leather_file(
       test::make_compressed_material(dir / "a.exr", "leather", 32, test13(), 3, Storage::Half));
-  const CompressedBtf weave_file(test::make_compressed_material(dir / "b.exr", "weave", 32, test13(), 3, Storage::Half));
+  const CompressedBtf weave_file(test::make_compressed_material(dir / "b.exr", "weave", 32, test13(), 5, Storage::Half));
   const MaterialGpu leather = MaterialGpu::from_compressed(ctx, leather_file);
-  const MaterialGpu weave = MaterialGpu::from_compressed(ctx, weave_file);
+  const MaterialGpu weave = MaterialGpu::from_compressed(ctx, weave_file);  // C = 5: a second resolve pipeline
   const MeshGpu plane = upload_mesh(ctx, make_builtin_mesh("plane"));
   const MeshGpu sphere = upload_mesh(ctx, make_builtin_mesh("sphere"));
   constexpr std::uint32_t W = 80, H = 64;
