@@ -70,8 +70,10 @@ CameraMatrices camera_matrices(const CameraParams& c, std::uint32_t width, std::
 namespace {
 
 // The renderer of one headless frame at a time, in the colour format of these images.
-RendererOptions single_frame_options(VkFormat depth_format, const SceneParams* scene = nullptr) {
+// `components`: the material's C, for the specialised mesh pipelines (0: the generic ones only).
+RendererOptions single_frame_options(VkFormat depth_format, const SceneParams* scene = nullptr, int components = 0) {
   RendererOptions options;
+  options.specialised_components = components;
   if (scene != nullptr) {
     options.pipeline_cache = scene->pipeline_cache;
     options.nearest_mip_level = scene->nearest_mip_level;
@@ -155,7 +157,7 @@ Image render_mesh_image(const gpu::Context& ctx, const MaterialGpu& material, co
   VKBTF_CHECK(scene.lights.size() <= VKBTF_RENDER_MAX_LIGHTS,
               "render: " << scene.lights.size() << " lights; at most " << VKBTF_RENDER_MAX_LIGHTS);
   if (scene.shading == SceneParams::Shading::Deferred) return render_mesh_deferred(ctx, material, mesh, scene, timing);
-  Renderer renderer(ctx, single_frame_options(kDepth, &scene));
+  Renderer renderer(ctx, single_frame_options(kDepth, &scene, material.components()));
   const MeshGpu gpu_mesh = upload_mesh(ctx, mesh);
   gpu::RenderTarget target(ctx, scene.width, scene.height, kColor, kDepth, "btf render");
   const CameraMatrices cam = camera_matrices(scene.camera, scene.width, scene.height);
@@ -261,7 +263,7 @@ FrameTiming time_mesh_frames(const gpu::Context& ctx, const MaterialGpu& materia
   VKBTF_CHECK(frames >= 1 && warmup >= 0, "render timing: frames must be at least 1");
   if (shader == MeshShader::Btf && scene.shading == SceneParams::Shading::Deferred)
     return time_deferred_frames(ctx, material, mesh, scene, warmup, frames, profile);
-  Renderer renderer(ctx, single_frame_options(kDepth, &scene));
+  Renderer renderer(ctx, single_frame_options(kDepth, &scene, material.components()));
   const MeshGpu gpu_mesh = upload_mesh(ctx, mesh);
   gpu::RenderTarget target(ctx, scene.width, scene.height, kColor, kDepth, "btf timing");
   const DrawParams params = draw_params(scene, camera_matrices(scene.camera, scene.width, scene.height));

@@ -105,6 +105,19 @@ Renderer::Renderer(const gpu::Context& ctx, const RendererOptions& options) : ct
   tiled.fragment_spirv = shaders::btf_tiled_frag;
   tiled.debug_name = "btf mesh tile set";
   tiled_pipeline_ = gpu::GraphicsPipeline(ctx, tiled);
+  VKBTF_CHECK(options.specialised_components >= 0 && options.specialised_components <= VKBTF_RENDER_MAX_COMPONENTS,
+              "BTF renderer: specialised_components " << options.specialised_components << " is outside 0 .. "
+                                                      << VKBTF_RENDER_MAX_COMPONENTS);
+  if (options.specialised_components > 0) {
+    const std::vector<gpu::SpecializationConstant> c = {
+        {VKBTF_RENDER_CONSTANT_COMPONENTS, static_cast<std::uint32_t>(options.specialised_components)}};
+    gpu::GraphicsPipelineDesc m = mesh, t = tiled;
+    m.fragment_constants = t.fragment_constants = c;
+    m.debug_name += " C=" + std::to_string(options.specialised_components);
+    t.debug_name += " C=" + std::to_string(options.specialised_components);
+    mesh_specialised_ = gpu::GraphicsPipeline(ctx, m);
+    tiled_specialised_ = gpu::GraphicsPipeline(ctx, t);
+  }
 
   gpu::GraphicsPipelineDesc plain = mesh;
   plain.fragment_spirv = shaders::btf_plain_frag;
@@ -135,7 +148,11 @@ gpu::DescriptorSet& Renderer::next_set(const MaterialGpu& m, const void* frame_d
 }
 
 void Renderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& p) {
-  record_mesh(cmd, material.kind() == MaterialKind::TileSet ? tiled_pipeline_ : mesh_pipeline_, material, mesh, p);
+  const bool tiles = material.kind() == MaterialKind::TileSet;
+  if (options_.specialised_components > 0 && material.components() == options_.specialised_components)
+    record_mesh(cmd, tiles ? tiled_specialised_ : mesh_specialised_, material, mesh, p);
+  else
+    record_mesh(cmd, tiles ? tiled_pipeline_ : mesh_pipeline_, material, mesh, p);
 }
 
 void Renderer::draw_mesh_plain(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh,

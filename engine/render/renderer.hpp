@@ -70,6 +70,10 @@ struct RendererOptions {
   // (trilinear); true reads the nearest level only, one bilinear footprint per layer instead of
   // two (on lavapipe the tile-set pass is ~25 % cheaper; level changes can be seen in motion).
   bool nearest_mip_level = false;
+  // When not 0: the mesh pipelines are also built specialised for materials of this component
+  // count C (exact layer fetches, one weight texel per light direction; on lavapipe about a
+  // quarter cheaper), and draws of such materials use them; other materials use the generic ones.
+  int specialised_components = 0;
   // The host's pipeline cache (or a gpu::PipelineCache's handle), used only while the constructor
   // builds the pipelines; VK_NULL_HANDLE: none.
   VkPipelineCache pipeline_cache = VK_NULL_HANDLE;
@@ -110,6 +114,8 @@ class Renderer {
   gpu::GraphicsPipeline texture_space_pipeline_;
   gpu::GraphicsPipeline plain_pipeline_;
   gpu::GraphicsPipeline tiled_pipeline_;
+  gpu::GraphicsPipeline mesh_specialised_;   // when options_.specialised_components > 0
+  gpu::GraphicsPipeline tiled_specialised_;
   gpu::Sampler layer_sampler_;
   gpu::Sampler lookup_sampler_;
   DrawSlots slots_;

@@ -96,14 +96,15 @@ std::vector<std::uint8_t> draw_frame(const host::HostDevice& dev, const Args& ar
   vkbtf::gpu::PipelineCache cache = args.cache.empty() ? vkbtf::gpu::PipelineCache(*ctx)
                                                        : vkbtf::gpu::PipelineCache::load(*ctx, args.cache);
   if (!args.cache.empty()) std::printf("%s\n", cache.load_note().c_str());
+  const vkbtf::render::MaterialGpu material = open_material(*ctx, args.material);
   vkbtf::render::RendererOptions options;
   options.color_format = kColor;
   options.depth_format = kDepth;
   options.frames_in_flight = 1;
   options.draws_per_frame = 1;
   options.pipeline_cache = cache.handle();
+  options.specialised_components = material.components();  // the one material this host draws
   vkbtf::render::Renderer renderer(*ctx, options);
-  const vkbtf::render::MaterialGpu material = open_material(*ctx, args.material);
   const vkbtf::render::MeshGpu sphere = vkbtf::render::upload_mesh(*ctx, vkbtf::load_mesh("builtin:sphere"));
   const host::GroundPipeline ground(dev.device, kColor, kDepth);
 

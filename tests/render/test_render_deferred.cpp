@@ -158,21 +158,35 @@ TEST_CASE("render deferred: several draws in one frame, each shaded with its own
   ball.model = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(0.2f, 0.3f, 0.0f)), glm::vec3(0.6f));
   const std::array<float, 4> background{0.0f, 0.0f, 0.0f, 1.0f};
 
-  // Forward: both draws in one pass with depth.
-  RendererOptions fo;
-  fo.color_format = kColor;
-  fo.frames_in_flight = 1;
-  fo.draws_per_frame = 2;
-  Renderer forward(ctx, fo);
-  gpu::RenderTarget forward_target(ctx, W, H, kColor, VK_FORMAT_D32_SFLOAT, "forward");
-  forward.begin_frame(0);
-  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    forward_target.begin(cmd, background, 1.0f);
-    forward.draw_mesh(cmd, leather, plane, ground);
-    forward.draw_mesh(cmd, weave, sphere, ball);
-    forward_target.end(cmd);
-  });
-  const std::vector<float> expected = gpu::decode_rgba(kColor, forward_target.readback_color(ctx));
+  // Forward: both draws in one pass with depth, with the generic pipelines, and with the weave's
+  // (C = 5) drawn by pipelines specialised for it: the same image.
+  const auto render_forward = [&](int specialised) {
+    RendererOptions fo;
+    fo.color_format = kColor;
+    fo.frames_in_flight = 1;
+    fo.draws_per_frame = 2;
+    fo.specialised_components = specialised;
+    Renderer forward(ctx, fo);
+    gpu::RenderTarget forward_target(ctx, W, H, kColor, VK_FORMAT_D32_SFLOAT, "forward");
+    forward.begin_frame(0);
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+      forward_target.begin(cmd, background, 1.0f);
+      forward.draw_mesh(cmd, leather, plane, ground);
+      forward.draw_mesh(cmd, weave, sphere, ball);
+      forward_target.end(cmd);
+    });
+    return gpu::decode_rgba(kColor, forward_target.readback_color(ctx));
+  };
+  const std::vector<float> expected = render_forward(0);
+  {
+    const std::vector<float> specialised = render_forward(5);
+    double max_diff = 0, mean = 0;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      max_diff = std::max(max_diff, std::abs(double(expected[i]) - double(specialised[i])));
+      mean += std::abs(double(expected[i])) / double(expected.size());
+    }
+    CHECK(max_diff <= 1e-5 * mean);
+  }
 
   DeferredOptions o;
   o.color_format = kColor;
