@@ -32,7 +32,10 @@ void main() {
   vec2 uv = in_uv;
   out_uv = vec2(frame.uv_transform.x * uv.x - frame.uv_transform.y * uv.y,
                 frame.uv_transform.y * uv.x + frame.uv_transform.x * uv.y);
-  out_view = to_local(frame.camera_position.w == 0.0 ? frame.camera_position.xyz : frame.camera_position.xyz - world.xyz);
+  // w is 1 (a position) or 0 (a direction), so this is the camera vector without a branch on a
+  // uniform: lavapipe (Mesa 22.3) inlines such a uniform and compiles the vertex shader again at
+  // every draw, keeping each copy until the device is destroyed (docs/reliability.md, Soak).
+  out_view = to_local(frame.camera_position.xyz - frame.camera_position.w * world.xyz);
   for (int i = 0; i < VKBTF_RENDER_MAX_LIGHTS; ++i) {
     vec3 lv = frame.light_vector[i].xyz;
     out_light[i] = to_local(uint(frame.light_radiance[i].w) == VKBTF_LIGHT_POINT ? lv - world.xyz : lv);
