@@ -335,8 +335,17 @@ void Context::create_submit_objects() {
   VKBTF_VK_CHECK(vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_), "Vulkan: cannot create a command pool");
   VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   VKBTF_VK_CHECK(vkCreateFence(device_, &fence_info, nullptr, &fence_), "Vulkan: cannot create a fence");
+  // One command buffer for every submission, reset each time: the validation layer (1.3.239) keeps
+  // some memory for every command buffer allocated from a pool until the pool is destroyed, so
+  // allocating and freeing one per submission grew a long run by a few KiB a frame.
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = command_pool_;
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  VKBTF_VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &command_buffer_), "Vulkan: cannot allocate a command buffer");
   set_debug_name(queue_, VK_OBJECT_TYPE_QUEUE, "vkbtf queue");
   set_debug_name(command_pool_, VK_OBJECT_TYPE_COMMAND_POOL, "vkbtf one-shot pool");
+  set_debug_name(command_buffer_, VK_OBJECT_TYPE_COMMAND_BUFFER, "vkbtf one-shot commands");
 }
 
 void Context::set_debug_name(std::uint64_t handle, VkObjectType type, const std::string& name) const {
@@ -350,17 +359,10 @@ void Context::set_debug_name(std::uint64_t handle, VkObjectType type, const std:
 
 void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record) const {
   std::lock_guard<std::mutex> lock(submit_mutex_);
-  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = command_pool_;
-  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  alloc.commandBufferCount = 1;
-  VkCommandBuffer cmd = VK_NULL_HANDLE;
-  VKBTF_VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &cmd), "Vulkan: cannot allocate a command buffer");
-  struct FreeOnExit {
-    VkDevice device; VkCommandPool pool; VkCommandBuffer cmd;
-    ~FreeOnExit() { vkFreeCommandBuffers(device, pool, 1, &cmd); }
-  } free_on_exit{device_, command_pool_, cmd};
-
+  const VkCommandBuffer cmd = command_buffer_;
+  // Not pending here (every submission is waited for); a recording left open by a throwing
+  // `record` is discarded by the reset too.
+  VKBTF_VK_CHECK(vkResetCommandBuffer(cmd, 0), "Vulkan: cannot reset the command buffer");
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   VKBTF_VK_CHECK(vkBeginCommandBuffer(cmd, &begin), "Vulkan: cannot begin a command buffer");

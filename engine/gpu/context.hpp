@@ -108,7 +108,8 @@ class Context {
     set_debug_name(reinterpret_cast<std::uint64_t>(handle), type, name);
   }
 
-  // Records commands into a fresh primary command buffer, submits it and waits for it to finish.
+  // Records commands into the context's primary command buffer (reset first), submits it and waits
+  // for it to finish.
   // Thread-safe (submissions are serialised).
   void submit_and_wait(const std::function<void(VkCommandBuffer)>& record) const;
 
@@ -121,7 +122,7 @@ class Context {
   void pick_physical_device(const ContextOptions& options);
   void query_device();  // properties, limits, memory, timestamp bits of physical_device_
   void create_device(const ContextOptions& options);
-  void create_submit_objects();  // queue, one-shot command pool and fence
+  void create_submit_objects();  // queue, one-shot command pool, its command buffer and fence
 
   std::shared_ptr<ValidationLog> log_ = std::make_shared<ValidationLog>();
   VkInstance instance_ = VK_NULL_HANDLE;
@@ -135,6 +136,7 @@ class Context {
   std::uint32_t queue_index_ = 0;
   std::uint32_t timestamp_valid_bits_ = 0;
   VkCommandPool command_pool_ = VK_NULL_HANDLE;
+  VkCommandBuffer command_buffer_ = VK_NULL_HANDLE;  // reused by every submit_and_wait
   VkFence fence_ = VK_NULL_HANDLE;
   mutable std::mutex submit_mutex_;
 
