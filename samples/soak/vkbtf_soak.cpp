@@ -1,15 +1,12 @@
 // vkbtf_soak: a development tool (not installed) that renders frames headless for a long time,
 // switching material and mesh every K frames (each switch releases the GPU copies and uploads the
 // next ones), and reports resident memory and live Vulkan allocations at the start, after a
-// warm-up and at the end. Resident growth after the warm-up is split into what the switches
-// (uploads and releases) added and what the frames added. Exit 1 when a Vulkan allocation was not
-// released, the switches grew memory past the margin, the frames grew it past the driver's
-// allowance, a frame came out empty or not finite, or a validation message arrived. Run by the
-// [soak] test (1000 frames at 256 x 256) and by scripts/soak.sh (5000 at 1280 x 720).
-//
-// The allowance: lavapipe (Mesa 22.3) keeps about 250 KiB of host memory per mesh draw on its queue
-// thread, released only with the device (measured with heaptrack; texture-space draws do not grow),
-// so on llvmpipe the frames may add up to --frame-growth-kib (default 512 there, 0 elsewhere) each.
+// warm-up and at the end, and after every segment's upload, frames and release. Exit 1 when a
+// Vulkan allocation was not released, a resident-memory reading after the warm-up (the highest
+// one, or the last) lies more than the margin above the reading after the warm-up, a frame came
+// out empty or not finite, or a validation message arrived. The same margin holds on every device.
+// Run by the [soak] test (1000 frames at 256 x 256) and by scripts/soak.sh (5000 at 1280 x 720).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,14 +37,13 @@ struct Settings {
   int switch_every = 100;
   int warmup_segments = 2;
   double rss_margin_mib = 16.0;
-  double frame_growth_kib = -1;  // per frame; negative: by driver (see the top of the file)
   std::string json_path;
 };
 
 int usage(const std::string& problem) {
   std::fprintf(stderr,
                "vkbtf_soak: %s\nusage: vkbtf_soak [--frames N] [--size WxH] [--switch-every K] [--warmup-segments S]\n"
-               "                  [--rss-margin-mib M] [--frame-growth-kib K] [--json FILE]\n",
+               "                  [--rss-margin-mib M] [--json FILE]\n",
                problem.c_str());
   return 2;
 }
@@ -65,9 +61,6 @@ bool parse_settings(int argc, char** argv, Settings& s, std::string& problem) {
       s.width = w, s.height = h;
     } else if (a == "--json") {
       s.json_path = v;
-    } else if (a == "--frame-growth-kib") {
-      s.frame_growth_kib = std::strtod(v.c_str(), &end);
-      if (*end != 0 || !(s.frame_growth_kib >= 0)) return problem = "--frame-growth-kib must be a number >= 0", false;
     } else if (a == "--rss-margin-mib") {
       s.rss_margin_mib = std::strtod(v.c_str(), &end);
       if (*end != 0 || !(s.rss_margin_mib >= 0)) return problem = "--rss-margin-mib must be a number >= 0", false;
@@ -123,7 +116,7 @@ int run(const Settings& s) {
   gpu::RenderTarget target(*ctx, s.width, s.height, kColor, kDepth, "soak target");
   const Reading initial = read_now();
   Reading after_warmup;
-  double switch_growth_mib = 0, frame_growth_mib = 0;  // after the warm-up
+  double peak_rss_mib = 0;  // the highest reading after the warm-up
   int measured_frames = 0;
   json segments = json::array();
   std::vector<std::string> failures;
@@ -166,10 +159,8 @@ int run(const Settings& s) {
       if (seg >= s.warmup_segments) measured_frames += count;
     }  // the material and the mesh are released here
     const Reading r = read_now();
-    if (seg >= s.warmup_segments) {
-      frame_growth_mib += after_frames.rss_mib - after_upload.rss_mib;
-      switch_growth_mib += (after_upload.rss_mib - before_upload.rss_mib) + (r.rss_mib - after_frames.rss_mib);
-    }
+    if (seg >= s.warmup_segments)
+      peak_rss_mib = std::max({peak_rss_mib, before_upload.rss_mib, after_upload.rss_mib, after_frames.rss_mib, r.rss_mib});
     segments.push_back({{"segment", seg}, {"material", content.material_name(m)}, {"mesh", content.mesh_name(g)},
                         {"lit_pixels", lit}, {"after_upload", to_json(after_upload)},
                         {"after_frames", to_json(after_frames)}, {"after_release", to_json(r)}});
@@ -185,16 +176,13 @@ int run(const Settings& s) {
     failures.push_back("live Vulkan allocations went from " + std::to_string(after_warmup.vk_allocations) + " (" +
                        std::to_string(after_warmup.vk_bytes) + " bytes) after the warm-up to " +
                        std::to_string(end.vk_allocations) + " (" + std::to_string(end.vk_bytes) + " bytes) at the end");
-  const bool llvmpipe = ctx->device_name().find("llvmpipe") != std::string::npos;
-  const double frame_kib = s.frame_growth_kib >= 0 ? s.frame_growth_kib : (llvmpipe ? 512.0 : 0.0);
-  const double frame_allowance_mib = frame_kib * measured_frames / 1024.0;
-  if (switch_growth_mib > s.rss_margin_mib)
-    failures.push_back("the material and mesh switches after the warm-up grew resident memory by " +
-                       std::to_string(switch_growth_mib) + " MiB (margin " + std::to_string(s.rss_margin_mib) + " MiB)");
-  if (frame_growth_mib > frame_allowance_mib + s.rss_margin_mib)
-    failures.push_back("the frames after the warm-up grew resident memory by " + std::to_string(frame_growth_mib) +
-                       " MiB (allowance " + std::to_string(frame_kib) + " KiB a frame + margin " +
+  const double growth_mib = end.rss_mib - after_warmup.rss_mib, peak_growth_mib = peak_rss_mib - after_warmup.rss_mib;
+  if (growth_mib > s.rss_margin_mib)
+    failures.push_back("resident memory grew by " + std::to_string(growth_mib) + " MiB from the warm-up to the end (margin " +
                        std::to_string(s.rss_margin_mib) + " MiB)");
+  if (peak_growth_mib > s.rss_margin_mib)
+    failures.push_back("resident memory reached " + std::to_string(peak_growth_mib) +
+                       " MiB above the reading after the warm-up (margin " + std::to_string(s.rss_margin_mib) + " MiB)");
   if (validation != 0) failures.push_back(std::to_string(validation) + " validation message(s)");
 
   const json report = {
@@ -204,10 +192,9 @@ int run(const Settings& s) {
       {"frame_seconds", frame_seconds}, {"ms_per_frame", 1000.0 * frame_seconds / s.frames},
       {"total_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},
       {"initial", to_json(initial)}, {"after_warmup", to_json(after_warmup)}, {"end", to_json(end)},
-      {"rss_growth_mib", end.rss_mib - after_warmup.rss_mib}, {"switch_growth_mib", switch_growth_mib},
-      {"frame_growth_mib", frame_growth_mib}, {"measured_frames", measured_frames},
-      {"frame_growth_kib_per_frame", measured_frames ? frame_growth_mib * 1024.0 / measured_frames : 0.0},
-      {"frame_growth_allowance_kib", frame_kib}, {"segments", segments}, {"failures", failures},
+      {"rss_growth_mib", growth_mib}, {"rss_peak_growth_mib", peak_growth_mib}, {"measured_frames", measured_frames},
+      {"rss_growth_kib_per_frame", measured_frames ? growth_mib * 1024.0 / measured_frames : 0.0},
+      {"segments", segments}, {"failures", failures},
       {"passed", failures.empty()}};
   const std::string text = report.dump(1) + "\n";
   std::fputs(text.c_str(), stdout);

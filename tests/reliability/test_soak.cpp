@@ -1,15 +1,18 @@
 // The soak test: `vkbtf_soak` renders 1000 frames at 256 x 256 headless, switching material
 // (two compressed BTFs, one tile set) and mesh (five built-ins) every 100 frames, and its report
 // must show flat memory (the live Vulkan allocations after every release equal to those before the
-// first upload; the resident memory added by the switches within the margin, and by the frames
-// within the driver's allowance), every segment's last frame lit and finite, and no validation
-// message. Also: the gpu layer's live-allocation counter follows allocations exactly.
+// first upload; every resident-memory reading after the warm-up, the highest and the last, within
+// the margin of the reading after the warm-up, with no allowance for the driver), every segment's
+// last frame lit and finite, and no validation message. Also: the gpu layer's live-allocation
+// counter follows allocations exactly, and submissions reuse one command buffer without growing
+// resident memory.
 #include <catch2/catch.hpp>
 
 #include <set>
 
 #include <nlohmann/json.hpp>
 
+#include "core/resources.hpp"
 #include "gpu/buffer.hpp"
 #include "gpu/gpu_test_context.hpp"
 #include "gpu/memory.hpp"
@@ -41,9 +44,27 @@ TEST_CASE("gpu live-allocation counter follows every allocation and release", "[
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
 
+TEST_CASE("submit_and_wait reuses one command buffer and keeps resident memory flat", "[gpu][soak]") {
+  // A command buffer allocated and freed per submission made the validation layer (1.3.239) keep a
+  // few KiB each, until the pool was destroyed: 20000 submissions grew resident memory by tens of MiB.
+  auto& ctx = vkbtf::test::gpu_context();
+  std::set<VkCommandBuffer> seen;
+  const auto submit = [&] { ctx.submit_and_wait([&](VkCommandBuffer cmd) { seen.insert(cmd); }); };
+  for (int i = 0; i < 500; ++i) submit();  // warm-up
+  const double before_mib = static_cast<double>(vkbtf::current_resident_bytes()) / (1024.0 * 1024.0);
+  for (int i = 0; i < 20000; ++i) submit();
+  const double after_mib = static_cast<double>(vkbtf::current_resident_bytes()) / (1024.0 * 1024.0);
+  CHECK(seen.size() == 1);
+  INFO("resident memory " << before_mib << " MiB -> " << after_mib << " MiB");
+  CHECK(before_mib > 0);
+  CHECK(after_mib - before_mib < 2.0);
+  REQUIRE_NO_VALIDATION_MESSAGES(ctx);
+}
+
 TEST_CASE("soak: 1000 frames at 256x256 with material and mesh switched every 100 keep memory flat", "[gpu][soak]") {
-  const vkbtf::test::CliResult r =
-      vkbtf::test::run_program(VKBTF_SOAK_PATH, {"--frames", "1000", "--size", "256x256", "--switch-every", "100"});
+  constexpr double kMarginMib = 4.0;
+  const vkbtf::test::CliResult r = vkbtf::test::run_program(
+      VKBTF_SOAK_PATH, {"--frames", "1000", "--size", "256x256", "--switch-every", "100", "--rss-margin-mib", "4"});
   INFO("stderr: " << r.err << "\nstdout: " << r.out);
   REQUIRE(r.exit_code == 0);
   const json report = json::parse(r.out);
@@ -56,13 +77,13 @@ TEST_CASE("soak: 1000 frames at 256x256 with material and mesh switched every 10
   CHECK(end["vk_allocations"] == warm["vk_allocations"]);
   CHECK(end["vk_bytes"] == warm["vk_bytes"]);
   CHECK(warm["rss_mib"].get<double>() > 0);
-  // Resident memory: what the uploads and releases of the switches added stays within the margin;
-  // what the frames added within the driver's allowance (lavapipe keeps memory per mesh draw, see
-  // samples/soak/vkbtf_soak.cpp) plus the margin.
-  const double margin = report["rss_margin_mib"].get<double>();
-  CHECK(report["switch_growth_mib"].get<double>() <= margin);
-  CHECK(report["frame_growth_mib"].get<double>() <=
-        report["frame_growth_allowance_kib"].get<double>() * report["measured_frames"].get<double>() / 1024.0 + margin);
+  // Resident memory after the warm-up, at its highest and at the end, within the margin: 800 frames
+  // and 8 switches. A vertex shader that branches on a uniform (lavapipe recompiles it at every
+  // draw, about 300 KiB each) would add some 230 MiB; a command buffer allocated per submission
+  // under the validation layer, about 6 MiB (docs/reliability.md, Soak).
+  CHECK(report["rss_margin_mib"].get<double>() == kMarginMib);
+  CHECK(report["rss_growth_mib"].get<double>() <= kMarginMib);
+  CHECK(report["rss_peak_growth_mib"].get<double>() <= kMarginMib);
   CHECK(report["measured_frames"] == 800);
   REQUIRE(report["segments"].size() == 10);
   std::set<std::string> materials, meshes;
