@@ -335,9 +335,9 @@ void Context::create_submit_objects() {
   VKBTF_VK_CHECK(vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_), "Vulkan: cannot create a command pool");
   VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   VKBTF_VK_CHECK(vkCreateFence(device_, &fence_info, nullptr, &fence_), "Vulkan: cannot create a fence");
-  // One command buffer for every submission, reset each time: the validation layer (1.3.239) keeps
-  // some memory for every command buffer allocated from a pool until the pool is destroyed, so
-  // allocating and freeing one per submission grew a long run by a few KiB a frame.
+  // One command buffer for every submission, reset each time: with a command buffer allocated and
+  // freed per submission the validation layer (1.3.239) kept about 3 KiB of each, so a long run
+  // grew by that much a frame (docs/reliability.md, Soak).
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   alloc.commandPool = command_pool_;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;

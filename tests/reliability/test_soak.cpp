@@ -45,8 +45,8 @@ TEST_CASE("gpu live-allocation counter follows every allocation and release", "[
 }
 
 TEST_CASE("submit_and_wait reuses one command buffer and keeps resident memory flat", "[gpu][soak]") {
-  // A command buffer allocated and freed per submission made the validation layer (1.3.239) keep a
-  // few KiB each, until the pool was destroyed: 20000 submissions grew resident memory by tens of MiB.
+  // A command buffer allocated and freed per submission made the validation layer (1.3.239) keep
+  // about 3 KiB of each: 20000 submissions grew resident memory by some 60 MiB (none without it).
   auto& ctx = vkbtf::test::gpu_context();
   std::set<VkCommandBuffer> seen;
   const auto submit = [&] { ctx.submit_and_wait([&](VkCommandBuffer cmd) { seen.insert(cmd); }); };
