@@ -72,15 +72,21 @@ void write_weights_part(Imf::MultiPartOutputFile& file, int part, const WeightsP
   out.writePixels(static_cast<int>(wh));
 }
 
-std::size_t finish_with_weights_part(std::unique_ptr<Imf::MultiPartOutputFile>& file, AtomicOutput& out, int part,
-                                     const WeightsPart& data, std::size_t views, std::size_t lights, int components,
-                                     ViewRecord record) {
+void close_with_weights_part(std::unique_ptr<Imf::MultiPartOutputFile>& file, const AtomicOutput& out, int part,
+                             const WeightsPart& data, std::size_t views, std::size_t lights, int components,
+                             ViewRecord record) {
   try {
     write_weights_part(*file, part, data, views, lights, components, record);
     file.reset();  // closes the file
   } catch (const std::exception& e) {
     throw file_error(out.target(), std::string("writing the weights part failed: ") + e.what());
   }
+}
+
+std::size_t finish_with_weights_part(std::unique_ptr<Imf::MultiPartOutputFile>& file, AtomicOutput& out, int part,
+                                     const WeightsPart& data, std::size_t views, std::size_t lights, int components,
+                                     ViewRecord record) {
+  close_with_weights_part(file, out, part, data, views, lights, components, record);
   std::error_code ec;
   const auto size = fs::file_size(out.temp_path(), ec);
   out.commit();

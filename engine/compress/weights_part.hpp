@@ -62,6 +62,10 @@ void write_weights_part(Imf::MultiPartOutputFile& file, int part, const WeightsP
 std::size_t finish_with_weights_part(std::unique_ptr<Imf::MultiPartOutputFile>& file, AtomicOutput& out, int part,
                                      const WeightsPart& data, std::size_t views, std::size_t lights, int components,
                                      ViewRecord record);
+// The same without the rename: `out`'s temporary is then a complete file, not yet under its name.
+void close_with_weights_part(std::unique_ptr<Imf::MultiPartOutputFile>& file, const AtomicOutput& out, int part,
+                             const WeightsPart& data, std::size_t views, std::size_t lights, int components,
+                             ViewRecord record);
 
 // Reads and validates part `part` of `file` as the weights part: name, shape, the one float
 // channel, completeness, finite values, non-negative eigenvalues, valid per-view records. Any

@@ -34,10 +34,5 @@ Image preview_beside_exemplar(const Image& tiling, const Image& exemplar) {
   return out;
 }
 
-void write_png_atomically(const std::filesystem::path& path, const Image& image) {
-  AtomicOutput out(path);
-  write_png(out.temp_path(), image, 8, 6);
-  out.commit();
-}
 
 }  // namespace vkbtf::synth

@@ -24,7 +24,4 @@ struct PictureDirections {
 // The 4T × 4T hashed tiling (seed) at the left, a 4-texel black gap, the exemplar at the right.
 [[nodiscard]] Image preview_beside_exemplar(const Image& tiling, const Image& exemplar);
 
-// Writes an image as an 8-bit sRGB PNG through an AtomicOutput.
-void write_png_atomically(const std::filesystem::path& path, const Image& image);
-
 }  // namespace vkbtf::synth

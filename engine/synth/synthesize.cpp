@@ -7,9 +7,11 @@
 #include <memory>
 
 #include "compress/compressed_file.hpp"
+#include "core/atomic_output.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "gpu/context.hpp"
+#include "io/image_io.hpp"
 #include "synth/edge_strips.hpp"
 #include "synth/feather.hpp"
 #include "synth/gpu_overlap_scorer.hpp"
@@ -191,8 +193,11 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
     header.eigenvalues.insert(header.eigenvalues.end(), ev.begin(), ev.end());
     header.dropped.push_back(file.dropped(v));
   }
+  // The tile set stays under its temporary name until the quality and the pictures are done, so
+  // a failure there leaves neither it nor the pictures behind.
+  TileSetWriter writer(output, std::move(header));
+  fs::path written;  // the complete tile set under its temporary name
   {
-    TileSetWriter writer(output, std::move(header));
     Progress progress("atlas", r.views, "views");
     const std::size_t exemplar_values = info.texels() * 3;
     for (std::size_t v = 0; v < r.views; ++v) {
@@ -212,32 +217,43 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
       progress.advance();
     }
     t = now();
-    r.file_bytes = writer.commit();
+    written = writer.finish();
     r.seconds.write += now() - t;
   }
 
-  const TileSet tiles(output);
-  if (o.quality) {
-    t = now();
-    r.quality = measure_quality(tiles, map, file, o.seed);
-    r.quality_measured = true;
-    r.seconds.quality = now() - t;
-  }
   const PictureDirections pd = picture_directions(info.views, info.lights);
   r.picture_pair = {pd.view, pd.light, info.views[pd.view].theta_deg, info.views[pd.view].phi_deg,
                     info.lights[pd.light].theta_deg, info.lights[pd.light].phi_deg};
-  if (o.pictures) {
-    t = now();
-    const PicturePaths paths = picture_paths(output);
-    const Image atlas = tiles.reconstruct_atlas(pd.view, pd.light);
-    write_png_atomically(paths.atlas, atlas);
-    write_png_atomically(paths.seams, draw_seams(atlas, map));
-    const int side = 4 * o.tile_size;
-    write_png_atomically(paths.preview, preview_beside_exemplar(evaluate_tiling(tiles, side, side, o.seed, pd.view, pd.light),
-                                                                file.reconstruct(pd.view, pd.light)));
-    r.pictures = {paths.atlas.string(), paths.seams.string(), paths.preview.string()};
-    r.seconds.pictures = now() - t;
+  std::vector<std::unique_ptr<AtomicOutput>> pictures;  // written, committed after the tile set
+  {
+    const TileSet tiles(written);
+    if (o.quality) {
+      t = now();
+      r.quality = measure_quality(tiles, map, file, o.seed);
+      r.quality_measured = true;
+      r.seconds.quality = now() - t;
+    }
+    if (o.pictures) {
+      t = now();
+      const PicturePaths paths = picture_paths(output);
+      const auto write = [&](const fs::path& path, const Image& image) {
+        pictures.push_back(std::make_unique<AtomicOutput>(path));
+        write_png(pictures.back()->temp_path(), image, 8, 6);
+      };
+      const Image atlas = tiles.reconstruct_atlas(pd.view, pd.light);
+      write(paths.atlas, atlas);
+      write(paths.seams, draw_seams(atlas, map));
+      const int side = 4 * o.tile_size;
+      write(paths.preview, preview_beside_exemplar(evaluate_tiling(tiles, side, side, o.seed, pd.view, pd.light),
+                                                   file.reconstruct(pd.view, pd.light)));
+      r.pictures = {paths.atlas.string(), paths.seams.string(), paths.preview.string()};
+      r.seconds.pictures = now() - t;
+    }
   }
+  t = now();
+  r.file_bytes = writer.commit();
+  for (auto& p : pictures) p->commit();
+  r.seconds.write += now() - t;
   r.seconds.total = now() - t_start;
   return r;
 }

@@ -64,7 +64,10 @@ class TileSetWriter {
   [[nodiscard]] const TileSetHeader& header() const;
   // Writes view v's atlas part (values are rounded to the storage precision). Each view once.
   void write_view(std::size_t view, const AtlasLayers& layers);
-  // Writes the weights part and renames the file over the target; returns its size in bytes.
+  // Writes the weights part and closes the file, still under its temporary name (returned): a
+  // complete tile set that can be opened before it is committed. Once.
+  const std::filesystem::path& finish();
+  // finish() if not done, then renames the file over the target; returns its size in bytes.
   std::size_t commit();
 
  private:

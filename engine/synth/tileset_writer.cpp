@@ -71,6 +71,7 @@ struct TileSetWriter::State {
   AtomicOutput out;  // before `file`: the file closes before the temporary is removed
   std::unique_ptr<Imf::MultiPartOutputFile> file;
   std::vector<bool> written;
+  bool finished = false;  // the weights part is written and the file closed
   State(const fs::path& target, TileSetHeader h) : header(std::move(h)), out(target) {}
 };
 
@@ -111,7 +112,7 @@ void TileSetWriter::write_view(std::size_t view, const AtlasLayers& layers) {
   s.written[view] = true;
 }
 
-std::size_t TileSetWriter::commit() {
+const fs::path& TileSetWriter::finish() {
   State& s = *state_;
   const TileSetHeader& h = s.header;
   VKBTF_CHECK(s.file, s.out.target().string() << ": the writer is closed");
@@ -121,8 +122,19 @@ std::size_t TileSetWriter::commit() {
   weights.weights = h.weights;
   weights.eigenvalues = h.eigenvalues;
   weights.dropped = h.dropped;
-  return finish_with_weights_part(s.file, s.out, static_cast<int>(h.views.size()), weights, h.views.size(), h.lights.size(),
-                                  h.components, ViewRecord::DroppedOnly);
+  close_with_weights_part(s.file, s.out, static_cast<int>(h.views.size()), weights, h.views.size(), h.lights.size(),
+                          h.components, ViewRecord::DroppedOnly);
+  s.finished = true;
+  return s.out.temp_path();
+}
+
+std::size_t TileSetWriter::commit() {
+  State& s = *state_;
+  if (!s.finished) (void)finish();
+  std::error_code ec;
+  const auto size = fs::file_size(s.out.temp_path(), ec);
+  s.out.commit();
+  return ec ? 0 : static_cast<std::size_t>(size);
 }
 
 }  // namespace vkbtf::synth

@@ -180,3 +180,26 @@ TEST_CASE("cli synthesize and tile: file names that are not UTF-8 reach the JSON
   CHECK(settings["tile_set"] == (dir / "tiles-\xef\xbf\xbd.exr").string());
   CHECK(nlohmann::json::parse(file.summary_json())["path"] == (dir / "tiled-\xef\xbf\xbd.exr").string());
 }
+
+TEST_CASE("cli synthesize: a failure after the atlas is written (a picture cannot be written) leaves no tile set and no "
+          "picture",
+          "[cli][synth]") {
+  const fs::path input = test::compressed_material("leather");
+  test::ScratchDir dir("cli-synth-late-failure");
+  const fs::path tiles = dir / "tiles.exr";
+  // The preview's name is taken by a folder: found only when the pictures are written, after the
+  // quality stage; the tile set is complete by then but not yet under its name.
+  fs::create_directories(dir / "tiles.preview.png" / "inside");
+  const auto r = run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "16",
+                          "--overlap", "2", "--tries", "8", "--backend", "cpu"});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("tiles.preview.png") != std::string::npos);
+  CHECK_FALSE(fs::exists(tiles));
+  CHECK_FALSE(fs::exists(dir / "tiles.atlas.png"));
+  CHECK_FALSE(fs::exists(dir / "tiles.seams.png"));
+  CHECK(fs::is_directory(dir / "tiles.preview.png" / "inside"));  // untouched
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(dir.path())) entries += e.path().filename() == "tiles.preview.png" ? 0 : 1;
+  CHECK(entries == 0);  // no temporary left either
+}
