@@ -11,4 +11,12 @@ namespace vkbtf {
 // Resets the peak so a later reading covers only what follows (Linux: /proc/self/clear_refs); false if not possible.
 bool reset_peak_resident();
 
+// False in a build with AddressSanitizer: its quarantine keeps freed memory resident for a while
+// (up to 256 MiB by default), so growth of resident memory says nothing about leaks there.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kResidentMemoryFollowsFrees = false;
+#else
+inline constexpr bool kResidentMemoryFollowsFrees = true;
+#endif
+
 }  // namespace vkbtf

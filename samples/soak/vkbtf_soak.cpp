@@ -177,17 +177,20 @@ int run(const Settings& s) {
                        std::to_string(after_warmup.vk_bytes) + " bytes) after the warm-up to " +
                        std::to_string(end.vk_allocations) + " (" + std::to_string(end.vk_bytes) + " bytes) at the end");
   const double growth_mib = end.rss_mib - after_warmup.rss_mib, peak_growth_mib = peak_rss_mib - after_warmup.rss_mib;
-  if (growth_mib > s.rss_margin_mib)
+  // Under AddressSanitizer freed memory stays resident in its quarantine: reported, not checked.
+  const bool rss_checked = kResidentMemoryFollowsFrees;
+  if (rss_checked && growth_mib > s.rss_margin_mib)
     failures.push_back("resident memory grew by " + std::to_string(growth_mib) + " MiB from the warm-up to the end (margin " +
                        std::to_string(s.rss_margin_mib) + " MiB)");
-  if (peak_growth_mib > s.rss_margin_mib)
+  if (rss_checked && peak_growth_mib > s.rss_margin_mib)
     failures.push_back("resident memory reached " + std::to_string(peak_growth_mib) +
                        " MiB above the reading after the warm-up (margin " + std::to_string(s.rss_margin_mib) + " MiB)");
   if (validation != 0) failures.push_back(std::to_string(validation) + " validation message(s)");
 
   const json report = {
       {"frames", s.frames}, {"width", s.width}, {"height", s.height}, {"switch_every", s.switch_every},
-      {"warmup_segments", s.warmup_segments}, {"rss_margin_mib", s.rss_margin_mib}, {"device", ctx->device_name()},
+      {"warmup_segments", s.warmup_segments}, {"rss_margin_mib", s.rss_margin_mib}, {"rss_checked", rss_checked},
+      {"device", ctx->device_name()},
       {"validation_enabled", ctx->validation_enabled()}, {"validation_messages", validation},
       {"frame_seconds", frame_seconds}, {"ms_per_frame", 1000.0 * frame_seconds / s.frames},
       {"total_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},

@@ -57,7 +57,10 @@ TEST_CASE("submit_and_wait reuses one command buffer and keeps resident memory f
   CHECK(seen.size() == 1);
   INFO("resident memory " << before_mib << " MiB -> " << after_mib << " MiB");
   CHECK(before_mib > 0);
-  CHECK(after_mib - before_mib < 2.0);
+  if (vkbtf::kResidentMemoryFollowsFrees)
+    CHECK(after_mib - before_mib < 2.0);
+  else
+    WARN("resident memory not checked: AddressSanitizer's quarantine keeps freed memory resident");
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
 
@@ -82,8 +85,13 @@ TEST_CASE("soak: 1000 frames at 256x256 with material and mesh switched every 10
   // draw and keeps about 300 KiB each) would add some 230 MiB (docs/reliability.md, Soak); the
   // command buffers of the submissions are checked by the test above.
   CHECK(report["rss_margin_mib"].get<double>() == kMarginMib);
-  CHECK(report["rss_growth_mib"].get<double>() <= kMarginMib);
-  CHECK(report["rss_peak_growth_mib"].get<double>() <= kMarginMib);
+  CHECK(report["rss_checked"] == vkbtf::kResidentMemoryFollowsFrees);
+  if (vkbtf::kResidentMemoryFollowsFrees) {
+    CHECK(report["rss_growth_mib"].get<double>() <= kMarginMib);
+    CHECK(report["rss_peak_growth_mib"].get<double>() <= kMarginMib);
+  } else {
+    WARN("resident memory reported, not checked: AddressSanitizer's quarantine keeps freed memory resident");
+  }
   CHECK(report["measured_frames"] == 800);
   REQUIRE(report["segments"].size() == 10);
   std::set<std::string> materials, meshes;
