@@ -42,6 +42,15 @@ std::vector<Light> lights(int n) {
   return {all.begin(), all.begin() + n};
 }
 
+// Renders the scene both ways; the deferred image must equal the forward one to float rounding.
+void check_same_as_forward(const gpu::Context& ctx, const MaterialGpu& m, const Mesh& mesh, const SceneParams& s) {
+  const Image forward = render_with(ctx, m, mesh, s, Shading::Forward);
+  const Image deferred = render_with(ctx, m, mesh, s, Shading::Deferred);
+  const double mean = test::mean_value(forward);
+  REQUIRE(mean > 1e-3);
+  CHECK(test::max_abs_difference(forward, deferred) <= 1e-5 * mean);
+}
+
 double mean_abs_difference(const Image& a, const Image& b) {
   double sum = 0;
   for (std::size_t i = 0; i < a.rgb.size(); ++i) sum += std::abs(double(a.rgb[i]) - double(b.rgb[i]));
@@ -74,12 +83,7 @@ TEST_CASE("render deferred: the same image as the forward pass", "[render][gpu]"
     s.camera = {30.0, 35.0, 3.2, 40.0, false, 1.0};
     s.lights = lights(2);
     s.uv_scale = 4.0f;
-    const Mesh torus = make_builtin_mesh("torus");
-    const Image forward = render_with(ctx, tile_set, torus, s, Shading::Forward);
-    const Image deferred = render_with(ctx, tile_set, torus, s, Shading::Deferred);
-    const double mean = test::mean_value(forward);
-    REQUIRE(mean > 1e-3);
-    CHECK(test::max_abs_difference(forward, deferred) <= 1e-5 * mean);
+    check_same_as_forward(ctx, tile_set, make_builtin_mesh("torus"), s);
   }
   SECTION("compressed material magnified on a plane, 1 to 4 lights (3, 4 and 5 G-buffer layers): identical") {
     for (int n = 1; n <= 4; ++n) {
@@ -88,13 +92,8 @@ TEST_CASE("render deferred: the same image as the forward pass", "[render][gpu]"
       s.camera = {-90.0, 70.0, 2.5, 40.0, false, 1.0};
       s.lights = lights(n);
       s.uv_scale = 0.5f;
-      const Mesh plane = make_builtin_mesh("plane");
-      const Image forward = render_with(ctx, compressed, plane, s, Shading::Forward);
-      const Image deferred = render_with(ctx, compressed, plane, s, Shading::Deferred);
-      const double mean = test::mean_value(forward);
       INFO(n << " lights");
-      REQUIRE(mean > 1e-3);
-      CHECK(test::max_abs_difference(forward, deferred) <= 1e-5 * mean);
+      check_same_as_forward(ctx, compressed, make_builtin_mesh("plane"), s);
     }
   }
   SECTION("the resolve specialised for C = 1, 2, 4, 7, 8 (every short last group) equals the generic forward pass") {
@@ -107,13 +106,8 @@ TEST_CASE("render deferred: the same image as the forward pass", "[render][gpu]"
       s.camera = {-90.0, 70.0, 2.5, 40.0, false, 1.0};
       s.lights = lights(2);
       s.uv_scale = 0.4f;
-      const Mesh plane = make_builtin_mesh("plane");
-      const Image forward = render_with(ctx, m, plane, s, Shading::Forward);
-      const Image deferred = render_with(ctx, m, plane, s, Shading::Deferred);
-      const double mean = test::mean_value(forward);
       INFO("C = " << C);
-      REQUIRE(mean > 1e-3);
-      CHECK(test::max_abs_difference(forward, deferred) <= 1e-5 * mean);
+      check_same_as_forward(ctx, m, make_builtin_mesh("plane"), s);
     }
   }
   SECTION("compressed material minified on a torus: within the mip-level rounding") {
