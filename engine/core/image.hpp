@@ -1,4 +1,5 @@
-// Image: a linear-radiance RGB image in 32-bit float, row 0 at the top, channels interleaved.
+// Image: a linear-radiance RGB image in 32-bit float, row 0 at the top, channels interleaved, with
+// an optional alpha (coverage) channel.
 #pragma once
 #include <cstddef>
 #include <vector>
@@ -9,6 +10,7 @@ struct Image {
   int width = 0;
   int height = 0;
   std::vector<float> rgb;  // width * height * 3, row-major from the top row
+  std::vector<float> alpha;  // empty (opaque), or width * height coverage values in [0, 1]; rgb is not premultiplied
 
   Image() = default;
   Image(int w, int h, float fill = 0.0f) : width(w), height(h), rgb(static_cast<std::size_t>(w) * h * 3, fill) {}

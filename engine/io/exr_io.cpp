@@ -96,8 +96,11 @@ void write_exr_file(const fs::path& path, const Image& image, bool half) {
     Imf::Header header(image.width, image.height);
     header.compression() = Imf::ZIP_COMPRESSION;
     const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
+    VKBTF_CHECK(image.alpha.empty() || image.alpha.size() == image.texels(),
+                path.string() << ": alpha channel does not match the image size");
     const char* names[3] = {"R", "G", "B"};
     for (const char* n : names) header.channels().insert(n, Imf::Channel(type));
+    if (!image.alpha.empty()) header.channels().insert("A", Imf::Channel(Imf::FLOAT));
     std::vector<Imath::half> halves;
     Imf::FrameBuffer fb;
     if (half) {
@@ -108,6 +111,9 @@ void write_exr_file(const fs::path& path, const Image& image, bool half) {
     char* base = half ? reinterpret_cast<char*>(halves.data()) : reinterpret_cast<char*>(const_cast<float*>(image.rgb.data()));
     for (int c = 0; c < 3; ++c)
       fb.insert(names[c], Imf::Slice(type, base + c * elem, 3 * elem, 3 * elem * static_cast<std::size_t>(image.width)));
+    if (!image.alpha.empty())
+      fb.insert("A", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(image.alpha.data())),
+                                sizeof(float), sizeof(float) * static_cast<std::size_t>(image.width)));
     Imf::OutputFile file(path.c_str(), header);
     file.setFrameBuffer(fb);
     file.writePixels(image.height);

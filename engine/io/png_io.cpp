@@ -2,6 +2,8 @@
 // a function holding only plain C data, and the error text is turned into a vkbtf::Error outside it.
 #include "io/png_io.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -86,6 +88,7 @@ struct PngWriteJob {
   int bits = 8;
   int zlib_level = 1;
   png_bytepp rows = nullptr;
+  bool alpha = false;
 };
 
 bool write_png_rows(png_structp png, png_infop info, const PngWriteJob* job) {
@@ -95,7 +98,8 @@ bool write_png_rows(png_structp png, png_infop info, const PngWriteJob* job) {
   // Fast levels skip the adaptive filter search (it costs more than the compression at level 1).
   const int filters = job->zlib_level <= 1 ? PNG_FILTER_NONE : job->zlib_level <= 3 ? PNG_FILTER_SUB : PNG_ALL_FILTERS;
   png_set_filter(png, PNG_FILTER_TYPE_BASE, filters);
-  png_set_IHDR(png, info, job->width, job->height, job->bits, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+  png_set_IHDR(png, info, job->width, job->height, job->bits, job->alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(png, info);
@@ -163,17 +167,23 @@ void write_png_file(const fs::path& path, const Image& image, int bits, int zlib
   VKBTF_CHECK(zlib_level >= 0 && zlib_level <= 9, path.string() << ": zlib level must be 0..9, not " << zlib_level);
   check_image_dimensions(path, image.width, image.height);
   VKBTF_CHECK(image.rgb.size() == image.texels() * 3, path.string() << ": image buffer does not match its size");
-  const std::size_t n = image.texels() * 3;
-  const std::size_t rowbytes = static_cast<std::size_t>(image.width) * 3 * (bits / 8);
+  VKBTF_CHECK(image.alpha.empty() || image.alpha.size() == image.texels(),
+              path.string() << ": alpha channel does not match the image size");
+  // RGB sRGB-encoded; alpha (when present) stored linearly, as PNG defines it.
+  const int channels = image.alpha.empty() ? 3 : 4;
+  const std::size_t rowbytes = static_cast<std::size_t>(image.width) * channels * (bits / 8);
   std::vector<std::uint8_t> pixels(rowbytes * image.height);
-  if (bits == 8) {
-    for (std::size_t i = 0; i < n; ++i) pixels[i] = linear_to_srgb8(image.rgb[i]);
-  } else {
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint16_t v = linear_to_srgb16(image.rgb[i]);
-      std::memcpy(pixels.data() + 2 * i, &v, 2);
+  for (std::size_t t = 0; t < image.texels(); ++t)
+    for (int c = 0; c < channels; ++c) {
+      const std::size_t o = t * channels + c;
+      const float v = c < 3 ? image.rgb[t * 3 + c] : std::clamp(image.alpha[t], 0.0f, 1.0f);
+      if (bits == 8) {
+        pixels[o] = c < 3 ? linear_to_srgb8(v) : static_cast<std::uint8_t>(std::lround(v * 255.0f));
+      } else {
+        const auto w = c < 3 ? linear_to_srgb16(v) : static_cast<std::uint16_t>(std::lround(v * 65535.0f));
+        std::memcpy(pixels.data() + 2 * o, &w, 2);
+      }
     }
-  }
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = pixels.data() + rowbytes * y;
 
@@ -191,7 +201,7 @@ void write_png_file(const fs::path& path, const Image& image, int bits, int zlib
     throw file_error(path, std::string("cannot create the file (") + std::strerror(errno) + ")");
   }
   PngWriteJob job{f, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), bits, zlib_level,
-                  rows.data()};
+                  rows.data(), channels == 4};
   const bool ok = write_png_rows(png, info, &job);
   png_destroy_write_struct(&png, &info);
   const bool io_ok = std::ferror(f) == 0;

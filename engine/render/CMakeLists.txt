@@ -6,6 +6,7 @@ target_sources(vkbtf_engine PRIVATE
   direction_triangulation.cpp
   draw_slots.cpp
   frame_uniforms.cpp
+  framing.cpp
   headless.cpp
   material_gpu.cpp
   physical_scale.cpp

@@ -13,7 +13,7 @@ using gpu_interface::RenderFrame;
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
-void fill_material(RenderFrame& f, const MaterialGpu& m) {
+void fill_material(RenderFrame& f, const MaterialGpu& m, LightBlend blend) {
   f.counts.z = m.kind() == MaterialKind::TileSet ? VKBTF_MATERIAL_TILE_SET : VKBTF_MATERIAL_COMPRESSED;
   f.counts.w = static_cast<std::uint32_t>(m.components());
   f.material = {static_cast<std::uint32_t>(m.view_count()), static_cast<std::uint32_t>(m.light_count()),
@@ -27,6 +27,11 @@ void fill_material(RenderFrame& f, const MaterialGpu& m) {
   };
   f.view_set = set_counts(m.view_directions());
   f.light_set = set_counts(m.light_directions());
+  // The light blend: view_set.w = 1 multiplies by the true cosine; light_set.w = the first texel of
+  // the blend's weight table (material_gpu.hpp).
+  const bool paper = blend == LightBlend::Paper;
+  f.view_set.w = paper ? 0u : 1u;
+  f.light_set.w = paper ? static_cast<std::uint32_t>(m.size().weight_texels / kLightBlendTables) : 0u;
 }
 
 }  // namespace
@@ -49,19 +54,19 @@ RenderFrame mesh_frame(const MaterialGpu& material, const DrawParams& p) {
   f.uv_transform = glm::vec4(static_cast<float>(p.uv_scale * std::cos(r)), static_cast<float>(p.uv_scale * std::sin(r)),
                              0.0f, 0.0f);
   f.counts = {static_cast<std::uint32_t>(p.lights.size()), VKBTF_RENDER_MODE_MESH, 0u, 0u};
-  fill_material(f, material);
+  fill_material(f, material, p.light_blend);
   return f;
 }
 
 RenderFrame texture_space_frame(const MaterialGpu& material, glm::vec3 local_view, glm::vec3 local_light,
-                                float intensity) {
+                                float intensity, LightBlend blend) {
   RenderFrame f{};
   f.forced_view = glm::vec4(glm::normalize(local_view), 0.0f);
   f.forced_light = glm::vec4(glm::normalize(local_light), intensity);
   f.light_radiance[0] = glm::vec4(glm::vec3(intensity), float(VKBTF_LIGHT_DIRECTIONAL));
   f.uv_transform = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
   f.counts = {1u, VKBTF_RENDER_MODE_TEXTURE_SPACE, 0u, 0u};
-  fill_material(f, material);
+  fill_material(f, material, blend);
   return f;
 }
 

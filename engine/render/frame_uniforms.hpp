@@ -12,6 +12,7 @@ namespace vkbtf::render {
 // vkbtf::Error for more than VKBTF_RENDER_MAX_LIGHTS lights.
 [[nodiscard]] gpu_interface::RenderFrame mesh_frame(const MaterialGpu& material, const DrawParams& params);
 [[nodiscard]] gpu_interface::RenderFrame texture_space_frame(const MaterialGpu& material, glm::vec3 local_view,
-                                                             glm::vec3 local_light, float intensity);
+                                                             glm::vec3 local_light, float intensity,
+                                                             LightBlend blend = LightBlend::Cosine);
 
 }  // namespace vkbtf::render

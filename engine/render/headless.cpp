@@ -36,11 +36,16 @@ double process_cpu_ms() {
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
 }
 
-Image to_image(const std::vector<std::byte>& texels, std::uint32_t w, std::uint32_t h) {
+// `with_alpha`: keep the target's alpha (the mesh writes 1, the background its clear value).
+Image to_image(const std::vector<std::byte>& texels, std::uint32_t w, std::uint32_t h, bool with_alpha = false) {
   const std::vector<float> rgba = gpu::decode_rgba(kColor, texels);
   Image img(static_cast<int>(w), static_cast<int>(h));
   for (std::size_t t = 0; t < img.texels(); ++t)
     for (int c = 0; c < 3; ++c) img.rgb[t * 3 + c] = rgba[t * 4 + c];
+  if (with_alpha) {
+    img.alpha.resize(img.texels());
+    for (std::size_t t = 0; t < img.texels(); ++t) img.alpha[t] = rgba[t * 4 + 3];
+  }
   return img;
 }
 
@@ -49,11 +54,14 @@ Image to_image(const std::vector<std::byte>& texels, std::uint32_t w, std::uint3
 CameraMatrices camera_matrices(const CameraParams& c, std::uint32_t width, std::uint32_t height) {
   const glm::vec3 dir = direction_from_azimuth_elevation(c.azimuth_deg, c.elevation_deg);
   CameraMatrices m;
-  m.position = dir * static_cast<float>(c.distance);
-  const glm::vec3 up = std::abs(dir.y) > 0.999f ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
-  const glm::mat4 view = glm::lookAtRH(m.position, glm::vec3(0.0f), up);
+  const glm::dvec3 eye = c.target + glm::dvec3(dir) * c.distance;
+  m.position = glm::vec3(eye);
+  const glm::dvec3 up = std::abs(dir.y) > 0.999f ? glm::dvec3(0.0, 0.0, -1.0) : glm::dvec3(0.0, 1.0, 0.0);
+  // In double precision: a target far from the origin must not lose the view's orthogonality.
+  const glm::mat4 view = glm::mat4(glm::lookAtRH(eye, c.target, up));
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  const float near_plane = static_cast<float>(c.distance) * 0.01f, far_plane = static_cast<float>(c.distance) * 10.0f;
+  const auto near_plane = static_cast<float>(c.near_plane > 0 ? c.near_plane : c.distance * 0.01);
+  const auto far_plane = static_cast<float>(c.far_plane > 0 ? c.far_plane : c.distance * 10.0);
   glm::mat4 proj;
   if (c.orthographic) {
     const auto hh = static_cast<float>(c.ortho_half_height);
@@ -89,11 +97,13 @@ RendererOptions single_frame_options(VkFormat depth_format, const SceneParams* s
 DrawParams draw_params(const SceneParams& scene, const CameraMatrices& cam) {
   DrawParams params;
   params.view_projection = cam.view_projection;
-  params.camera_position = scene.camera.orthographic ? glm::normalize(cam.position) : cam.position;
+  params.camera_position =
+      scene.camera.orthographic ? glm::normalize(cam.position - glm::vec3(scene.camera.target)) : cam.position;
   params.camera_at_infinity = scene.camera.orthographic;
   params.lights = scene.lights;
   params.uv_scale = scene.uv_scale;
   params.uv_rotate_deg = scene.uv_rotate_deg;
+  params.light_blend = scene.light_blend;
   return params;
 }
 
@@ -145,7 +155,7 @@ Image render_mesh_deferred(const gpu::Context& ctx, const MaterialGpu& material,
     const auto times = timer.results();
     timing->gpu_ms = times.size() == 2 ? times[0].ms + times[1].ms : -1.0;
   }
-  return to_image(target.readback_color(ctx), scene.width, scene.height);
+  return to_image(target.readback_color(ctx), scene.width, scene.height, true);
 }
 
 }  // namespace
@@ -180,7 +190,7 @@ Image render_mesh_image(const gpu::Context& ctx, const MaterialGpu& material, co
 }
 
 Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& material, const Direction& view,
-                                 const Direction& light, float intensity) {
+                                 const Direction& light, float intensity, LightBlend blend) {
   const std::uint32_t w = material.size().width, h = material.size().height;
   check_size(ctx, w, h);
   Renderer renderer(ctx, single_frame_options(VK_FORMAT_UNDEFINED));
@@ -188,7 +198,7 @@ Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& mat
   renderer.begin_frame(0);
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     target.begin(cmd, {0.0f, 0.0f, 0.0f, 0.0f});
-    renderer.draw_texture_space(cmd, material, local_direction(view), local_direction(light), intensity);
+    renderer.draw_texture_space(cmd, material, local_direction(view), local_direction(light), intensity, blend);
     target.end(cmd);
   });
   return to_image(target.readback_color(ctx), w, h);

@@ -14,11 +14,17 @@
 
 namespace vkbtf::render {
 
+// A camera at `distance` from `target` in the direction (azimuth, elevation) (AZ 0 from +X, 90 from
+// −Z, 270 from +Z: the glTF front; elevation up from the horizontal), +Y up, looking at the target.
 struct CameraParams {
-  double azimuth_deg = 30.0, elevation_deg = 35.0, distance = 4.0;  // around the origin, +Y up
+  double azimuth_deg = 30.0, elevation_deg = 35.0, distance = 4.0;
   double fov_y_deg = 40.0;
   bool orthographic = false;
   double ortho_half_height = 1.0;  // world units from the centre to the top edge (orthographic)
+  glm::dvec3 target{0.0};
+  // Clip planes in world units from the camera; 0: 0.01 · distance and 10 · distance
+  // (render/framing.hpp fits them to the scene's bounds).
+  double near_plane = 0.0, far_plane = 0.0;
 };
 
 struct SceneParams {
@@ -26,6 +32,7 @@ struct SceneParams {
   CameraParams camera;
   std::vector<Light> lights;
   float uv_scale = 1.0f, uv_rotate_deg = 0.0f;
+  LightBlend light_blend = LightBlend::Cosine;
   std::array<float, 4> background{0.0f, 0.0f, 0.0f, 1.0f};
   VkPipelineCache pipeline_cache = VK_NULL_HANDLE;  // optional, for the renderer's pipelines
   bool nearest_mip_level = false;                    // RendererOptions::nearest_mip_level
@@ -35,7 +42,7 @@ struct SceneParams {
   enum class Shading { Deferred, Forward } shading = Shading::Deferred;
 };
 
-// Camera position and world → Vulkan clip matrix (looking at the origin; straight up or down
+// Camera position and world → Vulkan clip matrix (looking at the target; straight up or down
 // the up vector is −Z so the image top is towards −Z).
 struct CameraMatrices {
   glm::vec3 position;
@@ -54,7 +61,8 @@ struct RenderTiming {
                                       const SceneParams& scene, RenderTiming* timing = nullptr);
 // The material's texel grid at forced local view and light directions (θ, φ in degrees).
 [[nodiscard]] Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& material,
-                                               const Direction& view, const Direction& light, float intensity = 1.0f);
+                                               const Direction& view, const Direction& light, float intensity = 1.0f,
+                                               LightBlend blend = LightBlend::Cosine);
 
 // Btf: the material's shader (scene.shading: deferred or forward); Plain: one fetch + Lambert
 // (the benchmark's baseline, forward).

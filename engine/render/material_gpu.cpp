@@ -54,6 +54,10 @@ DirectionSetGpu upload_directions(const gpu::Context& ctx, const DirectionSet& s
 std::uint32_t layers_per_view(int components) { return static_cast<std::uint32_t>((3 * (components + 1) + 3) / 4); }
 std::uint32_t weight_texels_per_pair(int components) { return static_cast<std::uint32_t>((components + 8) / 8); }
 
+double light_blend_cosine(const Direction& light) {
+  return std::max(std::cos(light.theta_deg * 3.14159265358979323846 / 180.0), kMinLightBlendCosine);
+}
+
 std::uint64_t direction_set_gpu_bytes(const DirectionLookup& lookup) {
   const auto n = static_cast<std::uint64_t>(lookup.face_size());
   return lookup.geometry_texels().size() * sizeof(float) + 6 * n * n * sizeof(std::uint32_t);
@@ -71,7 +75,7 @@ MaterialGpuSize material_gpu_size(std::uint32_t width, std::uint32_t height, std
   for (std::uint32_t l = 0; l < s.mip_levels; ++l)
     level_texels += static_cast<std::uint64_t>(std::max(1u, width >> l)) * std::max(1u, height >> l);
   s.layer_bytes = level_texels * 8 * layers;
-  s.weight_texels = static_cast<std::uint64_t>(views) * lights * weight_texels_per_pair(components);
+  s.weight_texels = kLightBlendTables * static_cast<std::uint64_t>(views) * lights * weight_texels_per_pair(components);
   s.weight_bytes = s.weight_texels * 16;
   s.direction_bytes = direction_bytes;
   return s;
@@ -179,17 +183,24 @@ MaterialGpu::MaterialGpu(const gpu::Context& ctx, const MaterialSource& src)
 
   // Weights: ceil((C+1)/8) RGBA32UI texels per (view, light), each holding 8 coefficients as
   // halves (two a channel, the lower index in the low 16 bits): 1 (the mean's), then β_1 … β_C,
-  // zero-padded. NaN/Inf were refused when the file was read; a weight beyond half's range is refused here.
+  // zero-padded; two tables (weight_table_offset): the cosine blend's coefficients divided by the
+  // sampled light's cos θ_j (reflectance, the shader multiplies by the true cosine), then the
+  // paper's as stored. NaN/Inf were refused when the file was read; a coefficient beyond half's
+  // range is refused here.
   const std::uint32_t q = weight_texels_per_pair(C);
+  const std::size_t table = V * L * q * 8;
   std::vector<std::uint16_t> halves(static_cast<std::size_t>(size_.weight_texels) * 8, 0);
   for (std::size_t pair = 0; pair < V * L; ++pair) {
-    halves[pair * q * 8] = glm::packHalf1x16(1.0f);
-    for (int k = 0; k < C; ++k) {
-      const float w = src.weights[pair * C + k];
-      VKBTF_CHECK(std::abs(w) <= 65504.0f, name_ << ": weight " << w << " of (view " << pair / L << ", light "
-                                                 << pair % L << ") is beyond the range of the GPU's half storage");
-      halves[pair * q * 8 + 1 + k] = glm::packHalf1x16(w);
-    }
+    const double inv_cos = 1.0 / light_blend_cosine(src.lights[pair % L]);
+    const auto put = [&](int k, float w) {
+      const auto scaled = static_cast<float>(w * inv_cos);
+      VKBTF_CHECK(std::abs(scaled) <= 65504.0f, name_ << ": weight " << w << " of (view " << pair / L << ", light "
+                                                      << pair % L << ") is beyond the range of the GPU's half storage");
+      halves[pair * q * 8 + k] = glm::packHalf1x16(scaled);
+      halves[table + pair * q * 8 + k] = glm::packHalf1x16(w);
+    };
+    put(0, 1.0f);
+    for (int k = 0; k < C; ++k) put(1 + k, src.weights[pair * C + k]);
   }
   std::vector<std::uint32_t> packed(halves.size() / 2);
   for (std::size_t i = 0; i < packed.size(); ++i)

@@ -39,13 +39,23 @@ enum class MaterialKind { Compressed, TileSet };
 // view), .zw the group 2t+1.
 [[nodiscard]] std::uint32_t weight_texels_per_pair(int components);
 
+// The weight buffer holds one table per light blend (LightBlend): the cosine blend's first (every
+// coefficient of a (view, light j) pair divided by light_blend_cosine(j), so blending gives the
+// reflectance BTF / cos θ, which the shader multiplies by the true cosine), then the paper's (the
+// stored coefficients). Each table is V · L · weight_texels_per_pair(C) texels.
+inline constexpr std::uint64_t kLightBlendTables = 2;
+// cos θ_j of a sampled light, at least kMinLightBlendCosine (cos 88°: a light sampled at the
+// horizon would divide by 0; such a light delivers almost nothing either way).
+inline constexpr double kMinLightBlendCosine = 0.0348994967025;
+[[nodiscard]] double light_blend_cosine(const Direction& light);
+
 // What a material needs on the GPU, computed before any upload.
 struct MaterialGpuSize {
   std::uint32_t width = 0, height = 0;  // layer size in texels
   std::uint32_t layers = 0;             // V · layers_per_view(C)
   std::uint32_t mip_levels = 0;         // full chain
   std::uint64_t layer_bytes = 0;        // the array texture, every level
-  std::uint64_t weight_texels = 0;      // V · L · ceil((C + 1) / 8)
+  std::uint64_t weight_texels = 0;      // kLightBlendTables · V · L · ceil((C + 1) / 8)
   std::uint64_t weight_bytes = 0;
   std::uint64_t direction_bytes = 0;    // both triangulations and lookup cubemaps
   [[nodiscard]] std::uint64_t total_bytes() const { return layer_bytes + weight_bytes + direction_bytes; }

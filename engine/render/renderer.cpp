@@ -28,6 +28,15 @@ bool format_has(const gpu::Context& ctx, VkFormat format, VkFormatFeatureFlags o
 
 }  // namespace
 
+LightBlend parse_light_blend(const std::string& name) {
+  if (name == "cosine") return LightBlend::Cosine;
+  if (name == "paper") return LightBlend::Paper;
+  VKBTF_CHECK(false, "unknown light blend '" << name << "': use cosine or paper");
+  return LightBlend::Cosine;
+}
+
+const char* light_blend_name(LightBlend blend) { return blend == LightBlend::Paper ? "paper" : "cosine"; }
+
 glm::vec3 direction_from_azimuth_elevation(double azimuth_deg, double elevation_deg) {
   const double az = azimuth_deg * kDegToRad, el = elevation_deg * kDegToRad;
   return {static_cast<float>(std::cos(el) * std::cos(az)), static_cast<float>(std::sin(el)),
@@ -173,8 +182,8 @@ void Renderer::record_mesh(VkCommandBuffer cmd, const gpu::GraphicsPipeline& pip
 }
 
 void Renderer::draw_texture_space(VkCommandBuffer cmd, const MaterialGpu& material, glm::vec3 local_view,
-                                  glm::vec3 local_light, float intensity) {
-  const RenderFrame f = texture_space_frame(material, local_view, local_light, intensity);
+                                  glm::vec3 local_light, float intensity, LightBlend blend) {
+  const RenderFrame f = texture_space_frame(material, local_view, local_light, intensity, blend);
   gpu::DescriptorSet& set = next_set(material, &f);
   texture_space_pipeline_.bind(cmd, set);
   vkCmdDraw(cmd, 3, 1, 0, 0);

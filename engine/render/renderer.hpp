@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -39,6 +40,16 @@ struct Light {
 // Local BTF direction (θ, φ) as a unit vector (design.md §2).
 [[nodiscard]] glm::vec3 local_direction(const Direction& d);
 
+// How the BTF is blended between the three sampled light directions around a light:
+// Cosine (default): the reflectance BTF / cos θ_j is blended and multiplied by the light's true
+// cos θ at the shading point, so foreshortening is exact between samples and fades to 0 at the
+// horizon past the outermost ring; Paper: the stored values (cosine inside) are blended as in the
+// paper, cut only at the horizon. At a sampled direction both give the stored image.
+enum class LightBlend { Cosine, Paper };
+// "cosine" or "paper"; vkbtf::Error for another name.
+[[nodiscard]] LightBlend parse_light_blend(const std::string& name);
+[[nodiscard]] const char* light_blend_name(LightBlend blend);
+
 struct DrawParams {
   glm::mat4 view_projection{1.0f};  // world → Vulkan clip space (y down, depth 0..1)
   glm::mat4 model{1.0f};            // object → world (rotation, translation, uniform scale)
@@ -47,6 +58,7 @@ struct DrawParams {
   std::vector<Light> lights;  // at most VKBTF_RENDER_MAX_LIGHTS (4)
   float uv_scale = 1.0f;      // material uv = R(uv_rotate) · uv_scale · mesh uv
   float uv_rotate_deg = 0.0f;
+  LightBlend light_blend = LightBlend::Cosine;
 };
 
 // A mesh on the GPU: interleaved position, normal, uv, tangent (12 floats a vertex) and u32 indices.
@@ -101,7 +113,7 @@ class Renderer {
   // Inside the host's dynamic rendering over a target of the material's texel size: the same
   // fragment code at every texel, with forced local view and light directions (level 0 texels).
   void draw_texture_space(VkCommandBuffer cmd, const MaterialGpu& material, glm::vec3 local_view,
-                          glm::vec3 local_light, float intensity = 1.0f);
+                          glm::vec3 local_light, float intensity = 1.0f, LightBlend blend = LightBlend::Cosine);
 
  private:
   gpu::DescriptorSet& next_set(const MaterialGpu& material, const void* frame_data);

@@ -21,6 +21,24 @@ void OrbitState::move_light(double dx, double dy) {
   light_elevation = std::clamp(light_elevation + dy * kDegreesPerPixel, 0.0, 90.0);
 }
 
-void OrbitState::zoom(double steps) { camera_distance = std::clamp(camera_distance * std::pow(0.9, steps), 0.5, 50.0); }
+void OrbitState::zoom(double steps) {
+  camera_distance = std::clamp(camera_distance * std::pow(0.9, steps), 0.02 * scene_radius, 200.0 * scene_radius);
+}
+
+void OrbitState::pan(double dx, double dy, double height) {
+  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+  const double per_pixel = 2.0 * camera_distance * std::tan(20.0 * kDegToRad) / std::max(height, 1.0);
+  const double az = camera_azimuth * kDegToRad, el = camera_elevation * kDegToRad;
+  // The camera's right and up vectors (azimuth 0 looks from +X, 90 from −Z; +Y up).
+  const double right[3] = {std::sin(az), 0.0, std::cos(az)};
+  const double up[3] = {-std::sin(el) * std::cos(az), std::cos(el), std::sin(el) * std::sin(az)};
+  for (int i = 0; i < 3; ++i) target[i] += per_pixel * (-dx * right[i] + dy * up[i]);
+}
+
+void OrbitState::frame(const double center[3], double radius, double distance) {
+  for (int i = 0; i < 3; ++i) target[i] = center[i];
+  scene_radius = std::max(radius, 1e-9);
+  camera_distance = distance;
+}
 
 }  // namespace vkbtf::viewer

@@ -25,6 +25,7 @@
 #include "render/renderer.hpp"
 #include "swapchain.hpp"
 #include "synth/tileset_file.hpp"
+#include "render/framing.hpp"
 #include "text_overlay.hpp"
 #include "viewer_frame.hpp"
 
@@ -48,7 +49,9 @@ render::MaterialGpu open_material(const gpu::Context& ctx, const std::string& pa
 // What the GLFW callbacks change; read by the loop.
 struct Input {
   OrbitState state;
-  bool left = false, right = false;
+  bool left = false, right = false, middle = false, shift = false;
+  bool frame_requested = true;  // F, and on load: frame the shown mesh
+  int height = 1;
   double x = 0, y = 0;
   bool resized = false;
   int material_step = 0, mesh_step = 0;
@@ -58,15 +61,18 @@ Input& input_of(GLFWwindow* w) { return *static_cast<Input*>(glfwGetWindowUserPo
 
 void install_callbacks(GLFWwindow* window) {
   glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) { input_of(w).resized = true; });
-  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int) {
+  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
     Input& in = input_of(w);
     if (button == GLFW_MOUSE_BUTTON_LEFT) in.left = action == GLFW_PRESS;
     if (button == GLFW_MOUSE_BUTTON_RIGHT) in.right = action == GLFW_PRESS;
+    if (button == GLFW_MOUSE_BUTTON_MIDDLE) in.middle = action == GLFW_PRESS;
+    in.shift = (mods & GLFW_MOD_SHIFT) != 0;
     glfwGetCursorPos(w, &in.x, &in.y);
   });
   glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
     Input& in = input_of(w);
-    if (in.left) in.state.orbit_camera(x - in.x, y - in.y);
+    if (in.middle || (in.left && in.shift)) in.state.pan(x - in.x, y - in.y, in.height);
+    else if (in.left) in.state.orbit_camera(x - in.x, y - in.y);
     if (in.right) in.state.move_light(x - in.x, in.y - y);
     in.x = x;
     in.y = y;
@@ -83,6 +89,8 @@ void install_callbacks(GLFWwindow* window) {
       case GLFW_KEY_DOWN: in.state.move_light(0, -15); break;
       case GLFW_KEY_M: ++in.material_step; break;
       case GLFW_KEY_N: ++in.mesh_step; break;
+      case GLFW_KEY_B: in.state.paper_light_blend = !in.state.paper_light_blend; break;
+      case GLFW_KEY_F: in.frame_requested = true; break;
       case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: in.state.exposure += 0.5; break;
       case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: in.state.exposure -= 0.5; break;
       default: break;
@@ -138,7 +146,13 @@ int run_viewer(const ViewerOptions& o) {
   GLFWwindow* window = glfwCreateWindow(int(o.width), int(o.height), "vkbtf-viewer", nullptr, nullptr);
   VKBTF_CHECK(window != nullptr, "GLFW: cannot create a window");
   Input input;
-  input.state = {o.camera_azimuth, o.camera_elevation, o.camera_distance, o.light_azimuth, o.light_elevation, o.exposure};
+  input.state.camera_azimuth = o.camera_azimuth;
+  input.state.camera_elevation = o.camera_elevation;
+  input.state.camera_distance = o.camera_distance;
+  input.state.light_azimuth = o.light_azimuth;
+  input.state.light_elevation = o.light_elevation;
+  input.state.exposure = o.exposure;
+  input.state.paper_light_blend = o.paper_light_blend;
   glfwSetWindowUserPointer(window, &input);
   install_callbacks(window);
 
@@ -188,7 +202,12 @@ int run_viewer(const ViewerOptions& o) {
     std::vector<render::MaterialGpu> materials;
     for (const std::string& m : o.materials) materials.push_back(open_material(*ctx, m));
     std::vector<render::MeshGpu> meshes;
-    for (const std::string& m : o.meshes) meshes.push_back(render::upload_mesh(*ctx, load_mesh(m)));
+    std::vector<render::SceneBounds> bounds;
+    for (const std::string& m : o.meshes) {
+      const Mesh loaded = load_mesh(m);
+      meshes.push_back(render::upload_mesh(*ctx, loaded));
+      bounds.push_back(render::mesh_bounds(loaded));
+    }
 
     VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -252,6 +271,7 @@ int run_viewer(const ViewerOptions& o) {
       if (material != shown_material || mesh != shown_mesh) {
         const std::string title = "vkbtf-viewer: " + o.materials[material] + " on " + o.meshes[mesh];
         glfwSetWindowTitle(window, title.c_str());
+        if (mesh != shown_mesh) input.frame_requested = true;
         shown_material = material;
         shown_mesh = mesh;
       }
@@ -291,10 +311,20 @@ int run_viewer(const ViewerOptions& o) {
         screenshot_extent = extent;
       }
 
+      input.height = static_cast<int>(extent.height);
+      if (input.frame_requested) {
+        const glm::dvec3 c = bounds[mesh].center();
+        const double centre[3] = {c.x, c.y, c.z};
+        input.state.frame(centre, bounds[mesh].radius(),
+                          render::framing_distance(bounds[mesh], 40.0, double(extent.width) / double(extent.height)));
+        input.frame_requested = false;
+      }
       render::CameraParams camera;
       camera.azimuth_deg = input.state.camera_azimuth;
       camera.elevation_deg = input.state.camera_elevation;
       camera.distance = input.state.camera_distance;
+      camera.target = glm::dvec3(input.state.target[0], input.state.target[1], input.state.target[2]);
+      render::fit_clip_planes(camera, bounds[mesh]);
       const render::CameraMatrices cam = render::camera_matrices(camera, extent.width, extent.height);
       render::DrawParams params;
       params.view_projection = cam.view_projection;
@@ -306,6 +336,7 @@ int run_viewer(const ViewerOptions& o) {
                                      glm::vec3(radiance)}};
       params.uv_scale = static_cast<float>(o.uv_scale);
       params.uv_rotate_deg = static_cast<float>(o.uv_rotate);
+      params.light_blend = input.state.paper_light_blend ? render::LightBlend::Paper : render::LightBlend::Cosine;
 
       VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
       begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;

@@ -24,6 +24,7 @@ struct ViewerOptions {
   std::uint32_t resize_width = 0, resize_height = 0;  // resize the window to this at frame `frames / 2` (tests)
   bool vsync = true;
   std::uint32_t frames_in_flight = 2;
+  bool paper_light_blend = false;  // the initial render::LightBlend (B toggles)
   bool deferred = true;  // render::DeferredRenderer (G-buffer + resolve) or the forward render::Renderer
 };
 

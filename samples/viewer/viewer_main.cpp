@@ -9,8 +9,9 @@
 int main(int argc, char** argv) {
   vkbtf::viewer::ViewerOptions o;
   CLI::App app{"vkbtf-viewer: real-time BTF viewer.\n"
-               "Left drag: orbit; scroll: zoom; right drag or arrow keys: light; M / N: next material / mesh;\n"
-               "+ / -: exposure; Esc: quit."};
+               "Left drag: orbit; scroll: zoom; middle or shift-left drag: pan; F: frame the mesh;\n"
+               "right drag or arrow keys: light; M / N: next material / mesh;\n"
+               "B: light blend cosine / paper; + / -: exposure; Esc: quit."};
   app.add_option("--material", o.materials, "compressed BTF or tile-set file (repeat to switch with M)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -30,11 +31,15 @@ int main(int argc, char** argv) {
   std::string shading = "deferred";
   app.add_option("--shading", shading, "deferred (G-buffer, then BTF shading once per pixel) | forward")
       ->check(CLI::IsMember({"deferred", "forward"}));
+  std::string light_blend = "cosine";
+  app.add_option("--light-blend", light_blend, "cosine (exact foreshortening) | paper (the paper's blend); B toggles")
+      ->check(CLI::IsMember({"cosine", "paper"}));
   bool no_vsync = false;
   app.add_flag("--no-vsync", no_vsync, "present with mailbox/immediate mode when available");
   CLI11_PARSE(app, argc, argv);
   o.vsync = !no_vsync;
   o.deferred = shading == "deferred";
+  o.paper_light_blend = light_blend == "paper";
   if (!resize.empty() && (std::sscanf(resize.c_str(), "%ux%u", &o.resize_width, &o.resize_height) != 2 ||
                           o.resize_width < 16 || o.resize_height < 16 || o.frames == 0)) {
     std::fprintf(stderr, "vkbtf-viewer: --resize-to must be WxH (at least 16x16) and needs --frames N\n");

@@ -132,7 +132,16 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   tile_cmd->add_option("--out", tile.out, "The compressed BTF to write (.exr)")->required();
 
   RenderOptions& render = line.render;
-  auto* render_cmd = app.add_subcommand("render", "Render a compressed BTF on a mesh, or in texture space, headless");
+  auto* render_cmd = app.add_subcommand(
+      "render",
+      "Render a compressed BTF or tile set on a mesh, or in texture space, headless.\n"
+      "World: glTF's convention, +Y up, +Z the front, units metres. By default the camera frames the\n"
+      "mesh's bounds from the front (AZ 300, EL 25: 30 degrees to the +X side, slightly above) at the\n"
+      "distance where the bounding sphere fits the 40-degree vertical field of view, and one directional\n"
+      "light comes from the camera's side (40 degrees further round, 30 degrees higher). A light's\n"
+      "intensity is the irradiance it delivers at normal incidence (point lights: at distance 1).\n"
+      "Prints the bounds, the camera and the coverage on stderr (not with -q) and warns when the mesh\n"
+      "covers no pixel, under 1 % or the whole image.");
   auto numbers = [](int lo, int hi) {
     return CLI::Validator([lo, hi](std::string& v) { return check_render_numbers(v, lo, hi); }, "NUMBERS");
   };
@@ -140,8 +149,19 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   render_cmd->add_option("--mesh", render.mesh, "builtin:NAME or a .gltf/.glb file")->capture_default_str();
   render_cmd->add_option("--size", render.size, "Image size WxH")->capture_default_str()
       ->check(CLI::Validator([](std::string& v) { return check_render_size(v); }, "WxH"));
-  render_cmd->add_option("--camera", render.camera, "AZ,EL,DIST (degrees, world units)")->capture_default_str()
+  render_cmd->add_option("--camera", render.camera,
+                         "AZ,EL[,DIST|auto]: azimuth (0 looks from +X, 90 from -Z, 270 from +Z, the glTF front) and "
+                         "elevation in degrees, distance in scene units from the target (omitted or auto: fitted to "
+                         "the bounds); default: framed")
+      ->check(CLI::Validator([](std::string& v) { return check_render_camera(v); }, "AZ,EL[,DIST]"));
+  render_cmd->add_option("--target", render.target, "X,Y,Z the camera looks at (default: the centre of the bounds)")
       ->check(numbers(3, 3));
+  render_cmd->add_option("--background", render.background,
+                         "PNG background: grey (linear 0.18), black, white, transparent (alpha = coverage) or R,G,B "
+                         "(linear 0..1); EXR output is linear with an alpha (coverage) channel")
+      ->capture_default_str()
+      ->check(CLI::Validator([](std::string& v) { return check_render_background(v); }, "BACKGROUND"));
+  render_cmd->add_option("--report", render.report, "Write what was rendered (bounds, camera, lights, coverage) as JSON");
   render_cmd->add_option("--light", render.lights, "dir:AZ,EL[,INTENSITY] or point:X,Y,Z[,INTENSITY]; repeatable")
       ->check(CLI::Validator([](std::string& v) { return check_render_light(v); }, "LIGHT"));
   render_cmd->add_option("--uv-scale", render.uv_scale,
@@ -159,6 +179,11 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
                          "deferred (a G-buffer pass, then BTF shading once per pixel) | forward (shaded while "
                          "rasterising, as an embedding host draws); the same image")
       ->capture_default_str()->check(CLI::IsMember({"deferred", "forward"}));
+  render_cmd->add_option("--light-blend", render.light_blend,
+                         "cosine (the reflectance BTF/cos is blended between sampled lights and multiplied by the "
+                         "true cosine: exact foreshortening, fading to 0 at the horizon) | paper (the stored values "
+                         "blended as in the paper)")
+      ->capture_default_str()->check(CLI::IsMember({"cosine", "paper"}));
   render_cmd->add_flag("--texture-space", render.texture_space, "The material's texel grid at forced local directions");
   render_cmd->add_option("--view", render.view, "THETA,PHI local view direction (texture space)")->capture_default_str()
       ->check(numbers(2, 2));
@@ -203,6 +228,7 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
     line.command = Subcommand::Tile;
   }
   if (*render_cmd) line.command = Subcommand::Render;
+  line.render.quiet = line.quiet;
   return line.command == Subcommand::None ? 2 : -1;
 }
 

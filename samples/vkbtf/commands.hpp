@@ -106,7 +106,11 @@ struct RenderOptions {
   std::string material;
   std::string mesh = "builtin:sphere";
   std::string size = "128x128";                 // WxH
-  std::string camera = "30,35,4";               // AZ,EL,DIST
+  std::string camera;                           // AZ,EL[,DIST|auto]; empty: framed (render/framing.hpp)
+  std::string target;                           // X,Y,Z; empty: the centre of the mesh's bounds
+  std::string background = "grey";             // PNG: grey | black | white | transparent | R,G,B
+  std::string report;                           // a .json file: bounds, camera, lights, coverage
+  bool quiet = false;                           // -q: no description line on stderr
   std::vector<std::string> lights;              // dir:AZ,EL[,I] | point:X,Y,Z[,I]
   double uv_scale = 0.0;                        // 0: not given (physical size from the file, else 1)
   double uv_rotate = 0.0;
@@ -114,6 +118,7 @@ struct RenderOptions {
   std::string tone_map = "clamp";               // clamp | reinhard, PNG only
   bool nearest_mip_level = false;               // RendererOptions::nearest_mip_level
   std::string shading = "deferred";             // deferred | forward (SceneParams::Shading)
+  std::string light_blend = "cosine";           // cosine | paper (render::LightBlend)
   bool texture_space = false;
   std::string view = "0,0";                     // THETA,PHI (texture space)
   std::string out;
@@ -124,6 +129,8 @@ bool parse_number_list(const std::string& text, std::vector<double>& out);
 std::string check_render_size(const std::string& value);
 std::string check_render_numbers(const std::string& value, int min_count, int max_count);
 std::string check_render_light(const std::string& value);
+std::string check_render_camera(const std::string& value);
+std::string check_render_background(const std::string& value);
 int run_render(const RenderOptions& o);
 
 }  // namespace vkbtf::cli

@@ -51,4 +51,21 @@ std::string check_render_light(const std::string& value) {
   return "a light is dir:AZ,EL[,INTENSITY], point:X,Y,Z[,INTENSITY] or (texture space) THETA,PHI, got '" + value + "'";
 }
 
+std::string check_render_camera(const std::string& value) {
+  const std::size_t first = value.find(','), second = first == std::string::npos ? first : value.find(',', first + 1);
+  if (second != std::string::npos && value.substr(second + 1) == "auto")
+    return check_render_numbers(value.substr(0, second), 2, 2);
+  if (check_render_numbers(value, 2, 3).empty()) return {};
+  return "the camera is AZ,EL[,DIST|auto] (degrees, scene units), got '" + value + "'";
+}
+
+std::string check_render_background(const std::string& value) {
+  if (value == "grey" || value == "black" || value == "white" || value == "transparent") return {};
+  std::vector<double> v;
+  if (parse_number_list(value, v) && v.size() == 3 && v[0] >= 0 && v[1] >= 0 && v[2] >= 0 && v[0] <= 1 && v[1] <= 1 &&
+      v[2] <= 1)
+    return {};
+  return "the background is grey, black, white, transparent or R,G,B (linear, 0 to 1), got '" + value + "'";
+}
+
 }  // namespace vkbtf::cli

@@ -47,8 +47,8 @@ VKBTF_STRUCT RenderFrame {
   uvec4 counts;          // (light count, mode, material kind, components C)
   uvec4 material;        // (views V, lights L, layers per view, coefficient groups ceil((C+1)/4)); weight texels per (view, light): (groups + 1) / 2
   uvec4 tiling;          // tile set: (tile size T in texels, seed32, atlas width 4T, 0)
-  uvec4 view_set;        // view directions: (triangles, hull edges, lookup cubemap face size, 0)
-  uvec4 light_set;       // light directions: the same
+  uvec4 view_set;        // view directions: (triangles, hull edges, lookup cubemap face size, 1 = cosine light blend)
+  uvec4 light_set;       // light directions: the same, w = first texel of the light blend's weight table
 };
 VKBTF_ASSERT_SIZE(RenderFrame, 2 * 64 + 16 + 8 * 16 + 3 * 16 + 5 * 16);
 

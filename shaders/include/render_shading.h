@@ -5,7 +5,9 @@
 // with the light's RGB intensity I_l, so one coefficient vector per colour channel — then fetches
 // each of the 3 views' packed mean + eigen-texture layers once and sums with the view weights
 // (paper eq. 5 and 6; the same sums as light by light, in another order). Point lights fall off
-// with 1/r²; light below the horizon gives 0. Output: linear HDR radiance.
+// with 1/r²; light below the horizon gives 0. Under the cosine light blend (the default) the
+// weight table holds BTF / cos θ_j and the light's true cosine multiplies I_l (docs/rendering.md,
+// "Light blend"). Output: linear HDR radiance.
 //
 // Written for lavapipe, which runs both sides of every branch under a mask, turns private arrays
 // with dynamic indices into per-lane memory accesses, and leaves a loop only when no lane wants
@@ -91,7 +93,10 @@ void locate_lights(int count) {
     vec3 intensity = frame.light_radiance[i].rgb;
     if (uint(frame.light_radiance[i].w) == VKBTF_LIGHT_POINT) intensity /= max(dot(lv, lv), 1e-20);
     vec3 l = normalize(lv);
-    intensity *= l.z > 0.0 ? 1.0 : 0.0;  // light below the horizon contributes 0
+    // The cosine blend (view_set.w = 1) interpolates the reflectance (its weight table holds
+    // BTF / cos θ_j) and applies the true cosine here, fading to 0 at the horizon; the paper's
+    // blend interpolates the stored values. Light below the horizon contributes 0 either way.
+    intensity *= frame.view_set.w != 0u ? max(l.z, 0.0) : (l.z > 0.0 ? 1.0 : 0.0);
     any_light = any_light || intensity != vec3(0.0);
     ivec3 id;
     vec3 w;
@@ -110,7 +115,7 @@ mat4x3 light_coefficients(int view, int g, int count) {
     mat3 w;
     load_light(i, id, w);
     for (int j = 0; j < 3; ++j) {  // unrolled: a loop of 2 or 3 steps costs more here than a fetch of weight 0
-      uvec4 t = texelFetch(weights, (view * L + id[j]) * ((q + 1) / 2) + g / 2);
+      uvec4 t = texelFetch(weights, int(frame.light_set.w) + (view * L + id[j]) * ((q + 1) / 2) + g / 2);
       uvec2 h = (g & 1) == 0 ? t.xy : t.zw;
       vec4 beta = vec4(unpackHalf2x16(h.x), unpackHalf2x16(h.y));
       cr += w[j].r * beta;
@@ -142,7 +147,7 @@ void combine_lights_specialised(int view, int count) {
     load_light(i, id, w);
     for (int j = 0; j < 3; ++j)
       for (int t = 0; t < kTexels; ++t) {
-        uvec4 u = texelFetch(weights, (view * L + id[j]) * kTexels + t);
+        uvec4 u = texelFetch(weights, int(frame.light_set.w) + (view * L + id[j]) * kTexels + t);
         for (int half_pair = 0; half_pair < 2; ++half_pair) {
           int g = 2 * t + half_pair;
           if (g < kGroups) {

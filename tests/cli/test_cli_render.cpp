@@ -49,9 +49,10 @@ TEST_CASE("cli render: a built-in mesh under two lights as PNG and EXR", "[cli][
     const Image img = read_image_file(out);
     REQUIRE(img.width == 64);
     REQUIRE(img.height == 48);
-    // The sphere covers the centre and is lit; the corners are background.
+    // The sphere covers the centre and is lit; the corners are background: linear 0 in EXR (whose
+    // alpha is the coverage), the neutral grey (linear 0.18) in PNG.
     CHECK(img.at(32, 24)[0] + img.at(32, 24)[1] + img.at(32, 24)[2] > 0.0f);
-    CHECK(img.at(0, 0)[0] == 0.0f);
+    CHECK(img.at(0, 0)[0] == Approx(name == "a.png" ? 0.18f : 0.0f).margin(0.005));
   }
 }
 
@@ -81,7 +82,8 @@ TEST_CASE("cli render: bad arguments and inputs", "[cli][render]") {
   CHECK(run_cli({"render", "--material", "m.exr", "--size", "0x10", "--out", out}).exit_code == 2);
   CHECK(run_cli({"render", "--material", "m.exr", "--size", "64", "--out", out}).exit_code == 2);
   CHECK(run_cli({"render", "--material", "m.exr", "--light", "spot:1,2", "--out", out}).exit_code == 2);
-  CHECK(run_cli({"render", "--material", "m.exr", "--camera", "1,2", "--out", out}).exit_code == 2);
+  CHECK(run_cli({"render", "--material", "m.exr", "--camera", "1,2,3,4", "--out", out}).exit_code == 2);
+  CHECK(run_cli({"render", "--material", "m.exr", "--camera", "1", "--out", out}).exit_code == 2);
   const auto missing = run_cli({"render", "--material", (dir / "none.exr").string(), "--out", out});
   CHECK(missing.exit_code == 1);
   CHECK(missing.err.find("none.exr") != std::string::npos);

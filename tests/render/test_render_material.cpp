@@ -38,7 +38,8 @@ TEST_CASE("render material: layers per view and sizes", "[render]") {
   // 64x32 + 32x16 + ... + 1x1 texels, 8 bytes each, per layer.
   const std::uint64_t texels = 2048 + 512 + 128 + 32 + 8 + 2 + 1;
   CHECK(s.layer_bytes == texels * 8 * 81 * 5);
-  CHECK(s.weight_bytes == 81u * 81u * 1u * 16u);  // C = 5: 6 halves in one RGBA32UI texel per (view, light)
+  // C = 5: 6 halves in one RGBA32UI texel per (view, light), one table per light blend.
+  CHECK(s.weight_bytes == kLightBlendTables * 81u * 81u * 1u * 16u);
   CHECK(s.total_bytes() == s.layer_bytes + s.weight_bytes + 1000);
   // A materialised 1024² BTF at 81 views and C = 5 is ≈ 3.8 GiB... of layers (design.md §6 names
   // the 81 × 81-image case; here the per-view PCA layers of a 1024² material are 4.2 GiB with mips).

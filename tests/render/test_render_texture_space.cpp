@@ -105,6 +105,9 @@ TEST_CASE("render mesh: an orthographic top view of a flat quad renders the deco
 }
 
 TEST_CASE("render texture space: between samples the render equals the CPU blend of 3 x 3 images", "[render][gpu]") {
+  // Both light blends: the cosine blend weighs light j by w_j · cos θ / cos θ_j (the reflectance
+  // blended, the true cosine applied), the paper's by w_j.
+  const LightBlend blend = GENERATE(LightBlend::Cosine, LightBlend::Paper);
   gpu::Context& ctx = test::gpu_context();
   test::ScratchDir dir("render_ts_blend");
   const auto path = test::make_compressed_material(dir / "m.exr", "weave", 16, test13(), 4, Storage::Half);
@@ -118,12 +121,15 @@ TEST_CASE("render texture space: between samples the render equals the CPU blend
   for (const auto& [v, l] : pairs) {
     const auto wv = views.locate(glm::dvec3(local_direction(v)));
     const auto wl = lights.locate(glm::dvec3(local_direction(l)));
+    const double cos_light = std::max(0.0, double(local_direction(l).z));
     Image want(16, 16), mag(16, 16);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
-        const double w = wv.weight[i] * wl.weight[j];
-        if (w == 0) continue;
         const auto vi = static_cast<std::size_t>(wv.vertex[i]), lj = static_cast<std::size_t>(wl.vertex[j]);
+        const double w = wv.weight[i] * wl.weight[j] *
+                         (blend == LightBlend::Cosine ? cos_light / light_blend_cosine(material.light_directions().set[lj])
+                                                      : 1.0);
+        if (w == 0) continue;
         const Image img = file.reconstruct(vi, lj);
         const Image m = stored_magnitude(file, vi, lj);
         for (std::size_t k = 0; k < img.rgb.size(); ++k) {
@@ -131,7 +137,7 @@ TEST_CASE("render texture space: between samples the render equals the CPU blend
           mag.rgb[k] += static_cast<float>(w * m.rgb[k]);
         }
       }
-    const Image got = render_texture_space_image(ctx, material, v, l);
+    const Image got = render_texture_space_image(ctx, material, v, l, 1.0f, blend);
     // The half storage rounding of the blended terms (layers and weights are halves on the GPU),
     // and 1e-4 of the mean for the blend weights computed in float on the GPU, in double here.
     const double mean = test::mean_value(want);
