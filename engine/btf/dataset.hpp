@@ -22,7 +22,7 @@ struct BtfInfo {
   [[nodiscard]] std::size_t texels() const { return static_cast<std::size_t>(width) * height; }
 };
 
-// Values are linear RGB radiance per unit irradiance (design.md §2).
+// Values are linear RGB radiance per unit irradiance (docs/design.md §2).
 class BtfSource {
  public:
   virtual ~BtfSource() = default;

@@ -1,6 +1,6 @@
 // Bonn binary BTFs (UBO2014 `.btf`, DFMF: per-channel factorisation S, U, SxV): the signature table
 // of the Bonn family, a streaming reader (DfmfSource) and a lossless writer (DfmfWriter).
-// Byte layout: formats.md; choices (row order, cosine_flag, angle snapping): docs/formats-notes.md.
+// Byte layout: docs/input-formats.md; choices (row order, cosine_flag, angle snapping): docs/formats-notes.md.
 #pragma once
 #include <array>
 #include <cstddef>

@@ -1,4 +1,4 @@
-// Directions in the sample's local frame (design.md §2) and the direction sets a dataset carries:
+// Directions in the sample's local frame (docs/design.md §2) and the direction sets a dataset carries:
 // the Bonn 81 sampling, the UBO2014 151 dome, test13, and arbitrary lists.
 #pragma once
 #include <cstddef>

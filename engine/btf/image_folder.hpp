@@ -1,5 +1,5 @@
 // BTFs as folders of images in the Bonn/UTIA naming: ImageFolderSource reads them (flat or one
-// folder per view, both name spellings of formats.md), ImageFolderWriter writes
+// folder per view, both name spellings of docs/input-formats.md), ImageFolderWriter writes
 // DIR/tvTTT_pvPPP/tlTTT_plPPP_tvTTT_pvPPP.(png|exr).
 #pragma once
 #include <filesystem>

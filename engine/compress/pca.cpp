@@ -1,4 +1,4 @@
-// Per-view PCA (design.md §4) by the method of snapshots: mean, Gram matrix, eigen-decomposition,
+// Per-view PCA (docs/design.md §4) by the method of snapshots: mean, Gram matrix, eigen-decomposition,
 // eigen-textures with a fixed sign, rounding to the storage precision, and the projection of the
 // lights onto the eigen-textures as stored.
 #include "compress/pca.hpp"
@@ -214,7 +214,7 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
   // Weights: the least-squares projection onto the eigen-textures as stored. After rounding the
   // stored basis Ẽ is only nearly orthonormal, so β_l = (ẼᵀẼ)⁻¹ Ẽᵀ x'_l rather than the plain
   // inner products Ẽᵀ x'_l: it is the β that minimises ‖x'_l − Ẽ β_l‖ for the basis actually
-  // stored (design.md §4), and equals the inner products when Ẽ is exactly orthonormal. The costly
+  // stored (docs/design.md §4), and equals the inner products when Ẽ is exactly orthonormal. The costly
   // part, Ẽᵀ X' and ẼᵀẼ (reductions over P), runs on the kernels; the C × C solve on the CPU.
   t = Clock::now();
   out.weights.assign(static_cast<std::size_t>(lights) * c, 0.0f);

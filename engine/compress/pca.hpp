@@ -1,4 +1,4 @@
-// Per-view PCA compression (design.md §4): options, the PCA of one view as it is stored, and the
+// Per-view PCA compression (docs/design.md §4): options, the PCA of one view as it is stored, and the
 // streaming compressor that turns a BtfSource into a compressed file one view at a time.
 #pragma once
 #include <cstddef>

@@ -1,4 +1,4 @@
-// GPU kernels of the PCA: the centred view is uploaded once as an RGBA32F texel buffer (design.md
+// GPU kernels of the PCA: the centred view is uploaded once as an RGBA32F texel buffer (docs/design.md
 // §9: texel buffers, not storage buffers, for bulk reads on lavapipe); pca_inner_products.comp
 // computes the Gram matrix and the projection onto the stored eigen-textures as partial sums
 // per tile and chunk, which are added here in double.

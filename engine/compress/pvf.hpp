@@ -1,4 +1,4 @@
-// Bonn PVF files (`!PVF06FC`, formats.md "PVF"): per-view PCA in the eigen-texture layout, read
+// Bonn PVF files (`!PVF06FC`, docs/input-formats.md): per-view PCA in the eigen-texture layout, read
 // and written view by view, and the lossless conversions PVF ↔ vkbtf compressed file.
 #pragma once
 #include <filesystem>
@@ -32,7 +32,7 @@ class PvfReader {
 
   // View v as a ViewPca with `components` ≥ k components (the extra ones zero, counted as dropped,
   // like all-zero components in the file). Eigenvalues: the file's when they agree with
-  // Σ_l W_lk² within 0.1 %, else Σ_l W_lk² (formats.md: writers disagree on their scale); the
+  // Σ_l W_lk² within 0.1 %, else Σ_l W_lk² (docs/input-formats.md: writers disagree on their scale); the
   // entries past k are 0. Values multiplied by the header's rgb_scale per channel when it is not 1.
   [[nodiscard]] ViewPca read_view(std::size_t view, int components) const;
 

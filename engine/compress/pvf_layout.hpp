@@ -1,4 +1,4 @@
-// Constants of the Bonn PVF layout (formats.md "PVF") shared by its reader and writer. Internal.
+// Constants of the Bonn PVF layout (docs/input-formats.md) shared by its reader and writer. Internal.
 #pragma once
 #include <cstdint>
 

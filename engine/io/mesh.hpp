@@ -14,7 +14,7 @@ namespace vkbtf {
 // Indexed triangle list, counter-clockwise front faces, world units, +Y up. UV (0,0) is the top-left
 // of the texture (v grows downwards, as in glTF). Every attribute has one entry per vertex.
 // tangents[i].xyz is the unit direction of increasing u, orthogonal to the normal; w = ±1 is the
-// handedness: w · cross(N, T) is the direction of DECREASING v, i.e. the BTF's +y (design.md §2).
+// handedness: w · cross(N, T) is the direction of DECREASING v, i.e. the BTF's +y (docs/design.md §2).
 // Mirrored UVs give w = −1. The shader builds the BTF frame as
 //   N = normalize(n), T = normalize(t.xyz − N·dot(N, t.xyz)), B = t.w · cross(N, T)
 // and a world vector d has local BTF coordinates (dot(d, T), dot(d, B), dot(d, N)).

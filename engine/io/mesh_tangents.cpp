@@ -1,5 +1,5 @@
 // Tangent frames from UVs: per-triangle dP/du, dP/dv accumulated per vertex, Gram–Schmidt against
-// the normal, handedness from the side dP/dv lies on (design.md §2: +y is decreasing v).
+// the normal, handedness from the side dP/dv lies on (docs/design.md §2: +y is decreasing v).
 #include <cmath>
 
 #include <glm/geometric.hpp>

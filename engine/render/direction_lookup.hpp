@@ -1,4 +1,4 @@
-// Locating a direction in a triangulated direction set (design.md §6): the triangle lookup
+// Locating a direction in a triangulated direction set (docs/design.md §6): the triangle lookup
 // cubemap, then exact eq. 6 weights with walking across edges and clamping to the hull. The data
 // is packed exactly as the fragment shader reads it, and locate() is the shader's algorithm.
 #pragma once

@@ -1,4 +1,4 @@
-// Delaunay triangulation of a direction set in the projected disk (design.md §6): triangles,
+// Delaunay triangulation of a direction set in the projected disk (docs/design.md §6): triangles,
 // the per-triangle inverse matrices of eq. 6 for exact barycentric weights, and adjacency.
 #pragma once
 #include <array>

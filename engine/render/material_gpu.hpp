@@ -1,4 +1,4 @@
-// A BTF material on the GPU for the renderer (design.md §6): the size it will take, checked against
+// A BTF material on the GPU for the renderer (docs/design.md §6): the size it will take, checked against
 // the device's limits before anything is uploaded; the per-view mean + C eigen-textures packed into
 // ceil(3(C+1)/4) RGBA16F layers of one mip-mapped 2D array texture; the weights in an RGBA32F texel
 // buffer; both direction sets' triangulation texels and lookup cubemaps. A tile set (a Wei atlas

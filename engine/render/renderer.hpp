@@ -1,4 +1,4 @@
-// The BTF renderer (design.md §6): graphics pipelines for the mesh pass and the texture-space pass,
+// The BTF renderer (docs/design.md §6): graphics pipelines for the mesh pass and the texture-space pass,
 // recording into a command buffer the host owns, on the host's device and dynamic-rendering formats
 // (the embedding contract is docs/embedding.md). Also the mesh upload and the world-space camera
 // and light conventions used by `vkbtf render`.
@@ -36,7 +36,7 @@ struct Light {
 // from +X towards −Z (counter-clockwise seen from above), so on builtin:plane (u = +x, v = +z) a
 // light at (AZ, EL) has local θ = 90 − EL, φ = AZ.
 [[nodiscard]] glm::vec3 direction_from_azimuth_elevation(double azimuth_deg, double elevation_deg);
-// Local BTF direction (θ, φ) as a unit vector (design.md §2).
+// Local BTF direction (θ, φ) as a unit vector (docs/design.md §2).
 [[nodiscard]] glm::vec3 local_direction(const Direction& d);
 
 struct DrawParams {

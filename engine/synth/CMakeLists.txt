@@ -1,4 +1,4 @@
-# engine/synth: Wang-tile synthesis (design.md §5): feature space and overlap error, tile geometry,
+# engine/synth: Wang-tile synthesis (docs/design.md §5): feature space and overlap error, tile geometry,
 # Dijkstra seams, diamond-set search, tile assembly, the Wei atlas, tilings and quality metrics,
 # the tile-set file, and the whole stage (synthesize) with its report and pictures.
 target_sources(vkbtf_engine PRIVATE

@@ -1,4 +1,4 @@
-// Tile assembly and the Wei atlas (design.md §5): every texel of the 16 tiles, packed 4 × 4 so that
+// Tile assembly and the Wei atlas (docs/design.md §5): every texel of the 16 tiles, packed 4 × 4 so that
 // atlas neighbours are legal tiling neighbours (wrap-around included), as the exemplar texel it
 // copies (a TileMap); any per-texel layer (features, means, eigen-textures) is assembled by gathering.
 #pragma once

@@ -1,4 +1,4 @@
-// The synthesis feature image of a compressed BTF file (design.md §5): every view's mean and
+// The synthesis feature image of a compressed BTF file (docs/design.md §5): every view's mean and
 // eigen-textures read one view at a time from a CompressedBtf, weighted by the view weights α_v
 // (1/V, or each view's solid angle) and the per-component weights λ_vk / L.
 #pragma once

@@ -1,4 +1,4 @@
-// The synthesis feature space and the overlap error of eq. (3)/(4) (design.md §5), CPU reference.
+// The synthesis feature space and the overlap error of eq. (3)/(4) (docs/design.md §5), CPU reference.
 #include "synth/features.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The synthesis feature space (design.md §5): per texel one vector F(p) in R^D that holds every
+// The synthesis feature space (docs/design.md §5): per texel one vector F(p) in R^D that holds every
 // view's mean and eigen-texture values, each scaled by the square root of its weight, so that the
 // overlap error of eq. (3) and the threshold of eq. (4) are plain RMS distances of feature vectors.
 #pragma once
@@ -23,7 +23,7 @@ struct FeatureImage {
   }
 };
 
-// One view of a compressed BTF as plain arrays (design.md §4): the mean over lights and the C
+// One view of a compressed BTF as plain arrays (docs/design.md §4): the mean over lights and the C
 // eigen-textures, each width * height * 3 floats (RGB interleaved, row 0 at the top), and the C
 // eigenvalues λ_vk of the view's centred data (λ_k = Σ_l β_lk², the weights' squared norm).
 struct ViewPca {

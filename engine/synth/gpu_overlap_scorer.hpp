@@ -1,4 +1,4 @@
-// GpuOverlapScorer: the overlap errors of design.md §5 (eq. 3 and 4) for a whole batch of
+// GpuOverlapScorer: the overlap errors of docs/design.md §5 (eq. 3 and 4) for a whole batch of
 // candidate diamond sets per dispatch, on the GPU (shaders/compute/synth_overlap.comp). The
 // feature image is uploaded once as RGBA32F texel buffers; each batch uploads only the four
 // diamond centres of every set and reads back six sums per (set, quadrant).

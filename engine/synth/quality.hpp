@@ -1,4 +1,4 @@
-// Quality measures of a synthesized texture (issue 4's reports and gates): the boundary-gradient
+// Quality measures of a synthesized texture (the synthesis reports and gates): the boundary-gradient
 // ratio near seams and near tile edges, the autocorrelation at lag T, and the histogram distance
 // to the exemplar. All work on any multi-channel float image.
 #pragma once

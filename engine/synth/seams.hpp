@@ -1,4 +1,4 @@
-// Minimum-cost seams (design.md §5): Dijkstra on an 8-connected grid with per-texel costs, and the
+// Minimum-cost seams (docs/design.md §5): Dijkstra on an 8-connected grid with per-texel costs, and the
 // seam of one half-diagonal: the cheapest path through its quadrant's overlap band from the texel
 // at the tile centre to the corner texel, which splits the quadrant between its two diamonds.
 #pragma once

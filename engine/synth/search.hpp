@@ -1,4 +1,4 @@
-// Diamond-set search (design.md §5): candidate sets of the four diamond centres drawn at random
+// Diamond-set search (docs/design.md §5): candidate sets of the four diamond centres drawn at random
 // from a seed, scored by the 16 overlaps' d / d_max (many sets per scorer call, so a GPU scorer
 // can take a whole batch per dispatch), the best accepted set kept.
 #pragma once

@@ -1,4 +1,4 @@
-// Quality figures of a tile set (issue 4): on images decompressed at 16 view/light pairs, the
+// Quality figures of a tile set: on images decompressed at 16 view/light pairs, the
 // boundary-gradient ratios near seams and near tile edges of a hashed tiling, its autocorrelation
 // at lag T, and the histogram distance of the tiling to the exemplar.
 #pragma once

@@ -1,4 +1,4 @@
-// Wang-tile geometry (design.md §5): quadrant coordinates, overlap bands, the diamond mapping.
+// Wang-tile geometry (docs/design.md §5): quadrant coordinates, overlap bands, the diamond mapping.
 #include "synth/tile_geometry.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Wang-tile geometry after Cohen et al. (design.md §5, docs/synthesis.md): T × T tiles, two colours
+// Wang-tile geometry after Cohen et al. (docs/design.md §5, docs/synthesis.md): T × T tiles, two colours
 // per edge direction, 16 tiles, one diamond per edge colour cut from the exemplar, the quadrants
 // and their overlap bands along the half-diagonals, and the tile-texel → diamond-texel mapping.
 #pragma once

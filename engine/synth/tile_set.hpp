@@ -1,4 +1,4 @@
-// The whole CPU synthesis of a Wang-tile set from a feature image (design.md §5): geometry
+// The whole CPU synthesis of a Wang-tile set from a feature image (docs/design.md §5): geometry
 // validation, the diamond-set search, the 16 seams and the Wei atlas map.
 #pragma once
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Tilings of the plane with the 16-tile set (design.md §5): direct stochastic tiling, where each
+// Tilings of the plane with the 16-tile set (docs/design.md §5): direct stochastic tiling, where each
 // lattice edge's colour is a hash of its integer coordinates and a seed (infinite, nothing
 // stored), and a scanline tiling with Cohen's 8-tile subset as a CPU reference; and
 // materialising a tiling of any size by gathering atlas texels.

@@ -1,4 +1,4 @@
-// The synthesis rows of `vkbtf bench`: the whole synthesize stage at the size with time per
+// The synthesis rows of `vkbtf bench`: the whole synthesize stage at the target size with time per
 // stage, the GPU/CPU ratio of the overlap-error evaluation measured in the same run, and the
 // quality figures of all four materials (knit and weave reported, not gated).
 #pragma once

@@ -97,7 +97,7 @@ int run_generate(const GenerateOptions& o) {
   j["seconds"] = seconds;
   j["views"] = directions_json(info.views);
   j["lights"] = directions_json(info.lights);
-  j["directions_note"] = "[theta, phi] in degrees, local frame of design.md §2";
+  j["directions_note"] = "[theta, phi] in degrees, local frame of docs/design.md §2";
   j["contact_sheet"] = {{"file", side.contact_sheet.filename().string()},
                         {"rows_are_views", sheet.views()}, {"columns_are_lights", sheet.lights()}};
   const std::string text = j.dump(2) + "\n";

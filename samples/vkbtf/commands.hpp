@@ -72,7 +72,7 @@ int run_compress(const CompressCliOptions& o);
 int run_decompress(const DecompressOptions& o);
 int run_convert(const ConvertOptions& o);
 
-// synthesize and tile (issue 4)
+// synthesize and tile
 struct SynthesizeOptions {
   std::string input;
   std::string out;
@@ -101,7 +101,7 @@ struct TileOptions {
 int run_synthesize(const SynthesizeOptions& o);
 int run_tile(const TileOptions& o);
 
-// vkbtf render (issue 5).
+// vkbtf render.
 struct RenderOptions {
   std::string material;
   std::string mesh = "builtin:sphere";

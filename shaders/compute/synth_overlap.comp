@@ -1,4 +1,4 @@
-// Overlap sums of candidate diamond sets (design.md §5, engine/synth/gpu_overlap_scorer.hpp).
+// Overlap sums of candidate diamond sets (docs/design.md §5, engine/synth/gpu_overlap_scorer.hpp).
 // Work group g scores the four overlaps of set g / 4 in quadrant g % 4 (both horizontal colours
 // h against both vertical colours v): over the band's texel pairs and the RGBA chunks of the
 // bound feature part it sums |F_ah − F_bv|² and |F_ah|² (a: horizontal diamond texel, b: vertical

@@ -1,5 +1,5 @@
 // BTF renderer, mesh pass: world position to clip space, and the view and light vectors in the
-// BTF's local frame (design.md §2: +x along increasing u, +y along decreasing v, +z the normal,
+// BTF's local frame (docs/design.md §2: +x along increasing u, +y along decreasing v, +z the normal,
 // handedness from tangent.w), rotated with the material's uv rotation.
 #version 460
 #include "render_interface.h"

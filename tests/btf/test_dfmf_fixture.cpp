@@ -59,7 +59,7 @@ const C kHand[2][2][2] = {
     {{{0.25, 0.25, 0.5}, {1.25, 0.5, 0.5}}, {{0, 0, 0}, {0.5, 0, -0.25}}},
 };
 
-// Colour model 11 (formats.md), then rgb_scale (2, 1, 0.5).
+// Colour model 11 (docs/input-formats.md), then rgb_scale (2, 1, 0.5).
 void expected_rgb(const C& c, double out[3]) {
   const double y = std::exp(c.c0) - 1e-5, u = c.c1 * (y + 1e-5), v = c.c2 * (y + 1e-5);
   out[0] = 2.0 * (y + 1.13983 * v);

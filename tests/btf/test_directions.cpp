@@ -1,4 +1,4 @@
-// Direction conventions (design.md §2) and the built-in samplings.
+// Direction conventions (docs/design.md §2) and the built-in samplings.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -9,7 +9,7 @@
 
 using namespace vkbtf;
 
-TEST_CASE("directions: the frame of design.md §2", "[btf]") {
+TEST_CASE("directions: the frame of docs/design.md §2", "[btf]") {
   auto v = Direction{90, 0}.vec();
   CHECK(v.x == Approx(1).margin(1e-12));
   CHECK(v.y == Approx(0).margin(1e-12));

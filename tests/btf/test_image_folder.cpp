@@ -63,7 +63,7 @@ void write_folder(const fs::path& dir, const BtfInfo& info, ImageFolderFormat f)
 
 }  // namespace
 
-TEST_CASE("image folder: EXR writer -> reader is exact, with the names of formats.md", "[btf][folder]") {
+TEST_CASE("image folder: EXR writer -> reader is exact, with the names of docs/input-formats.md", "[btf][folder]") {
   test::ScratchDir dir("folderexr");
   const BtfInfo info = small_info(5, 4, test13(), test13());
   write_folder(dir / "btf", info, ImageFolderFormat::Exr32);

@@ -110,7 +110,7 @@ TEST_CASE("cli compress: a DFMF file with 151 x 151 directions compresses and de
   for (std::size_t v : {std::size_t{0}, std::size_t{77}, std::size_t{150}}) {
     const auto decoded = dfmf.read_view(v);
     for (std::size_t l : {std::size_t{0}, std::size_t{64}, std::size_t{150}})
-      // Components with λ_k < 1e-7 λ_1 are dropped by design (design.md §4), so "exact" holds up to
+      // Components with λ_k < 1e-7 λ_1 are dropped by design (docs/design.md §4), so "exact" holds up to
       // that tail: about sqrt(1e-7) of the data's scale.
       CHECK(max_abs_diff(compressed.reconstruct(v, l), decoded[l]) < 2e-3);
   }

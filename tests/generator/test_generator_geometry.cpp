@@ -1,6 +1,6 @@
 // BTF behaviour of the generated images, pinned on the test materials `bump` (a glossy spherical
 // cap of height 3 and base radius 8 centred in a 32² image) and `step` (a plateau of height 2 left
-// of the centre of a 48² image, noise albedo): the orientation of design.md §2, moving highlights,
+// of the centre of a 48² image, noise albedo): the orientation of docs/design.md §2, moving highlights,
 // cast shadows of the predicted length, and parallax of h·tanθ along the view azimuth; and cast
 // shadows on pebbles.
 #include <catch2/catch.hpp>

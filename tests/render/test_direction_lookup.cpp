@@ -1,4 +1,4 @@
-// The triangle lookup cubemap and the locate walk (design.md §6) against brute force: every
+// The triangle lookup cubemap and the locate walk (docs/design.md §6) against brute force: every
 // texel, 100 000 random directions (near edges, vertices, outside the hull, below the horizon).
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// Delaunay triangulation of direction sets (design.md §6): counts, empty circumcircles, adjacency,
+// Delaunay triangulation of direction sets (docs/design.md §6): counts, empty circumcircles, adjacency,
 // coverage of the hull, the co-circular tie-break and bad sets.
 #include <catch2/catch.hpp>
 

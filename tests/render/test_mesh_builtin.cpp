@@ -1,4 +1,4 @@
-// Built-in procedural meshes and UV tangent frames (design.md §2: +x is increasing u, +y is
+// Built-in procedural meshes and UV tangent frames (docs/design.md §2: +x is increasing u, +y is
 // decreasing v, mirrored UVs give w = −1).
 #include <catch2/catch.hpp>
 

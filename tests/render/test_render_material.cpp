@@ -40,7 +40,7 @@ TEST_CASE("render material: layers per view and sizes", "[render]") {
   CHECK(s.layer_bytes == texels * 8 * 81 * 5);
   CHECK(s.weight_bytes == 81u * 81u * 1u * 16u);  // C = 5: 6 halves in one RGBA32UI texel per (view, light)
   CHECK(s.total_bytes() == s.layer_bytes + s.weight_bytes + 1000);
-  // A materialised 1024² BTF at 81 views and C = 5 is ≈ 3.8 GiB... of layers (design.md §6 names
+  // A materialised 1024² BTF at 81 views and C = 5 is ≈ 3.8 GiB... of layers (docs/design.md §6 names
   // the 81 × 81-image case; here the per-view PCA layers of a 1024² material are 4.2 GiB with mips).
   const MaterialGpuSize big = material_gpu_size(1024, 1024, 81, 81, 5);
   CHECK(big.layer_bytes > (std::uint64_t(4) << 30));

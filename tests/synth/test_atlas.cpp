@@ -1,4 +1,4 @@
-// Tile assembly and the Wei atlas (design.md §5): neighbouring tiles agree across every edge,
+// Tile assembly and the Wei atlas (docs/design.md §5): neighbouring tiles agree across every edge,
 // edge texels are the diamonds', the packing is a bijection and toroidal, layers gather exactly.
 #include <catch2/catch.hpp>
 

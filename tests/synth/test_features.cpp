@@ -1,4 +1,4 @@
-// Feature space and overlap error (design.md §5): feature-space d equals the brute-force RMS
+// Feature space and overlap error (docs/design.md §5): feature-space d equals the brute-force RMS
 // difference of the reconstructed BTF over all view/light pairs; d_max is ε times the RMS radiance.
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// Dijkstra seams (design.md §5): minimal against brute force over all simple paths on small
+// Dijkstra seams (docs/design.md §5): minimal against brute force over all simple paths on small
 // grids; seams are connected, inside the band, pinned at the centre and the corner.
 #include <catch2/catch.hpp>
 

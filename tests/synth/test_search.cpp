@@ -1,4 +1,4 @@
-// Diamond-set search (design.md §5): scores against an independent computation, acceptance, the
+// Diamond-set search (docs/design.md §5): scores against an independent computation, acceptance, the
 // kept set, warnings, determinism and bad settings.
 #include <catch2/catch.hpp>
 

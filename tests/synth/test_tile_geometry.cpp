@@ -1,4 +1,4 @@
-// Tile geometry (design.md §5): validation, quadrant coordinates, bands tapering to the corner.
+// Tile geometry (docs/design.md §5): validation, quadrant coordinates, bands tapering to the corner.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>

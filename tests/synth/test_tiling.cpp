@@ -1,4 +1,4 @@
-// Tilings (design.md §5): hashed and scanline tilings only put legal neighbours side by side, are
+// Tilings (docs/design.md §5): hashed and scanline tilings only put legal neighbours side by side, are
 // deterministic per seed, and a materialised texel is the atlas texel of its tile.
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // The procedural material fields: height (texel units), albedo and BRDF parameters as functions
 // of a position on the whole plane, seeded and non-periodic. Plane coordinates are texels with
-// +x = image right and +y = image up (design.md §2); texel (col, row) has its centre at
+// +x = image right and +y = image up (docs/design.md §2); texel (col, row) has its centre at
 // (col + 0.5, -(row + 0.5)).
 #pragma once
 #include <cstdint>
