@@ -26,7 +26,9 @@ struct CliResult {
   std::string out, err; // stdout and stderr
 };
 
-// Runs the built `vkbtf` program with the arguments (no shell); captures both streams.
+// Runs the built `vkbtf` program with the arguments (no shell); captures both streams. Checks (as a
+// Catch2 CHECK of the calling test) that it met no Vulkan validation message: no exit code 3, no
+// message echoed on stderr. run_program checks nothing.
 CliResult run_cli(const std::vector<std::string>& args);
 // Runs `program` (a path, or a name looked up in PATH) with the arguments, the same way.
 CliResult run_program(const std::string& program, const std::vector<std::string>& args);

@@ -17,6 +17,7 @@ namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 constexpr std::size_t kStoredMessages = 256;
+std::atomic<std::size_t> g_process_messages{0};  // ValidationLog::process_count
 
 bool env_is(const char* name, const char* value) {
   const char* v = std::getenv(name);
@@ -89,7 +90,10 @@ void ValidationLog::add(std::string message) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (messages_.size() < kStoredMessages) messages_.push_back(std::move(message));
   count_.fetch_add(1);
+  g_process_messages.fetch_add(1);
 }
+
+std::size_t ValidationLog::process_count() { return g_process_messages.load(); }
 
 std::vector<std::string> ValidationLog::messages() const {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -40,6 +40,9 @@ class ValidationLog {
   void add(std::string message);
   [[nodiscard]] std::size_t count() const { return count_.load(); }
   [[nodiscard]] std::vector<std::string> messages() const;  // at most the first 256 texts
+  // Messages captured by every log of this process so far: what a program checks before it exits
+  // (docs/design.md §2, exit code 3), whichever contexts it created and destroyed on the way.
+  [[nodiscard]] static std::size_t process_count();
   bool echo = true;
 
  private:

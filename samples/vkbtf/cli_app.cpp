@@ -27,6 +27,8 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   CLI::App app{"vkbtf: compress, synthesize and render measured BTF materials with Vulkan"};
   app.set_version_flag("--version", std::string("vkbtf ") + vkbtf::kVersion);
   app.require_subcommand(1);
+  app.footer("Exit codes: 0 ok, 1 bad input or failure, 2 usage error, 3 a Vulkan validation message arrived\n"
+             "(VKBTF_VALIDATION=1 turns the validation layers on).");
   app.add_flag("-q,--quiet", line.quiet, "No progress output");
 
   GenerateOptions& gen = line.generate;

@@ -15,6 +15,7 @@ TEST_CASE("cli: every subcommand has --help and exits 0", "[cli]") {
   const auto top = run_cli({"--help"});
   CHECK(top.exit_code == 0);
   CHECK_THAT(top.out, Catch::Contains("generate"));
+  CHECK_THAT(top.out, Catch::Contains("3 a Vulkan validation message"));  // the exit codes are listed
 }
 
 TEST_CASE("cli: usage errors exit 2 with a message on stderr", "[cli]") {

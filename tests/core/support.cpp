@@ -1,6 +1,8 @@
 // Implementation of the shared test helpers.
 #include "support.hpp"
 
+#include <catch2/catch.hpp>
+
 #include <atomic>
 #include <cstdio>
 #include <fstream>
@@ -8,6 +10,8 @@
 #include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "core/error.hpp"
 
 namespace fs = std::filesystem;
 
@@ -34,7 +38,17 @@ static std::string slurp_fd(int fd) {
   return s;
 }
 
-CliResult run_cli(const std::vector<std::string>& args) { return run_program(VKBTF_CLI_PATH, args); }
+CliResult run_cli(const std::vector<std::string>& args) {
+  CliResult r = run_program(VKBTF_CLI_PATH, args);
+  // The tests run with the validation layers on; a child that met a validation message exits 3
+  // (docs/design.md §2) and has echoed it to stderr. Either fails the test that ran it.
+  std::string line = "vkbtf";
+  for (const std::string& a : args) line += " " + a;
+  INFO(line << "\nstderr: " << r.err);
+  CHECK(r.exit_code != vkbtf::kExitValidation);
+  CHECK(r.err.find("vkbtf: vulkan ") == std::string::npos);
+  return r;
+}
 
 CliResult run_program(const std::string& program, const std::vector<std::string>& args) {
   char out_template[] = "/tmp/vkbtf-cli-out-XXXXXX";
