@@ -3,6 +3,7 @@
 // no output.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -21,9 +22,11 @@ TEST_CASE("cli synthesize: tile set, JSON report, pictures; tile writes a compre
   const fs::path input = test::compressed_material("leather");
   test::ScratchDir dir("cli-synth");
   const fs::path tiles = dir / "tiles.exr", report = dir / "report.json";
+  const auto started = std::chrono::steady_clock::now();
   const auto r = run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "16", "--overlap", "2",
                           "--tries", "32", "--seed", "5", "--backend", "cpu", "--view-weights", "solid-angle", "--report",
                           report.string()});
+  const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("seam boundary-gradient ratio") != std::string::npos);
@@ -41,8 +44,14 @@ TEST_CASE("cli synthesize: tile set, JSON report, pictures; tile writes a compre
     CHECK(o["seam_cost"].get<double>() >= 0);
     if (j["search"]["accepted"].get<bool>()) CHECK(o["d"].get<double>() < o["d_max"].get<double>());
   }
-  for (const char* stage : {"features", "search", "seams", "interiors", "atlas", "write", "total"})
-    CHECK(j["seconds"][stage].get<double>() >= 0);
+  // The stages are timed one after another inside the total, and the total inside the command's run.
+  double stages = 0;
+  for (const char* stage : {"features", "search", "seams", "interiors", "atlas", "write", "quality", "pictures"})
+    stages += j["seconds"][stage].get<double>();
+  const double total = j["seconds"]["total"].get<double>();
+  CHECK(j["seconds"]["search"].get<double>() > 0);  // 32 sets were scored
+  CHECK(stages <= total * 1.0001);
+  CHECK(total <= wall_seconds);
   CHECK(j["quality"]["pairs"] == 16);
   // Every tile has its own interior; the report states the random-pair epsilon and the sets drawn.
   CHECK(j["interiors"].size() == 16);

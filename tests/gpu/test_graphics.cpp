@@ -2,6 +2,7 @@
 // pixels whose centres lie inside it (colour and depth read back), and GPU timestamps.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -50,6 +51,7 @@ TEST_CASE("gpu graphics: a triangle covers the pixels inside it, colour and dept
   push.color = {1.0f, 0.2f, 0.6f, 1.0f};
   push.depth = 0.25f;
   GpuTimestamps timer(ctx, 4);
+  const auto submitted = std::chrono::steady_clock::now();
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     timer.reset(cmd);
     timer.begin(cmd, "triangle");
@@ -63,6 +65,7 @@ TEST_CASE("gpu graphics: a triangle covers the pixels inside it, colour and dept
     target.end(cmd);
     timer.end(cmd);
   });
+  const double submit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submitted).count();
 
   const auto color = target.readback_color(ctx);
   const auto depth_bytes = target.readback_depth(ctx);
@@ -111,8 +114,9 @@ TEST_CASE("gpu graphics: a triangle covers the pixels inside it, colour and dept
   if (timer.supported()) {
     REQUIRE(times.size() == 1);
     CHECK(times[0].name == "triangle");
-    CHECK(std::isfinite(times[0].ms));
+    // The timed pass ran inside the submission: a wrong tick period or a reversed pair fails this.
     CHECK(times[0].ms >= 0.0);
+    CHECK(times[0].ms <= submit_ms);
   } else {
     CHECK(times.empty());
   }
@@ -166,11 +170,12 @@ TEST_CASE("gpu graphics: a fragment shader samples a texture with uv (0,0) at th
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
 
-TEST_CASE("gpu timestamps: passes are timed in order, non-negative and finite", "[gpu]") {
+TEST_CASE("gpu timestamps: passes are timed in order, inside the submission's wall time", "[gpu]") {
   Context& ctx = vkbtf::test::gpu_context();
   GpuTimestamps timer(ctx, 3);
   CHECK(timer.supported() == (ctx.timestamp_valid_bits() > 0));
   Buffer buffer(ctx, 1 << 20, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::GpuOnly, "timed");
+  const auto submitted = std::chrono::steady_clock::now();
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     timer.reset(cmd);
     timer.begin(cmd, "fill");
@@ -182,16 +187,16 @@ TEST_CASE("gpu timestamps: passes are timed in order, non-negative and finite", 
     timer.end(cmd);
     CHECK_THROWS_WITH(timer.end(cmd), Catch::Contains("without begin"));
   });
+  const double submit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submitted).count();
   const auto times = timer.results();
   if (timer.supported()) {
     REQUIRE(times.size() == 2);
     CHECK(times[0].name == "fill");
     CHECK(times[1].name == "fill again");
-    for (const PassTime& t : times) {
-      CHECK(std::isfinite(t.ms));
-      CHECK(t.ms >= 0.0);
-      CHECK(t.ms < 10000.0);
-    }
+    // Both passes ran, one after the other, inside the submission.
+    CHECK(times[0].ms >= 0.0);
+    CHECK(times[1].ms >= 0.0);
+    CHECK(times[0].ms + times[1].ms <= submit_ms);
   }
   CHECK(readback_vector<std::uint32_t>(ctx, buffer, 4) == std::vector<std::uint32_t>(4, 9u));
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
