@@ -1,4 +1,5 @@
-// Atomic outputs: temporary names, rename into place, cleanup on failure, signals and stale runs.
+// Atomic outputs: temporary names, rename into place, cleanup on failure, signals and stale runs
+// (any dead process's temporaries in the target's folder).
 #include "core/atomic_output.hpp"
 
 #include <array>
@@ -70,27 +71,30 @@ bool process_alive(long pid) {
   return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
 }
 
-// Cleans up after dead processes: removes `.NAME.tmp-PID` (unfinished work) and `.NAME.old-PID`
-// (an old folder moved aside by a commit). A run killed between moving the old folder aside and
-// renaming the new one in leaves no target: then the old folder is put back instead of removed.
-void remove_stale(const fs::path& dir, const std::string& name) {
+// Cleans up after dead processes in `dir`: removes every `.NAME.tmp-PID` (unfinished work, for any
+// NAME) and `.NAME.old-PID` (an old folder moved aside by a commit) whose process is gone. A run
+// killed between moving the old folder aside and renaming the new one in leaves no NAME: then the
+// old folder is put back instead of removed.
+void remove_stale(const fs::path& dir) {
   std::error_code ec;
   std::vector<fs::path> stale_tmp, stale_old;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string n = entry.path().filename().string();
+    if (n.size() < 2 || n[0] != '.') continue;
     for (const char* tag : {".tmp-", ".old-"}) {
-      const std::string prefix = "." + name + tag;
-      if (n.size() > prefix.size() && n.compare(0, prefix.size(), prefix) == 0) {
-        const std::string pid_text = n.substr(prefix.size());
-        if (pid_text.size() > 9 || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
-        if (process_alive(std::stol(pid_text))) continue;
-        (tag[1] == 't' ? stale_tmp : stale_old).push_back(entry.path());
-      }
+      const std::size_t at = n.rfind(tag);
+      if (at == std::string::npos || at < 2) continue;  // ".NAME" before the tag, NAME not empty
+      const std::string pid_text = n.substr(at + 5);
+      if (pid_text.empty() || pid_text.size() > 9 || pid_text.find_first_not_of("0123456789") != std::string::npos)
+        continue;
+      if (process_alive(std::stol(pid_text))) continue;
+      (tag[1] == 't' ? stale_tmp : stale_old).push_back(entry.path());
     }
   }
   for (const auto& p : stale_tmp) fs::remove_all(p, ec);
-  const fs::path target = dir / name;
   for (const auto& p : stale_old) {
+    const std::string n = p.filename().string();
+    const fs::path target = dir / n.substr(1, n.rfind(".old-") - 1);
     if (!fs::exists(target, ec)) fs::rename(p, target, ec);
     else fs::remove_all(p, ec);
   }
@@ -110,7 +114,7 @@ AtomicOutput::AtomicOutput(fs::path target, Kind kind) : target_(std::move(targe
   if (kind_ == Kind::Directory && fs::exists(target_, ec) && !fs::is_directory(target_, ec))
     throw file_error(target_, "cannot write a folder: a file of that name exists");
   const std::string name = target_.filename().string();
-  remove_stale(dir, name);
+  remove_stale(dir);
   temp_ = dir / ("." + name + ".tmp-" + std::to_string(::getpid()));
   fs::remove_all(temp_, ec);
   slot_ = claim_slot(temp_, kind_ == Kind::File);
@@ -174,6 +178,7 @@ void install_output_cleanup_handlers() {
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 void write_file_atomically(const fs::path& target, const void* data, std::size_t size) {

@@ -1,7 +1,7 @@
 // Atomic outputs: every file or folder vkbtf writes is built under a temporary name
 // (`.NAME.tmp-PID` in the target's folder) and renamed into place only when complete.
 // The temporary is removed on failure, on destruction without commit(), and on SIGINT/SIGTERM;
-// stale temporaries left by a kill -9 are removed by the next AtomicOutput for the same target.
+// stale temporaries left by a kill -9 are removed by the next AtomicOutput in the same folder.
 #pragma once
 #include <filesystem>
 
@@ -11,8 +11,9 @@ class AtomicOutput {
  public:
   enum class Kind { File, Directory };
 
-  // Checks that the target's folder exists and is writable (vkbtf::Error otherwise), removes stale
-  // temporaries of this target whose process is gone, and (for a folder) creates the temporary folder.
+  // Checks that the target's folder exists and is writable (vkbtf::Error otherwise), removes the
+  // stale temporaries in that folder whose process is gone (of any target), and (for a folder)
+  // creates the temporary folder.
   explicit AtomicOutput(std::filesystem::path target, Kind kind = Kind::File);
   ~AtomicOutput();
   AtomicOutput(const AtomicOutput&) = delete;
@@ -35,8 +36,9 @@ class AtomicOutput {
   int slot_ = -1;  // index in the signal-cleanup table
 };
 
-// Installs SIGINT/SIGTERM handlers that remove every live temporary, then re-raise the signal.
-// Called once by the command-line program; harmless to call twice.
+// Installs SIGINT/SIGTERM handlers that remove every live temporary, then re-raise the signal, and
+// ignores SIGXFSZ, so a write past the file-size limit fails with EFBIG and cleans up like any other
+// failed write. Called once by the command-line program; harmless to call twice.
 void install_output_cleanup_handlers();
 
 // Writes bytes to `target` atomically (whole file or nothing).

@@ -1,7 +1,12 @@
-// Atomic outputs: whole file or nothing, old file untouched on failure, stale temporaries cleaned.
+// Atomic outputs: whole file or nothing, old file untouched on failure, stale temporaries of dead
+// processes cleaned (any name in the folder), living ones kept.
 #include <catch2/catch.hpp>
 
+#include <csignal>
 #include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
@@ -55,18 +60,65 @@ TEST_CASE("atomic output: a folder is replaced whole", "[core]") {
   CHECK(count_entries(dir.path()) == 1);
 }
 
-TEST_CASE("atomic output: stale temporaries of dead processes are removed", "[core]") {
+TEST_CASE("atomic output: stale temporaries of dead processes are removed, of any name", "[core]") {
   vkbtf::test::ScratchDir dir("atomic-stale");
   const fs::path target = dir / "out.bin";
   // PID 999999999 is above the kernel's pid_max: no such process can exist.
   const fs::path stale = dir / ".out.bin.tmp-999999999";
   std::ofstream(stale) << "partial";
-  const fs::path other = dir / ".other.bin.tmp-999999999";
+  const fs::path other = dir / ".other.bin.tmp-999999999";  // a dead run that wrote another file
   std::ofstream(other) << "someone else's";
+  const fs::path other_folder = dir / ".tiles.tmp-999999999";  // and a folder
+  fs::create_directory(other_folder);
+  std::ofstream(other_folder / "part.png") << "x";
+  const fs::path dotted = dir / ".a.tmp-1.tmp-999999999";  // the last tag decides
+  std::ofstream(dotted) << "x";
   vkbtf::write_file_atomically(target, "abc", 3);
   CHECK_FALSE(fs::exists(stale));
-  CHECK(fs::exists(other));  // only this target's temporaries are touched
+  CHECK_FALSE(fs::exists(other));
+  CHECK_FALSE(fs::exists(other_folder));
+  CHECK_FALSE(fs::exists(dotted));
   CHECK(read_text(target) == "abc");
+  CHECK(count_entries(dir.path()) == 1);
+}
+
+TEST_CASE("atomic output: temporaries of living processes and other hidden files stay", "[core]") {
+  vkbtf::test::ScratchDir dir("atomic-alive");
+  // A child that sleeps until it is killed: a living process that is not this one.
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    ::pause();
+    ::_exit(0);
+  }
+  const fs::path of_child = dir / (".busy.exr.tmp-" + std::to_string(child));
+  const fs::path of_parent = dir / (".busy2.exr.tmp-" + std::to_string(::getppid()));
+  const fs::path of_self = dir / (".busy3.exr.tmp-" + std::to_string(::getpid()));
+  const std::vector<fs::path> kept = {of_child, of_parent, of_self, dir / ".hidden", dir / ".x.tmp-",
+                                      dir / ".x.tmp-12a", dir / ".tmp-999999999", dir / "x.tmp-999999999"};
+  for (const fs::path& p : kept) std::ofstream(p) << "in use";
+  vkbtf::write_file_atomically(dir / "out.bin", "abc", 3);
+  for (const fs::path& p : kept) {
+    INFO(p.filename().string());
+    CHECK(fs::exists(p));
+  }
+  // Once the child is gone its temporary is stale, and the next write there removes it.
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  vkbtf::write_file_atomically(dir / "out2.bin", "abc", 3);
+  CHECK_FALSE(fs::exists(of_child));
+  CHECK(fs::exists(of_parent));
+  CHECK(fs::exists(of_self));
+}
+
+TEST_CASE("atomic output: an old folder of another name left by a killed commit is put back", "[core]") {
+  vkbtf::test::ScratchDir dir("atomic-old-other");
+  fs::create_directory(dir / ".views.old-999999999");
+  std::ofstream(dir / ".views.old-999999999" / "old.txt") << "old";
+  vkbtf::write_file_atomically(dir / "unrelated.bin", "abc", 3);
+  CHECK(read_text(dir / "views" / "old.txt") == "old");
+  CHECK_FALSE(fs::exists(dir / ".views.old-999999999"));
 }
 
 TEST_CASE("atomic output: an old folder moved aside by a killed commit is put back", "[core]") {
