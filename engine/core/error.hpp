@@ -20,12 +20,6 @@ class Error : public std::runtime_error {
 
 [[noreturn]] void fatal(const char* file, int line, const std::string& message);
 
-// Exit codes of the vkbtf programs (docs/design.md §2).
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;     // bad input or a failure while running
-inline constexpr int kExitUsage = 2;       // bad command line
-inline constexpr int kExitValidation = 3;  // a Vulkan validation message arrived (VKBTF_VALIDATION=1)
-
 }  // namespace vkbtf
 
 // Recoverable: throws vkbtf::Error with the streamed message, e.g.

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/exit_codes.hpp"
 #include "core/progress.hpp"
 #include "gpu/context.hpp"
 

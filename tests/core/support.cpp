@@ -11,7 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "core/error.hpp"
+#include "core/exit_codes.hpp"
 
 namespace fs = std::filesystem;
 
