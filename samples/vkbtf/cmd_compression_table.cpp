@@ -1,6 +1,6 @@
 // `vkbtf bench --compression-table FILE.md`: compresses every built-in material (generated at
 // bonn81, 81 × 81) at C = 1…16 and tabulates the measured error, the predicted one and PSNR,
-// with the paper's figures beside them. The README's table is this command's output.
+// with the paper's figures beside them. The table in docs/performance.md is this command's output.
 #include <cstdio>
 #include <string>
 #include <unistd.h>
