@@ -92,6 +92,7 @@ TEST_CASE("gpu context: the validation capture reports a wrong call", "[gpu]") {
   options.validation = true;
   options.echo_validation = false;
   std::shared_ptr<const vkbtf::gpu::ValidationLog> log;
+  const std::size_t process_before = vkbtf::gpu::ValidationLog::process_count();
   {
     auto ctx = Context::create(options);
     REQUIRE(ctx->validation_message_count() == 0);
@@ -110,6 +111,8 @@ TEST_CASE("gpu context: the validation capture reports a wrong call", "[gpu]") {
   }
   // The log outlives the context that fed it, and the shared context saw none of it.
   CHECK(log->count() > 0);
+  // The process-wide count (what `vkbtf` checks before it exits, exit code 3) saw every message.
+  CHECK(vkbtf::gpu::ValidationLog::process_count() - process_before == log->count());
   REQUIRE_NO_VALIDATION_MESSAGES(vkbtf::test::gpu_context());
 }
 
