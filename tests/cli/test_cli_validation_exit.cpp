@@ -25,7 +25,8 @@ TEST_CASE("cli: a command that met a validation message exits 3", "[cli][gpu]") 
   INFO("clean run stderr: " << clean.err);
   REQUIRE(clean.exit_code == vkbtf::kExitOk);
 
-  const CliResult warned = run_program("env", {"VKBTF_VALIDATION=1", kBestPractices, VKBTF_CLI_PATH, "info", "--device"});
+  const CliResult warned =
+      run_program("env", {"VKBTF_VALIDATION=1", kBestPractices, VKBTF_CLI_PATH, "info", "--device"});
   INFO("stderr: " << warned.err);
   CHECK(warned.signal == 0);
   CHECK(warned.exit_code == vkbtf::kExitValidation);
@@ -40,8 +41,8 @@ TEST_CASE("cli: a command that met a validation message exits 3", "[cli][gpu]") 
 
 TEST_CASE("cli: exit 3 also replaces a failure's exit 1", "[cli][gpu]") {
   // generate on the GPU creates the device, then fails on the output folder that does not exist.
-  const std::vector<std::string> args = {"-q",         "generate", "--material", "knit", "--size", "8", "--sampling",
-                                         "test13",     "--out",    "/nonexistent/folder/x"};
+  const std::vector<std::string> args = {"-q", "generate",   "--material", "knit",  "--size",
+                                         "8",  "--sampling", "test13",     "--out", "/nonexistent/folder/x"};
   std::vector<std::string> plain = {"VKBTF_VALIDATION=1", VKBTF_CLI_PATH};
   plain.insert(plain.end(), args.begin(), args.end());
   const CliResult failed = run_program("env", plain);

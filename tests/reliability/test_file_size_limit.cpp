@@ -46,14 +46,14 @@ void check_failed_cleanly(const CliResult& r, const fs::path& dir, const std::ve
 TEST_CASE("file-size limit: a DFMF write past it fails with EFBIG and leaves no temporary", "[reliability][cli]") {
   vkbtf::test::ScratchDir dir("fsize-btf");
   // 32² texels × 13 × 13 directions at full rank is about 2.4 MB; the limit is at most 64 KiB.
-  const CliResult r = run_cli_with_file_limit(64, {"-q", "generate", "--material", "leather", "--size", "32",
-                                                   "--sampling", "test13", "--format", "btf", "--backend", "cpu",
-                                                   "--out", (dir / "big.btf").string()});
+  const CliResult r =
+      run_cli_with_file_limit(64, {"-q", "generate", "--material", "leather", "--size", "32", "--sampling", "test13",
+                                   "--format", "btf", "--backend", "cpu", "--out", (dir / "big.btf").string()});
   check_failed_cleanly(r, dir.path(), {});
   // The same command without the limit succeeds: the limit was the only problem.
-  const CliResult ok = vkbtf::test::run_cli({"-q", "generate", "--material", "leather", "--size", "32", "--sampling",
-                                             "test13", "--format", "btf", "--backend", "cpu", "--out",
-                                             (dir / "big.btf").string()});
+  const CliResult ok =
+      vkbtf::test::run_cli({"-q", "generate", "--material", "leather", "--size", "32", "--sampling", "test13",
+                            "--format", "btf", "--backend", "cpu", "--out", (dir / "big.btf").string()});
   CHECK(ok.exit_code == 0);
   CHECK(fs::file_size(dir / "big.btf") > 64 * 1024);
 }
@@ -62,12 +62,12 @@ TEST_CASE("file-size limit: a compressed EXR write past it fails with EFBIG and 
           "[reliability][cli]") {
   vkbtf::test::ScratchDir dir("fsize-exr");
   const fs::path input = dir / "in";
-  const CliResult gen = vkbtf::test::run_cli({"-q", "generate", "--material", "pebbles", "--size", "32", "--sampling",
-                                              "test13", "--format", "exr", "--backend", "cpu", "--out",
-                                              input.string()});
+  const CliResult gen =
+      vkbtf::test::run_cli({"-q", "generate", "--material", "pebbles", "--size", "32", "--sampling", "test13",
+                            "--format", "exr", "--backend", "cpu", "--out", input.string()});
   REQUIRE(gen.exit_code == 0);
   // 13 views of a mean and 5 eigen-textures at half: about 480 KB, far above the limit.
-  const CliResult r = run_cli_with_file_limit(64, {"-q", "compress", input.string(), "--components", "5",
-                                                   "--backend", "cpu", "--out", (dir / "c.exr").string()});
+  const CliResult r = run_cli_with_file_limit(64, {"-q", "compress", input.string(), "--components", "5", "--backend",
+                                                   "cpu", "--out", (dir / "c.exr").string()});
   check_failed_cleanly(r, dir.path(), {"in"});
 }
