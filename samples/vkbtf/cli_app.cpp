@@ -41,6 +41,12 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->capture_default_str()->check(CLI::IsMember({"png", "png16", "exr", "btf"}));
   generate->add_option("--backend", gen.backend, "gpu (compute shaders) | cpu (reference)")->capture_default_str()
       ->check(CLI::IsMember({"gpu", "cpu"}));
+  generate->add_option("--lighting", gen.lighting,
+                       "measured (a lamp of finite size and one bounce of indirect light) | direct (a point lamp, "
+                       "no indirect light: hard black shadows, for stress tests)")
+      ->capture_default_str()->check(CLI::IsMember({"measured", "direct"}));
+  generate->add_option("--camera-blur", gen.camera_blur, "σ of a Gaussian camera blur in texels, 0 … 0.7 (0: none)")
+      ->capture_default_str()->check(CLI::Range(0.0, 0.7));
   generate->add_option("--out", gen.out, "Output folder, or FILE.btf with --format btf")->required();
 
   InfoOptions& info = line.info;
@@ -85,9 +91,10 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   bench_cmd->add_option("--json", bench.out_json, "Where to write the JSON results")->capture_default_str();
   bench_cmd->add_flag("--quick", bench.quick, "Smaller sizes (a smoke run, not the figures)");
   bench_cmd->add_option("--only", bench.only,
-                        "Run one part only: render (the renderer's rows and its profile) or compress (the PNG folder "
-                        "and both compression rows)")
-      ->check(CLI::IsMember({"render", "compress"}));
+                        "Run one part only: render (the renderer's rows and its profile), compress (the PNG folder "
+                        "and both compression rows) or realism (near-black shares and compression of every "
+                        "generated material)")
+      ->check(CLI::IsMember({"render", "compress", "realism"}));
   bench_cmd->add_option("--compression-table", bench.compression_table,
                         "Instead: relative error and PSNR for C = 1..16 of every built-in material, as Markdown");
   bench_cmd->add_option("--table-size", bench.table_size, "Texels per side for --compression-table")

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_realism.hpp"
 #include "bench_synthesis.hpp"
 #include "btf/generator/generator.hpp"
 #include "btf/image_folder.hpp"
@@ -256,6 +257,7 @@ int run_bench(const BenchOptions& o) {
   const bool everything = o.only.empty();  // --only render | compress: those rows alone
   const bool with_render = everything || o.only == "render";
   const bool with_compress = everything || o.only == "compress";
+  const bool with_realism = everything || o.only == "realism";
   std::fprintf(stderr, "bench: device %s\n", ctx->properties().deviceName);
   double ratio = 0, compress_ratio = 0;
   if (everything) {
@@ -271,7 +273,7 @@ int run_bench(const BenchOptions& o) {
   nlohmann::json render_extra;
   if (with_render)
     for (Row& r : bench_render(*ctx, o.quick, scratch, render_extra)) rows.push_back(std::move(r));
-  nlohmann::json compress_stages, synthesis;
+  nlohmann::json compress_stages, synthesis, realism;
   if (with_compress) {
     rows.push_back(bench_generate(std::to_string(large) + "², 81x81, gpu, PNG folder", large, all_views,
                                   GeneratorBackend::Gpu, ctx.get(), &folder));
@@ -279,6 +281,7 @@ int run_bench(const BenchOptions& o) {
     rows.push_back(bench_compress(folder, scratch / "cpu.exr", Backend::Cpu, nullptr, compress_stages));
     compress_ratio = rows[rows.size() - 1].seconds / rows[rows.size() - 2].seconds;
   }
+  if (with_realism) realism = bench_realism(*ctx, o.quick, scratch);
   if (everything) {
     const fs::path synth_scratch = scratch / "synthesis";
     fs::create_directories(synth_scratch);
@@ -316,6 +319,7 @@ int run_bench(const BenchOptions& o) {
     j["compress_stages_seconds"] = compress_stages;
     j["compress_cpu_seconds_over_gpu_seconds"] = compress_ratio;
   }
+  if (with_realism) j["realism"] = realism;
   for (const auto& r : rows)
     j["rows"].push_back({{"stage", r.stage}, {"config", r.config}, {"seconds", r.seconds}, {"rate", r.rate},
                          {"unit", r.unit}, {"peak_resident_bytes", r.peak_bytes}});

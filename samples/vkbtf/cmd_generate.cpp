@@ -10,6 +10,7 @@
 #include "btf/contact_sheet.hpp"
 #include "btf/dfmf.hpp"
 #include "btf/generator/generator.hpp"
+#include "btf/generator/realism.hpp"
 #include "btf/image_folder.hpp"
 #include "commands.hpp"
 #include "core/atomic_output.hpp"
@@ -45,7 +46,8 @@ int run_generate(const GenerateOptions& o) {
   std::unique_ptr<gpu::Context> ctx;
   const auto backend = o.backend == "cpu" ? GeneratorBackend::Cpu : GeneratorBackend::Gpu;
   if (backend == GeneratorBackend::Gpu) ctx = gpu::Context::create();
-  GeneratedBtf source(MaterialParams{o.material, o.seed, o.size}, sampling, sampling, backend, ctx.get());
+  const MaterialParams params{o.material, o.seed, o.size, lighting_by_name(o.lighting), o.camera_blur};
+  GeneratedBtf source(params, sampling, sampling, backend, ctx.get());
   const BtfInfo& info = source.info();
 
   std::unique_ptr<BtfSink> sink;
@@ -60,12 +62,15 @@ int run_generate(const GenerateOptions& o) {
     sink = std::move(writer);
   }
   ContactSheet sheet(info);
+  NearBlackStats near_black;
   const auto start = std::chrono::steady_clock::now();
   {
     Progress progress("generate " + o.material, info.image_count(), "images");
     for (std::size_t v = 0; v < info.views.size(); ++v) {
       const std::vector<Image> images = source.read_view(v);
       sheet.add_view(v, images);
+      for (std::size_t l = 0; l < images.size(); ++l)
+        if (NearBlackStats::counts(info.lights[l])) near_black.add(images[l]);
       sink->write_view(v, images);
       progress.advance(images.size());
     }
@@ -93,6 +98,12 @@ int run_generate(const GenerateOptions& o) {
   j["sampling"] = o.sampling;
   j["format"] = o.format;
   j["backend"] = o.backend;
+  j["lighting"] = o.lighting;
+  j["camera_blur"] = o.camera_blur;
+  j["near_black"] = {{"light_theta_deg", {kRealismLightThetaMin, kRealismLightThetaMax}},
+                     {"images", near_black.images()}, {"mean_share", near_black.mean()},
+                     {"max_share", near_black.max()},
+                     {"definition", "share of texels with linear Rec. 709 luminance < 2 % of the image's 95th percentile"}};
   j["images"] = info.image_count();
   j["seconds"] = seconds;
   j["views"] = directions_json(info.views);
@@ -115,6 +126,10 @@ int run_generate(const GenerateOptions& o) {
   std::printf("generated %s: %zu images of %dx%d in %.1f s (%.1f images/s) -> %s\n", o.material.c_str(),
               info.image_count(), info.width, info.height, seconds,
               static_cast<double>(info.image_count()) / seconds, out.string().c_str());
+  if (near_black.images() > 0)
+    std::printf("near-black texels (luminance < 2 %% of the 95th percentile) at light θ 60°–75°: mean %.1f %%, "
+                "max %.1f %% over %zu images (%s lighting)\n",
+                100.0 * near_black.mean(), 100.0 * near_black.max(), near_black.images(), o.lighting.c_str());
   return 0;
 }
 

@@ -14,6 +14,8 @@ struct GenerateOptions {
   std::string sampling = "bonn81";
   std::string format = "png";
   std::string backend = "gpu";
+  std::string lighting = "measured";  // measured | direct
+  double camera_blur = 0;             // σ of the camera's Gaussian point spread, texels
   std::string out;
 };
 
@@ -27,7 +29,7 @@ struct BenchOptions {
   bool quick = false;
   std::string compression_table;  // write the error-vs-C table (Markdown) here instead of the benchmark
   int table_size = 64;
-  std::string only;  // "render" or "compress": those rows only; empty: every stage
+  std::string only;  // "render", "compress" or "realism": those rows only; empty: every stage
 };
 
 int run_generate(const GenerateOptions& o);

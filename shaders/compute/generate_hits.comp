@@ -11,7 +11,9 @@ layout(set = 0, binding = 2, rgba32f) uniform writeonly imageBuffer hits;  // 4 
 GenPush p;
 float gen_fetch_height(int i) { return texelFetch(lattice_heights, i).x; }
 vec4 gen_fetch_attr(int i) { return texelFetch(lattice_attributes, i); }
-float gen_fetch_shadow(int i) { return 1.0f; }
+vec4 gen_fetch_direct(int i) { return vec4(0.0f); }
+vec4 gen_fetch_bounce(int i) { return vec4(0.0f); }
+vec4 gen_fetch_indirect(int i) { return vec4(0.0f); }
 #include "generator_kernels.h"
 
 void main() {

@@ -11,14 +11,17 @@ VKBTF_INTERFACE_BEGIN
 // Frames are ivec4(origin column, origin row, width, height): the absolute texel (column, row)
 // of index (0, 0) and the size. Texel (c, r) of the image has its centre at (c + 0.5, r + 0.5).
 VKBTF_STRUCT GenPush {
-  ivec4 lattice;  // the surface lattice (heights and attributes)
-  ivec4 grid;     // the shadow grid (the image grown by the view margin)
-  ivec4 image;    // image width, height, hit-march steps, first light of this dispatch
-  ivec4 lights;   // lights in this dispatch, lights in the shadow buffer, 0, 0
-  vec4 dir;       // the view (hit and shade kernels) or the light (shadow kernel): unit x, y, z
-  vec4 params;    // march top (above every height), shadow softness, shadow step, 0
+  ivec4 lattice;    // the surface lattice (heights and attributes)
+  ivec4 grid;       // the direct grid (visibility, direct radiance): receivers grown by the bounce margin
+  ivec4 receivers;  // the receiver grid (indirect irradiance): the image grown by the view margin
+  ivec4 image;      // image width, height, hit-march steps, first light of this dispatch
+  ivec4 lights;     // lights in this dispatch, lights in the stores, bounce rays per point, 0
+  vec4 dir;         // the view (hit and shade kernels) or the light (shadow kernel): unit x, y, z;
+                    // for a light, w = rise per texel of the lamp disc's lowest rim
+  vec4 params;      // march top (above every height), shadow softness, shadow step, lamp radius (rad; 0: a point)
+  vec4 bounce;      // surround irradiance, 1 with indirect light (0: direct only), bounce reach, ray offset
 };
-VKBTF_ASSERT_SIZE(GenPush, 96);
+VKBTF_ASSERT_SIZE(GenPush, 128);
 
 // What the view ray sees at one output texel: the surface attributes interpolated at the hit,
 // with the shading frame and n·v finished once per view.

@@ -12,6 +12,7 @@
 
 #include "btf/dfmf.hpp"
 #include "btf/generator/generator.hpp"
+#include "btf/generator/realism.hpp"
 #include "btf/image_folder.hpp"
 #include "gpu/gpu_test_context.hpp"
 #include "io/image_io.hpp"
@@ -130,4 +131,48 @@ TEST_CASE("cli generate: an unwritable output is an exit-1 error and leaves noth
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains(out.string()));
   CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 0);
+}
+
+TEST_CASE("cli generate: --lighting direct gives the direct model; the sidecar reports near-black shares",
+          "[cli][generator]") {
+  test::ScratchDir dir("gen-lighting");
+  for (const std::string lighting : {"direct", "measured"}) {
+    INFO(lighting);
+    const fs::path out = dir / lighting;
+    const auto r = run_cli({"-q", "generate", "--material", "knit", "--size", "16", "--sampling", "bonn81", "--format",
+                            "exr", "--backend", "cpu", "--lighting", lighting, "--out", out.string()});
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    ImageFolderSource back(out);
+    GeneratedBtf expected(MaterialParams{"knit", 1, 16, lighting_by_name(lighting)}, bonn81(), bonn81(),
+                          GeneratorBackend::Cpu);
+    for (const std::size_t v : {std::size_t{0}, std::size_t{40}}) {
+      const auto want = expected.read_view(v);
+      const auto got = back.read_view(v);
+      for (const std::size_t l : {std::size_t{0}, std::size_t{60}, std::size_t{80}}) REQUIRE(want[l].rgb == got[l].rgb);
+    }
+    std::ifstream in(out / "generator.json");
+    REQUIRE(in);
+    const auto j = nlohmann::json::parse(in);
+    CHECK(j["lighting"] == lighting);
+    std::size_t grazing = 0;
+    for (const auto& d : bonn81()) grazing += NearBlackStats::counts(d) ? 1 : 0;
+    CHECK(grazing == 44);  // bonn81's rings at θ = 60° (20 lights) and 75° (24)
+    CHECK(j["near_black"]["images"] == 81 * grazing);
+    CHECK(j["near_black"]["max_share"].get<double>() >= j["near_black"]["mean_share"].get<double>());
+    CHECK_THAT(r.out, Catch::Contains("near-black"));
+  }
+}
+
+TEST_CASE("cli generate: a bad --lighting or --camera-blur is a usage error naming the option", "[cli][generator]") {
+  test::ScratchDir dir("gen-bad-lighting");
+  auto r = run_cli({"generate", "--material", "knit", "--size", "8", "--lighting", "ambient", "--out",
+                    (dir / "a").string()});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--lighting") && Catch::Contains("ambient"));
+  r = run_cli({"generate", "--material", "knit", "--size", "8", "--camera-blur", "0.9", "--out", (dir / "b").string()});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--camera-blur"));
+  CHECK_FALSE(fs::exists(dir / "a"));
+  CHECK_FALSE(fs::exists(dir / "b"));
 }

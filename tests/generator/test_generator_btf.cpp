@@ -1,5 +1,6 @@
 // GeneratedBtf: its description, that its CPU images equal ProceduralMaterial::evaluate bit for
-// bit, and that the GPU backend agrees with the CPU reference (no validation messages).
+// bit, and that the GPU backend agrees with the CPU reference (no validation messages), under both
+// lighting models and with the camera blur.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -12,7 +13,11 @@
 using namespace vkbtf;
 
 TEST_CASE("generator: GeneratedBtf describes itself and equals evaluate() exactly (CPU)", "[generator]") {
-  GeneratedBtf btf({"pebbles", 1, 24}, test13(), test13(), GeneratorBackend::Cpu);
+  const auto lighting = GENERATE(GeneratorLighting::Measured, GeneratorLighting::Direct);
+  const double blur = GENERATE(0.0, 0.5);
+  INFO("lighting " << lighting_name(lighting) << ", blur " << blur);
+  const MaterialParams params{"pebbles", 1, 24, lighting, blur};
+  GeneratedBtf btf(params, test13(), test13(), GeneratorBackend::Cpu);
   const BtfInfo& info = btf.info();
   CHECK(info.width == 24);
   CHECK(info.height == 24);
@@ -28,17 +33,18 @@ TEST_CASE("generator: GeneratedBtf describes itself and equals evaluate() exactl
     }
   }
   // Other direction sets: the margins differ, the values do not.
-  GeneratedBtf wide({"pebbles", 1, 24}, bonn81(), DirectionSet("one", {{30, 60}}), GeneratorBackend::Cpu);
+  GeneratedBtf wide(params, bonn81(), DirectionSet("one", {{30, 60}}), GeneratorBackend::Cpu);
   const std::size_t wide_view = *wide.info().views.find(30, 60), narrow = *info.views.find(30, 60);
   CHECK(vkbtf::test::bit_identical(wide.read_view(wide_view)[0], btf.read_view(narrow)[narrow]));
 }
 
 TEST_CASE("generator: the GPU backend equals the CPU reference", "[generator][gpu]") {
   gpu::Context& ctx = vkbtf::test::gpu_context();
-  for (const std::string name : {"knit", "leather", "pebbles", "weave", "bump"}) {
-    INFO(name);
-    GeneratedBtf gpu_btf({name, 2, 24}, test13(), test13(), GeneratorBackend::Gpu, &ctx);
-    GeneratedBtf cpu_btf({name, 2, 24}, test13(), test13(), GeneratorBackend::Cpu);
+  for (const auto lighting : {GeneratorLighting::Measured, GeneratorLighting::Direct})
+  for (const std::string name : {"knit", "leather", "pebbles", "weave", "bump", "step"}) {
+    INFO(name << ", " << lighting_name(lighting) << " lighting");
+    GeneratedBtf gpu_btf({name, 2, 24, lighting}, test13(), test13(), GeneratorBackend::Gpu, &ctx);
+    GeneratedBtf cpu_btf({name, 2, 24, lighting}, test13(), test13(), GeneratorBackend::Cpu);
     // Only the CPU backend may be read ahead on another thread (the GPU one shares the device).
     CHECK_FALSE(gpu_btf.concurrent_reads());
     CHECK(cpu_btf.concurrent_reads());

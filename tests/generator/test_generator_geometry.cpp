@@ -2,7 +2,8 @@
 // cap of height 3 and base radius 8 centred in a 32² image) and `step` (a plateau of height 2 left
 // of the centre of a 48² image, noise albedo): the orientation of design.md §2, moving highlights,
 // cast shadows of the predicted length, and parallax of h·tanθ along the view azimuth; and cast
-// shadows on pebbles.
+// shadows on pebbles. Exact Lambert values and shadow depths are checked on the direct lighting
+// model (no indirect light adds to them); the measured model's are in test_generator_lighting.cpp.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -63,7 +64,7 @@ TEST_CASE("generator: a bump lit from φ = 0 is bright on its right flank, from 
     CHECK(flank(im, k.du, k.dr) > 2 * flank(im, -k.du, -k.dr));
   }
   // Flat ground far from the cap is exactly Lambertian: albedo · cos θ / π (the lobe is ~1e-23 there).
-  const Image im = bump.evaluate({0, 0}, {60, 0});
+  const Image im = ProceduralMaterial({"bump", 1, 32, GeneratorLighting::Direct}).evaluate({0, 0}, {60, 0});
   CHECK(im.at(0, 0)[1] == Approx(0.3 * 0.5 / kPi).epsilon(1e-5));
 }
 
@@ -87,7 +88,7 @@ TEST_CASE("generator: the highlight on the bump moves with the light to where th
 }
 
 TEST_CASE("generator: a step casts a shadow of length h·tanθ onto ground that faces the light", "[generator]") {
-  const ProceduralMaterial step({"step", 5, 48});
+  const ProceduralMaterial step({"step", 5, 48, GeneratorLighting::Direct});
   const Image albedo = step.albedo_map();
   const double plateau_edge = 23.5, h = 2;  // last texel centre at full height
   for (const double theta : {75.0, 60.0}) {
@@ -146,7 +147,7 @@ TEST_CASE("generator: a view at θ = 75 shows the plateau displaced by h·tanθ 
 
 TEST_CASE("generator: under a grazing light, pebbles facing the light lie dark in their neighbours' shadows",
           "[generator]") {
-  const ProceduralMaterial pebbles({"pebbles", 1, 48});
+  const ProceduralMaterial pebbles({"pebbles", 1, 48, GeneratorLighting::Direct});
   const Image albedo = pebbles.albedo_map();
   const auto& field = pebbles.field();
   auto count_shadowed = [&](const Direction& light) {

@@ -6,4 +6,5 @@ target_sources(vkbtf_engine PRIVATE
   materials_cloth.cpp
   materials_stone.cpp
   materials_test.cpp
-  noise.cpp)
+  noise.cpp
+  realism.cpp)

@@ -4,6 +4,7 @@
 #include "core/parallel_for.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <sstream>
 
@@ -19,7 +20,7 @@ using namespace generator;
 namespace {
 constexpr int kThreads = 2;
 constexpr int kMaxSize = 4096;
-constexpr std::size_t kMaxShadowBytes = std::size_t{2} << 30;  // every light's shadow map, kept
+constexpr std::size_t kMaxShadowBytes = std::size_t{2} << 30;  // every light's direct (and indirect) maps, kept
 
 double max_theta(const DirectionSet& set) {
   double m = 0;
@@ -36,11 +37,56 @@ std::string joined_names() {
 
 const std::vector<std::string>& generator_material_names() { return public_material_names(); }
 
+const char* lighting_name(GeneratorLighting lighting) {
+  return lighting == GeneratorLighting::Direct ? "direct" : "measured";
+}
+
+GeneratorLighting lighting_by_name(const std::string& name) {
+  if (name == "measured") return GeneratorLighting::Measured;
+  if (name == "direct") return GeneratorLighting::Direct;
+  throw Error("unknown lighting '" + name + "' (expected measured, direct)");
+}
+
+namespace {
+
+// A Gaussian point spread of σ texels in the image plane, separable, clamped at the image edge
+// (the same on both backends: it runs on the host after either).
+void apply_camera_blur(Image& image, double sigma) {
+  if (sigma <= 0) return;
+  const int radius = static_cast<int>(std::ceil(3 * sigma));
+  std::vector<float> weights(static_cast<std::size_t>(2 * radius + 1));
+  double total = 0;
+  for (int i = -radius; i <= radius; ++i) total += std::exp(-0.5 * i * i / (sigma * sigma));
+  for (int i = -radius; i <= radius; ++i)
+    weights[static_cast<std::size_t>(i + radius)] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)) / total);
+  const int w = image.width, h = image.height;
+  std::vector<float> tmp(image.rgb.size());
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::vector<float>& src = pass == 0 ? image.rgb : tmp;
+    std::vector<float>& dst = pass == 0 ? tmp : image.rgb;
+    for (int row = 0; row < h; ++row)
+      for (int col = 0; col < w; ++col)
+        for (int c = 0; c < 3; ++c) {
+          float sum = 0;
+          for (int i = -radius; i <= radius; ++i) {
+            const int x = pass == 0 ? std::clamp(col + i, 0, w - 1) : col;
+            const int y = pass == 0 ? row : std::clamp(row + i, 0, h - 1);
+            sum += weights[static_cast<std::size_t>(i + radius)] * src[3 * (static_cast<std::size_t>(y) * w + x) + c];
+          }
+          dst[3 * (static_cast<std::size_t>(row) * w + col) + c] = sum;
+        }
+  }
+}
+
+}  // namespace
+
 ProceduralMaterial::ProceduralMaterial(MaterialParams params) : params_(std::move(params)) {
   VKBTF_CHECK(params_.size >= 1 && params_.size <= kMaxSize,
               "material size " << params_.size << " is out of range (1 … " << kMaxSize << " texels)");
   field_ = make_material_field(params_.name, params_.seed, params_.size);
   VKBTF_CHECK(field_ != nullptr, "unknown material '" << params_.name << "' (expected " << joined_names() << ")");
+  VKBTF_CHECK(std::isfinite(params_.camera_blur) && params_.camera_blur >= 0 && params_.camera_blur <= kMaxCameraBlurSigma,
+              "camera blur σ " << params_.camera_blur << " is out of range (0 … " << kMaxCameraBlurSigma << " texels)");
 }
 ProceduralMaterial::~ProceduralMaterial() = default;
 ProceduralMaterial::ProceduralMaterial(ProceduralMaterial&&) noexcept = default;
@@ -54,13 +100,18 @@ Image ProceduralMaterial::evaluate(const Direction& view, const Direction& light
                                                                 << ")");
   // The lattice only needs the margins of these two directions; every value is computed in
   // absolute texel coordinates, so the result equals GeneratedBtf's bit for bit.
-  const GeneratorLayout layout(params_.size, field_->max_height(), view.theta_deg, light.theta_deg);
+  const GeneratorLayout layout(params_.size, field_->max_height(), view.theta_deg, light.theta_deg, params_.lighting);
   const SurfaceLattice lattice = sample_lattice(*field_, layout.lattice_frame(), kThreads);
   const GenPush view_push = layout.for_view(view);
+  const GenPush light_push = layout.for_light(light);
   const std::vector<GenHit> hits = cpu_hit_map(lattice, view_push, kThreads);
-  const std::vector<float> shadow = cpu_shadow_map(lattice, layout.for_light(light), kThreads);
+  const std::vector<glm::vec4> direct = cpu_direct_map(lattice, light_push, kThreads);
+  std::vector<glm::vec4> indirect;
+  if (layout.indirect())
+    indirect = cpu_indirect_map(cpu_bounce_table(lattice, light_push, kThreads), direct, light_push, kThreads);
   Image image(params_.size, params_.size);
-  cpu_shade(hits, shadow, view_push, generator_direction(light), image.rgb.data());
+  cpu_shade(hits, direct, indirect, view_push, generator_direction(light), image.rgb.data());
+  apply_camera_blur(image, params_.camera_blur);
   return image;
 }
 
@@ -83,12 +134,14 @@ struct GeneratedBtf::Impl {
   BtfInfo info;
   GeneratorLayout layout;
   SurfaceLattice lattice;
-  std::vector<std::vector<float>> shadow_maps;  // CPU backend: one per light, made on first use
+  std::vector<glm::vec4> bounce_table;          // light-independent, both backends
+  std::vector<std::vector<glm::vec4>> direct_maps, indirect_maps;  // CPU backend: per light, made on first use
   std::unique_ptr<GpuGenerator> gpu;
 
   Impl(MaterialParams params, DirectionSet views, DirectionSet lights, GeneratorBackend b)
       : material(std::move(params)), backend(b),
-        layout(material.params().size, material.max_height(), max_theta(views), max_theta(lights)) {
+        layout(material.params().size, material.max_height(), max_theta(views), max_theta(lights),
+               material.params().lighting) {
     info.width = info.height = material.params().size;
     info.views = std::move(views);
     info.lights = std::move(lights);
@@ -103,14 +156,16 @@ GeneratedBtf::GeneratedBtf(MaterialParams params, DirectionSet views, DirectionS
   VKBTF_CHECK(views.size() > 0 && lights.size() > 0, "generator: the view and light direction sets must not be empty");
   VKBTF_CHECK(backend == GeneratorBackend::Cpu || ctx != nullptr, "generator: the GPU backend needs a GPU context");
   impl_ = std::make_unique<Impl>(std::move(params), std::move(views), std::move(lights), backend);
-  const double shadow_bytes = double(impl_->layout.grid_points()) * double(impl_->info.lights.size()) * sizeof(float);
+  const double shadow_bytes = impl_->layout.bytes_per_light() * double(impl_->info.lights.size());
   VKBTF_CHECK(shadow_bytes <= double(kMaxShadowBytes),
               "generator: " << impl_->info.width << "² with " << impl_->info.lights.size() << " lights needs "
-                            << shadow_bytes / double(1u << 30) << " GiB of shadow maps (at most "
+                            << shadow_bytes / double(1u << 30) << " GiB of light maps (at most "
                             << kMaxShadowBytes / (1u << 30) << " GiB); choose a smaller size");
   impl_->lattice = sample_lattice(impl_->material.field(), impl_->layout.lattice_frame(), kThreads);
+  impl_->bounce_table = cpu_bounce_table(impl_->lattice, impl_->layout.base(), kThreads);
   if (backend == GeneratorBackend::Gpu)
-    impl_->gpu = std::make_unique<GpuGenerator>(*ctx, impl_->lattice, impl_->layout, impl_->info.lights);
+    impl_->gpu = std::make_unique<GpuGenerator>(*ctx, impl_->lattice, impl_->bounce_table, impl_->layout,
+                                                impl_->info.lights);
 }
 
 GeneratedBtf::~GeneratedBtf() = default;
@@ -124,14 +179,23 @@ std::vector<Image> GeneratedBtf::read_view(std::size_t view) {
   Impl& m = *impl_;
   VKBTF_CHECK(view < m.info.views.size(), m.info.source << ": view " << view << " is out of range ("
                                                         << m.info.views.size() << " views)");
-  if (m.gpu) return m.gpu->render_view(m.info.views[view]);
+  const double blur = m.material.params().camera_blur;
+  if (m.gpu) {
+    std::vector<Image> images = m.gpu->render_view(m.info.views[view]);
+    for (Image& image : images) apply_camera_blur(image, blur);
+    return images;
+  }
 
   const auto& lights = m.info.lights;
   const int light_count = static_cast<int>(lights.size());
-  if (m.shadow_maps.empty()) {
-    m.shadow_maps.resize(lights.size());
+  if (m.direct_maps.empty()) {
+    m.direct_maps.resize(lights.size());
+    m.indirect_maps.resize(lights.size());
     parallel_for(light_count, kThreads, [&](int l) {
-      m.shadow_maps[static_cast<std::size_t>(l)] = cpu_shadow_map(m.lattice, m.layout.for_light(lights[l]), 1);
+      const auto li = static_cast<std::size_t>(l);
+      const GenPush light_push = m.layout.for_light(lights[li]);
+      m.direct_maps[li] = cpu_direct_map(m.lattice, light_push, 1);
+      if (m.layout.indirect()) m.indirect_maps[li] = cpu_indirect_map(m.bounce_table, m.direct_maps[li], light_push, 1);
     });
   }
   const GenPush view_push = m.layout.for_view(m.info.views[view]);
@@ -140,7 +204,9 @@ std::vector<Image> GeneratedBtf::read_view(std::size_t view) {
   parallel_for(light_count, kThreads, [&](int l) {
     const auto li = static_cast<std::size_t>(l);
     images[li] = Image(m.info.width, m.info.height);
-    cpu_shade(hits, m.shadow_maps[li], view_push, generator_direction(lights[li]), images[li].rgb.data());
+    cpu_shade(hits, m.direct_maps[li], m.indirect_maps[li], view_push, generator_direction(lights[li]),
+              images[li].rgb.data());
+    apply_camera_blur(images[li], blur);
   });
   return images;
 }

@@ -24,16 +24,28 @@ class MaterialField;
 // The materials `vkbtf generate` offers: knit, leather, pebbles, weave.
 [[nodiscard]] const std::vector<std::string>& generator_material_names();
 
+// How the generated sample is lit (docs/generator.md). Measured: a lamp disc of finite size
+// (penumbrae) and one diffuse bounce plus a dim surround, as a measurement dome lights a sample.
+// Direct: a point lamp and no indirect light (hard, pitch-black shadows), for stress tests.
+enum class GeneratorLighting { Measured, Direct };
+// "measured", "direct"; and the parse: vkbtf::Error naming the valid values for any other name.
+[[nodiscard]] const char* lighting_name(GeneratorLighting lighting);
+[[nodiscard]] GeneratorLighting lighting_by_name(const std::string& name);
+
+inline constexpr double kMaxCameraBlurSigma = 0.7;  // texels
+
 struct MaterialParams {
-  std::string name;        // one of generator_material_names() (tests may also use "bump", "step")
+  std::string name;        // one of generator_material_names() (tests may also use "bump", "step", "tall_step")
   std::uint32_t seed = 1;
   int size = 64;           // image width and height in texels, 1 … 4096
+  GeneratorLighting lighting = GeneratorLighting::Measured;
+  double camera_blur = 0;  // σ of a Gaussian point spread in the image plane, texels, 0 … 0.7 (0: none)
 };
 
 // One material: the field on the whole plane and its exact rendering at any direction pair.
 class ProceduralMaterial {
  public:
-  // vkbtf::Error for an unknown name (listing the valid ones) or a size out of range.
+  // vkbtf::Error for an unknown name (listing the valid ones), a size or camera blur out of range.
   explicit ProceduralMaterial(MaterialParams params);
   ~ProceduralMaterial();
   ProceduralMaterial(ProceduralMaterial&&) noexcept;

@@ -1,5 +1,6 @@
-// The generator's GPU backend: the surface lattice and every light's shadow map live on the GPU;
-// one submit per view marches its hits and shades all lights (generate_*.comp).
+// The generator's GPU backend: the surface lattice, the bounce table and every light's direct and
+// indirect maps live on the GPU; one submit per view marches its hits and shades all lights
+// (generate_*.comp).
 #pragma once
 #include <memory>
 #include <vector>
@@ -16,9 +17,10 @@ namespace vkbtf::generator {
 
 class GpuGenerator {
  public:
-  // Uploads the lattice and computes the shadow maps of all `lights` (one submit).
-  GpuGenerator(const gpu::Context& ctx, const SurfaceLattice& lattice, const GeneratorLayout& layout,
-               const DirectionSet& lights);
+  // Uploads the lattice and the bounce table (cpu_bounce_table; empty without a bounce) and
+  // computes the direct and indirect maps of all `lights` (one submit).
+  GpuGenerator(const gpu::Context& ctx, const SurfaceLattice& lattice, const std::vector<glm::vec4>& bounce_table,
+               const GeneratorLayout& layout, const DirectionSet& lights);
   ~GpuGenerator();
   GpuGenerator(const GpuGenerator&) = delete;
   GpuGenerator& operator=(const GpuGenerator&) = delete;

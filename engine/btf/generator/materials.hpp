@@ -34,7 +34,8 @@ class MaterialField {
 // The materials of `vkbtf generate`, in the order the CLI lists them.
 [[nodiscard]] const std::vector<std::string>& public_material_names();
 // Materials for tests only (not listed by the CLI): "bump" (one spherical cap, glossy, centred in
-// the image), "step" (a plateau of height 2 left of the image's centre column, noise albedo).
+// the image), "step" and "tall_step" (a plateau of height 2 or 4 left of the image's centre
+// column, noise albedo).
 [[nodiscard]] const std::vector<std::string>& test_material_names();
 
 // nullptr when the name is unknown. `size` matters only to the test materials (they centre on it).
@@ -46,6 +47,6 @@ std::unique_ptr<MaterialField> make_weave(std::uint32_t seed);
 std::unique_ptr<MaterialField> make_leather(std::uint32_t seed);
 std::unique_ptr<MaterialField> make_pebbles(std::uint32_t seed);
 std::unique_ptr<MaterialField> make_bump(int size);
-std::unique_ptr<MaterialField> make_step(std::uint32_t seed, int size);
+std::unique_ptr<MaterialField> make_step(std::uint32_t seed, int size, double height);
 
 }  // namespace vkbtf::generator

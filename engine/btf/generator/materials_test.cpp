@@ -1,6 +1,7 @@
-// The material registry, and the two materials that exist for tests: `bump` (a glossy spherical
-// cap centred in the image, for orientation and highlight tests) and `step` (a plateau with a
-// noise albedo, for cast-shadow and parallax tests). Neither is listed for the command line.
+// The material registry, and the materials that exist for tests: `bump` (a glossy spherical cap
+// centred in the image, for orientation and highlight tests), `step` and `tall_step` (a plateau of
+// height 2 or 4 with a noise albedo, for cast-shadow, penumbra and parallax tests). None is listed
+// for the command line.
 #include <algorithm>
 #include <cmath>
 
@@ -37,12 +38,12 @@ class Bump final : public MaterialField {
   double cx_, cy_, base_radius_, sphere_radius_;
 };
 
-// Height 2 left of the image's centre line x = size/2, 0 right of it, with a one-texel ramp;
+// Height `top` left of the image's centre line x = size/2, 0 right of it, with a one-texel ramp;
 // a diffuse noise albedo so displacements can be measured.
 class Step final : public MaterialField {
  public:
-  Step(std::uint32_t seed, int size) : seed_(seed), edge_(size / 2.0) {}
-  [[nodiscard]] double max_height() const override { return kTop; }
+  Step(std::uint32_t seed, int size, double top) : top_(top), seed_(seed), edge_(size / 2.0) {}
+  [[nodiscard]] double max_height() const override { return top_; }
   [[nodiscard]] SurfaceSample sample(double x, double y) const override {
     SurfaceSample s;
     s.height = height(x, y);
@@ -51,11 +52,11 @@ class Step final : public MaterialField {
     return s;
   }
   [[nodiscard]] double height(double x, double) const override {
-    return kTop * std::clamp(edge_ - x + 0.5, 0.0, 1.0);
+    return top_ * std::clamp(edge_ - x + 0.5, 0.0, 1.0);
   }
 
  private:
-  static constexpr double kTop = 2.0;
+  double top_;
   std::uint32_t seed_;
   double edge_;
 };
@@ -63,7 +64,9 @@ class Step final : public MaterialField {
 }  // namespace
 
 std::unique_ptr<MaterialField> make_bump(int size) { return std::make_unique<Bump>(size); }
-std::unique_ptr<MaterialField> make_step(std::uint32_t seed, int size) { return std::make_unique<Step>(seed, size); }
+std::unique_ptr<MaterialField> make_step(std::uint32_t seed, int size, double height) {
+  return std::make_unique<Step>(seed, size, height);
+}
 
 const std::vector<std::string>& public_material_names() {
   static const std::vector<std::string> names = {"knit", "leather", "pebbles", "weave"};
@@ -71,7 +74,7 @@ const std::vector<std::string>& public_material_names() {
 }
 
 const std::vector<std::string>& test_material_names() {
-  static const std::vector<std::string> names = {"bump", "step"};
+  static const std::vector<std::string> names = {"bump", "step", "tall_step"};
   return names;
 }
 
@@ -81,7 +84,8 @@ std::unique_ptr<MaterialField> make_material_field(const std::string& name, std:
   if (name == "pebbles") return make_pebbles(seed);
   if (name == "weave") return make_weave(seed);
   if (name == "bump") return make_bump(size);
-  if (name == "step") return make_step(seed, size);
+  if (name == "step") return make_step(seed, size, 2.0);
+  if (name == "tall_step") return make_step(seed, size, 4.0);
   return nullptr;
 }
 
