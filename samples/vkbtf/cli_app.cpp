@@ -92,9 +92,13 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   bench_cmd->add_flag("--quick", bench.quick, "Smaller sizes (a smoke run, not the figures)");
   bench_cmd->add_option("--only", bench.only,
                         "Run one part only: render (the renderer's rows and its profile), compress (the PNG folder "
-                        "and both compression rows) or realism (near-black shares and compression of every "
-                        "generated material)")
-      ->check(CLI::IsMember({"render", "compress", "realism"}));
+                        "and both compression rows), realism (near-black shares and compression of every "
+                        "generated material) or generate (the in-memory generator rows, both lighting models)")
+      ->check(CLI::IsMember({"render", "compress", "realism", "generate"}));
+  bench_cmd->add_option("--lighting", bench.lighting, "Lighting model of the realism rows: measured | direct")
+      ->capture_default_str()->check(CLI::IsMember({"measured", "direct"}));
+  bench_cmd->add_option("--camera-blur", bench.camera_blur, "Camera blur σ (texels, 0 … 0.7) of the realism rows")
+      ->capture_default_str()->check(CLI::Range(0.0, 0.7));
   bench_cmd->add_option("--compression-table", bench.compression_table,
                         "Instead: relative error and PSNR for C = 1..16 of every built-in material, as Markdown");
   bench_cmd->add_option("--table-size", bench.table_size, "Texels per side for --compression-table")

@@ -55,9 +55,10 @@ struct Row {
 
 // Generates `views` views of a material and returns the time; the images are dropped (or written when sink != null).
 Row bench_generate(const std::string& label, int size, std::size_t views_to_run, GeneratorBackend backend,
-                   gpu::Context* ctx, const fs::path* folder) {
+                   gpu::Context* ctx, const fs::path* folder,
+                   GeneratorLighting lighting = GeneratorLighting::Measured) {
   const DirectionSet dirs = bonn81();
-  GeneratedBtf source(MaterialParams{"leather", 1, size}, dirs, dirs, backend, ctx);
+  GeneratedBtf source(MaterialParams{"leather", 1, size, lighting}, dirs, dirs, backend, ctx);
   std::unique_ptr<ImageFolderWriter> writer;
   if (folder) writer = std::make_unique<ImageFolderWriter>(*folder, source.info(), ImageFolderFormat::Png8);
   // Warm-up (pipeline compilation, shadow maps) is part of a real run: it is included.
@@ -258,14 +259,23 @@ int run_bench(const BenchOptions& o) {
   const bool with_render = everything || o.only == "render";
   const bool with_compress = everything || o.only == "compress";
   const bool with_realism = everything || o.only == "realism";
+  const bool with_generate = everything || o.only == "generate";
   std::fprintf(stderr, "bench: device %s\n", ctx->properties().deviceName);
   double ratio = 0, compress_ratio = 0;
-  if (everything) {
+  double measured_over_direct[2] = {0, 0};  // generation time, gpu and cpu
+  if (with_generate) {
     rows.push_back(bench_generate(std::to_string(small) + "², 81x81, gpu, in memory", small, all_views,
                                   GeneratorBackend::Gpu, ctx.get(), nullptr));
     rows.push_back(bench_generate(std::to_string(small) + "², 81x81, cpu, in memory", small, all_views,
                                   GeneratorBackend::Cpu, nullptr, nullptr));
     ratio = rows[0].rate / rows[1].rate;
+    // The direct lighting model (the generator before the bounce) in the same run, for the cost of the bounce.
+    rows.push_back(bench_generate(std::to_string(small) + "², 81x81, gpu, in memory, direct", small, all_views,
+                                  GeneratorBackend::Gpu, ctx.get(), nullptr, GeneratorLighting::Direct));
+    rows.push_back(bench_generate(std::to_string(small) + "², 81x81, cpu, in memory, direct", small, all_views,
+                                  GeneratorBackend::Cpu, nullptr, nullptr, GeneratorLighting::Direct));
+    measured_over_direct[0] = rows[0].seconds / rows[2].seconds;
+    measured_over_direct[1] = rows[1].seconds / rows[3].seconds;
   }
   const fs::path scratch = fs::temp_directory_path() / ("vkbtf-bench-" + std::to_string(::getpid()));
   fs::create_directories(scratch);
@@ -281,7 +291,8 @@ int run_bench(const BenchOptions& o) {
     rows.push_back(bench_compress(folder, scratch / "cpu.exr", Backend::Cpu, nullptr, compress_stages));
     compress_ratio = rows[rows.size() - 1].seconds / rows[rows.size() - 2].seconds;
   }
-  if (with_realism) realism = bench_realism(*ctx, o.quick, scratch);
+  if (with_realism)
+    realism = bench_realism(*ctx, o.quick, lighting_by_name(o.lighting), o.camera_blur, scratch);
   if (everything) {
     const fs::path synth_scratch = scratch / "synthesis";
     fs::create_directories(synth_scratch);
@@ -294,7 +305,11 @@ int run_bench(const BenchOptions& o) {
   for (const auto& r : rows)
     std::printf("%-10s %-40s %10.2f %10.1f %s %9.0f MiB\n", r.stage.c_str(), r.config.c_str(), r.seconds, r.rate,
                 r.unit.c_str(), static_cast<double>(r.peak_bytes) / (1 << 20));
-  if (everything) std::printf("generator GPU/CPU throughput ratio at %d²: %.2f (same run)\n", small, ratio);
+  if (with_generate) {
+    std::printf("generator GPU/CPU throughput ratio at %d²: %.2f (same run)\n", small, ratio);
+    std::printf("generator time, measured / direct lighting at %d²: gpu %.2f, cpu %.2f (same run)\n", small,
+                measured_over_direct[0], measured_over_direct[1]);
+  }
   if (with_compress) {
     std::printf("compress stages (s):");
     for (const auto& [backend, st] : compress_stages.items())
@@ -311,8 +326,11 @@ int run_bench(const BenchOptions& o) {
   j["quick"] = o.quick;
   if (!everything) j["only"] = o.only;
   for (const auto& [k, v] : render_extra.items()) j[k] = v;
-  if (everything) {
+  if (with_generate) {
     j["generator_gpu_over_cpu"] = ratio;
+    j["generator_measured_over_direct_seconds"] = {{"gpu", measured_over_direct[0]}, {"cpu", measured_over_direct[1]}};
+  }
+  if (everything) {
     j["synthesis"] = synthesis;
   }
   if (with_compress) {

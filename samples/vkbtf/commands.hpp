@@ -29,7 +29,9 @@ struct BenchOptions {
   bool quick = false;
   std::string compression_table;  // write the error-vs-C table (Markdown) here instead of the benchmark
   int table_size = 64;
-  std::string only;  // "render", "compress" or "realism": those rows only; empty: every stage
+  std::string only;  // "render", "compress", "realism" or "generate": those rows only; empty: every stage
+  std::string lighting = "measured";  // the realism rows' lighting model
+  double camera_blur = 0;             // and camera blur
 };
 
 int run_generate(const GenerateOptions& o);

@@ -10,6 +10,7 @@
 #include "btf/generator/generator.hpp"
 #include "btf/generator/layout.hpp"
 #include "btf/generator/realism.hpp"
+#include "core/error.hpp"
 #include "generator_test_util.hpp"
 
 using namespace vkbtf;
@@ -100,7 +101,7 @@ TEST_CASE("generator lighting: a flat unoccluded plane gets only the surround fr
     const Image direct = ProceduralMaterial({"bump", 1, 32, GeneratorLighting::Direct}).evaluate({0, 0}, light);
     const Image measured = ProceduralMaterial({"bump", 1, 32}).evaluate({0, 0}, light);
     const double surround = 0.3 * kSurroundIrradiance / kPi;  // albedo 0.3
-    for (const auto [col, row] : {std::pair{0, 0}, std::pair{1, 0}, std::pair{0, 1}, std::pair{2, 2}}) {
+    for (const auto& [col, row] : {std::pair{0, 0}, std::pair{1, 0}, std::pair{0, 1}, std::pair{2, 2}}) {
       CHECK(measured.at(col, row)[1] - direct.at(col, row)[1] == Approx(surround).epsilon(1e-4));
     }
     if (light.theta_deg == 0) CHECK(measured.at(0, 0)[1] / direct.at(0, 0)[1] - 1 <= 0.05);  // ≤ 5 % of direct
