@@ -56,9 +56,9 @@ struct Row {
 // Generates `views` views of a material and returns the time; the images are dropped (or written when sink != null).
 Row bench_generate(const std::string& label, int size, std::size_t views_to_run, GeneratorBackend backend,
                    gpu::Context* ctx, const fs::path* folder,
-                   GeneratorLighting lighting = GeneratorLighting::Measured) {
+                   GeneratorLighting lighting = GeneratorLighting::Measured, const std::string& material = "leather") {
   const DirectionSet dirs = bonn81();
-  GeneratedBtf source(MaterialParams{"leather", 1, size, lighting}, dirs, dirs, backend, ctx);
+  GeneratedBtf source(MaterialParams{material, 1, size, lighting}, dirs, dirs, backend, ctx);
   std::unique_ptr<ImageFolderWriter> writer;
   if (folder) writer = std::make_unique<ImageFolderWriter>(*folder, source.info(), ImageFolderFormat::Png8);
   // Warm-up (pipeline compilation, shadow maps) is part of a real run: it is included.
@@ -262,7 +262,7 @@ int run_bench(const BenchOptions& o) {
   const bool with_generate = everything || o.only == "generate";
   std::fprintf(stderr, "bench: device %s\n", ctx->properties().deviceName);
   double ratio = 0, compress_ratio = 0;
-  double measured_over_direct[2] = {0, 0};  // generation time, gpu and cpu
+  double measured_over_direct[2] = {0, 0}, pebbles_measured_over_direct[2] = {0, 0};  // time, gpu and cpu
   if (with_generate) {
     rows.push_back(bench_generate(std::to_string(small) + "², 81x81, gpu, in memory", small, all_views,
                                   GeneratorBackend::Gpu, ctx.get(), nullptr));
@@ -276,6 +276,16 @@ int run_bench(const BenchOptions& o) {
                                   GeneratorBackend::Cpu, nullptr, nullptr, GeneratorLighting::Direct));
     measured_over_direct[0] = rows[0].seconds / rows[2].seconds;
     measured_over_direct[1] = rows[1].seconds / rows[3].seconds;
+    // Pebbles: the tallest relief, hence the widest margins and the costliest bounce.
+    for (const auto lighting : {GeneratorLighting::Measured, GeneratorLighting::Direct})
+      for (const auto backend : {GeneratorBackend::Gpu, GeneratorBackend::Cpu})
+        rows.push_back(bench_generate(std::to_string(small) + "² pebbles, 81x81, " +
+                                          (backend == GeneratorBackend::Gpu ? "gpu" : "cpu") + ", in memory, " +
+                                          lighting_name(lighting),
+                                      small, all_views, backend, backend == GeneratorBackend::Gpu ? ctx.get() : nullptr,
+                                      nullptr, lighting, "pebbles"));
+    pebbles_measured_over_direct[0] = rows[4].seconds / rows[6].seconds;
+    pebbles_measured_over_direct[1] = rows[5].seconds / rows[7].seconds;
   }
   const fs::path scratch = fs::temp_directory_path() / ("vkbtf-bench-" + std::to_string(::getpid()));
   fs::create_directories(scratch);
@@ -307,8 +317,10 @@ int run_bench(const BenchOptions& o) {
                 r.unit.c_str(), static_cast<double>(r.peak_bytes) / (1 << 20));
   if (with_generate) {
     std::printf("generator GPU/CPU throughput ratio at %d²: %.2f (same run)\n", small, ratio);
-    std::printf("generator time, measured / direct lighting at %d²: gpu %.2f, cpu %.2f (same run)\n", small,
-                measured_over_direct[0], measured_over_direct[1]);
+    std::printf("generator time, measured / direct lighting at %d²: leather gpu %.2f, cpu %.2f; pebbles gpu %.2f, "
+                "cpu %.2f (same run)\n",
+                small, measured_over_direct[0], measured_over_direct[1], pebbles_measured_over_direct[0],
+                pebbles_measured_over_direct[1]);
   }
   if (with_compress) {
     std::printf("compress stages (s):");
@@ -328,7 +340,9 @@ int run_bench(const BenchOptions& o) {
   for (const auto& [k, v] : render_extra.items()) j[k] = v;
   if (with_generate) {
     j["generator_gpu_over_cpu"] = ratio;
-    j["generator_measured_over_direct_seconds"] = {{"gpu", measured_over_direct[0]}, {"cpu", measured_over_direct[1]}};
+    j["generator_measured_over_direct_seconds"] = {
+        {"leather", {{"gpu", measured_over_direct[0]}, {"cpu", measured_over_direct[1]}}},
+        {"pebbles", {{"gpu", pebbles_measured_over_direct[0]}, {"cpu", pebbles_measured_over_direct[1]}}}};
   }
   if (everything) {
     j["synthesis"] = synthesis;
