@@ -61,7 +61,7 @@ Row bench_generate(const std::string& label, int size, std::size_t views_to_run,
   GeneratedBtf source(MaterialParams{material, 1, size, lighting}, dirs, dirs, backend, ctx);
   std::unique_ptr<ImageFolderWriter> writer;
   if (folder) writer = std::make_unique<ImageFolderWriter>(*folder, source.info(), ImageFolderFormat::Png8);
-  // Warm-up (pipeline compilation, shadow maps) is part of a real run: it is included.
+  // Warm-up (pipeline compilation, bounce table, light maps) is part of a real run: it is included.
   const double t0 = now_seconds();
   std::size_t images = 0;
   for (std::size_t v = 0; v < views_to_run; ++v) {

@@ -156,7 +156,9 @@ GeneratedBtf::GeneratedBtf(MaterialParams params, DirectionSet views, DirectionS
   VKBTF_CHECK(views.size() > 0 && lights.size() > 0, "generator: the view and light direction sets must not be empty");
   VKBTF_CHECK(backend == GeneratorBackend::Cpu || ctx != nullptr, "generator: the GPU backend needs a GPU context");
   impl_ = std::make_unique<Impl>(std::move(params), std::move(views), std::move(lights), backend);
-  const double shadow_bytes = impl_->layout.bytes_per_light() * double(impl_->info.lights.size());
+  // Every light's maps and the light-independent bounce table stay in memory for the whole BTF.
+  const double shadow_bytes = impl_->layout.bytes_per_light() * double(impl_->info.lights.size()) +
+                              double(impl_->layout.receiver_points()) * impl_->layout.bounce_rays() * sizeof(glm::vec4);
   VKBTF_CHECK(shadow_bytes <= double(kMaxShadowBytes),
               "generator: " << impl_->info.width << "² with " << impl_->info.lights.size() << " lights needs "
                             << shadow_bytes / double(1u << 30) << " GiB of light maps (at most "

@@ -71,10 +71,10 @@ class ProceduralMaterial {
 enum class GeneratorBackend { Gpu, Cpu };
 
 // A generated BTF streamed one view at a time. The CPU backend uses 2 threads; the GPU backend
-// needs a context (shadow maps of every light stay on the GPU; one submit renders a view).
-// Every light's shadow map is kept (≤ 2 GiB, else vkbtf::Error). read_view is not thread-safe;
-// ProceduralMaterial::evaluate is. concurrent_reads() is true for the CPU backend only (the GPU
-// backend submits to a device its consumer may share).
+// needs a context (the direct and indirect maps of every light stay on the GPU; one submit
+// renders a view). Every light's maps and the bounce table are kept (≤ 2 GiB, else
+// vkbtf::Error). read_view is not thread-safe; ProceduralMaterial::evaluate is. concurrent_reads()
+// is true for the CPU backend only (the GPU backend submits to a device its consumer may share).
 class GeneratedBtf : public BtfSource {
  public:
   GeneratedBtf(MaterialParams params, DirectionSet views, DirectionSet lights, GeneratorBackend backend,
