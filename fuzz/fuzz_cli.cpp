@@ -23,9 +23,12 @@ bool accepted_values_hold(const vkbtf::cli::CommandLine& line) {
     case Subcommand::Compress: return line.compress.components > 0;
     case Subcommand::Convert: return line.convert.components > 0;
     case Subcommand::Synthesize: {
-      const int t = line.synthesize.tile_size;
-      return t >= 4 && t <= 8192 && (t & (t - 1)) == 0 && line.synthesize.overlap >= 0 && line.synthesize.epsilon > 0 && std::isfinite(line.synthesize.epsilon) &&
-             line.synthesize.tries >= 1 && line.synthesize.feather >= 0 && line.synthesize.feather <= 16;
+      const vkbtf::synth::SynthesizeOptions& s = line.synthesize.settings;
+      const int t = s.tile_size;  // 0 and −1: tile size and overlap not given (auto)
+      const bool tile_ok = t == vkbtf::synth::SynthesizeOptions::kAutoTileSize || (t >= 4 && t <= 8192 && (t & (t - 1)) == 0);
+      const bool overlap_ok = s.overlap == vkbtf::synth::SynthesizeOptions::kAutoOverlap || s.overlap >= 0;
+      const bool epsilon_ok = !s.epsilon || (*s.epsilon > 0 && std::isfinite(*s.epsilon));
+      return tile_ok && overlap_ok && epsilon_ok && s.tries >= 1 && s.feather >= 0 && s.feather <= 16;
     }
     case Subcommand::Render:
       return vkbtf::cli::check_render_size(line.render.size).empty() && line.render.uv_scale >= 0 &&  // 0: from the file

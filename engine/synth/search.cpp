@@ -82,10 +82,38 @@ CandidateSet draw_candidate(const TileGeometry& g, std::uint64_t seed, int index
   return c;
 }
 
+double relative_error(const OverlapScores& s) {
+  double worst = 0;
+  for (const OverlapError& e : s.overlaps)
+    worst = std::max(worst, e.reference_rms > 0 ? e.d / e.reference_rms : std::numeric_limits<double>::infinity());
+  return worst;
+}
+
+double auto_epsilon(std::vector<double> r) {
+  VKBTF_CHECK(!r.empty(), "automatic epsilon: no scored sets");
+  // Sets of infinite r (a zero reference somewhere) are never accepted; they still count as
+  // scored sets, so they sort last and can only push the quantile up.
+  const auto n = static_cast<double>(r.size());
+  const std::size_t rank = static_cast<std::size_t>(std::max(1.0, std::ceil(kAutoEpsilonQuantile * n))) - 1;
+  std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(rank), r.end());
+  double q = r[rank];
+  if (!std::isfinite(q)) {
+    // Fewer than a quarter of the sets are finite: take the largest finite r, if any.
+    double finite = -1;
+    for (double x : r)
+      if (std::isfinite(x)) finite = std::max(finite, x);
+    if (finite < 0) return 1.0;
+    q = finite;
+  }
+  const double e = q * (1 + kAutoEpsilonNudge);
+  return e > 0 ? e : std::numeric_limits<double>::denorm_min();
+}
+
 SearchResult search_diamonds(const TileGeometry& g, OverlapScorer& scorer, const SearchSettings& settings,
                              const EdgeStripFilter* filter) {
-  VKBTF_CHECK(settings.epsilon > 0 && std::isfinite(settings.epsilon),
-              "epsilon " << settings.epsilon << " must be a finite number greater than 0");
+  if (settings.epsilon)
+    VKBTF_CHECK(*settings.epsilon > 0 && std::isfinite(*settings.epsilon),
+                "epsilon " << *settings.epsilon << " must be a finite number greater than 0");
   VKBTF_CHECK(settings.tries >= 1, "tries " << settings.tries << " must be at least 1");
   const int batch = static_cast<int>(std::max<std::size_t>(1, scorer.preferred_batch()));
   // The stream indices scored: 0 … tries − 1, or the first `tries` the filter admits.
@@ -104,7 +132,10 @@ SearchResult search_diamonds(const TileGeometry& g, OverlapScorer& scorer, const
   SearchResult result;
   result.tries = static_cast<int>(stream.size());
   result.drawn = drawn;
+  result.epsilon_auto = !settings.epsilon.has_value();
   bool have_best = false, best_accepted = false;
+  double best_relative = 0;          // automatic ε: r of the kept set
+  std::vector<double> relative;      // automatic ε: r of every scored set, in order
   std::vector<CandidateSet> candidates;
   std::vector<OverlapScores> scores;
   for (int first = 0; first < result.tries; first += batch) {
@@ -116,7 +147,20 @@ SearchResult search_diamonds(const TileGeometry& g, OverlapScorer& scorer, const
                 "overlap scorer returned " << scores.size() << " scores for " << candidates.size() << " sets");
     for (int i = 0; i < count; ++i) {
       OverlapScores& s = scores[i];
-      for (OverlapError& e : s.overlaps) e.d_max = settings.epsilon * e.reference_rms;
+      if (result.epsilon_auto) {
+        // ε is not known yet: every set's max d/d_max is r/ε, so the smallest r wins.
+        const double r = relative_error(s);
+        relative.push_back(r);
+        if (!have_best || r < best_relative) {
+          have_best = true;
+          best_relative = r;
+          result.diamonds = candidates[i];
+          result.scores = s;
+          result.kept_index = stream[first + i];
+        }
+        continue;
+      }
+      for (OverlapError& e : s.overlaps) e.d_max = *settings.epsilon * e.reference_rms;
       const bool accepted = s.accepted();
       const double ratio = s.max_ratio();
       result.accepted_count += accepted;
@@ -133,11 +177,21 @@ SearchResult search_diamonds(const TileGeometry& g, OverlapScorer& scorer, const
       }
     }
   }
+  if (result.epsilon_auto) {
+    result.epsilon = auto_epsilon(relative);
+    for (OverlapError& e : result.scores.overlaps) e.d_max = result.epsilon * e.reference_rms;
+    best_accepted = result.scores.accepted();
+    result.max_ratio = result.scores.max_ratio();
+    result.accepted_count = static_cast<int>(std::count_if(relative.begin(), relative.end(), [&](double r) { return r < result.epsilon; }));
+  } else {
+    result.epsilon = *settings.epsilon;
+  }
   result.accepted = best_accepted;
   if (!best_accepted) {
     std::ostringstream w;
     w << "no diamond set of " << result.tries << " tries has every overlap below d_max (epsilon "
-      << settings.epsilon << "); keeping the best seen, max d/d_max = " << result.max_ratio;
+      << result.epsilon << (result.epsilon_auto ? ", automatic" : "") << "); keeping the best seen, max d/d_max = "
+      << result.max_ratio;
     result.warning = w.str();
   }
   return result;

@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,9 +53,26 @@ class CpuOverlapScorer final : public OverlapScorer {
   unsigned threads_;
 };
 
+// The automatic ε (docs/synthesis.md, "Choosing ε"): with r = max over a set's 16 overlaps of
+// d / reference_rms (+inf where reference_rms = 0), ε_auto is the kAutoEpsilonQuantile quantile
+// of r over the scored sets (nearest rank: the ⌈q·n⌉-th smallest of n), raised by the relative
+// kAutoEpsilonNudge so that the quantile set itself has every d < d_max. About a quarter of the
+// candidates are accepted, and always the kept one.
+inline constexpr double kAutoEpsilonQuantile = 0.25;
+inline constexpr double kAutoEpsilonNudge = 1e-9;
+
+// The relative error r of one scored set (see above): a set is accepted at ε exactly when r < ε,
+// up to rounding of d / reference_rms against d < ε·reference_rms.
+[[nodiscard]] double relative_error(const OverlapScores& scores);
+
+// ε_auto of the relative errors of the scored sets (see above); the smallest positive double
+// when the quantile is 0 (a constant exemplar); 1 when no set has a finite r. Throws vkbtf::Error
+// for an empty list.
+[[nodiscard]] double auto_epsilon(std::vector<double> relative_errors);
+
 struct SearchSettings {
-  double epsilon = 0.1;    // ε of eq. (4), > 0
-  int tries = 256;         // candidate sets, ≥ 1
+  std::optional<double> epsilon;  // ε of eq. (4), > 0; none: ε_auto
+  int tries = 256;                // candidate sets, ≥ 1
   std::uint64_t seed = 1;
 };
 
@@ -64,6 +82,8 @@ struct SearchSettings {
 
 struct SearchResult {
   DiamondSet diamonds;
+  double epsilon = 0;         // the ε used (given, or ε_auto)
+  bool epsilon_auto = false;  // ε was derived by the automatic rule
   OverlapScores scores;   // of the kept set, d_max filled in
   double max_ratio = 0;   // of the kept set
   bool accepted = false;  // the kept set has every d < d_max
@@ -78,9 +98,11 @@ class EdgeStripFilter;
 
 // Draws settings.tries sets, scores them in batches of scorer.preferred_batch(), keeps the
 // accepted set with the smallest max d/d_max (the earliest on ties), or, if none is accepted,
-// the best seen with a warning giving its ratio. With a filter, the stream's sets it does not
+// the best seen with a warning giving its ratio. With settings.epsilon empty, ε is ε_auto of the
+// scored sets, decided after all of them are scored (the kept set is then the one of smallest r,
+// accepted by construction). With a filter, the stream's sets it does not
 // admit are skipped (not scored) until settings.tries are admitted or 64·tries are drawn; if it
-// admits none, the unfiltered stream is scored. Throws vkbtf::Error for ε ≤ 0 or tries < 1.
+// admits none, the unfiltered stream is scored. Throws vkbtf::Error for a given ε ≤ 0 or tries < 1.
 [[nodiscard]] SearchResult search_diamonds(const TileGeometry& geometry, OverlapScorer& scorer,
                                            const SearchSettings& settings, const EdgeStripFilter* filter = nullptr);
 

@@ -30,8 +30,13 @@ std::string SynthesisReport::to_json() const {
   j["view_weights"] = view_weights;
   j["exemplar"] = {{"width", exemplar_width}, {"height", exemplar_height}, {"views", views}, {"lights", lights},
                    {"components", components}, {"feature_dims", feature_dims}};
-  j["settings"] = {{"tile_size", tile_size}, {"overlap", overlap}, {"epsilon", epsilon}, {"tries", tries},
-                   {"seed", seed}, {"feather", feather}};
+  j["settings"] = {{"tile_size", tile_size}, {"overlap", overlap}, {"epsilon", epsilon}, {"epsilon_auto", epsilon_auto},
+                   {"tries", tries}, {"seed", seed}, {"feather", feather}};
+  // The ε used, how it was chosen and the share of the scored sets that met it.
+  j["epsilon"] = {{"value", epsilon}, {"auto", epsilon_auto},
+                  {"rule", epsilon_auto ? "quantile of max d/reference_rms over the scored sets" : "given"},
+                  {"quantile", epsilon_auto ? nlohmann::json(epsilon_quantile) : nlohmann::json(nullptr)},
+                  {"accepted_count", accepted_count}, {"tries", tries}, {"accepted_share", accepted_share}};
   j["search"] = {{"tries", tries}, {"accepted_count", accepted_count}, {"accepted", accepted}, {"kept_index", kept_index},
                  {"max_ratio", max_ratio}, {"random_pair_epsilon", random_pair_epsilon}, {"drawn", drawn},
                  {"kept_strip_gradient", kept_strip_gradient}, {"warning", warning}};
@@ -72,9 +77,14 @@ std::string SynthesisReport::to_json() const {
 std::string SynthesisReport::to_table() const {
   std::string s;
   s += line("synthesis of %s -> %s\n", input.c_str(), output.c_str());
-  s += line("exemplar %dx%d, %zu views x %zu lights, C = %d, D = %d; T = %d, overlap %d, epsilon %g, feather %d, %s scorer, %s view weights\n",
+  s += line("exemplar %dx%d, %zu views x %zu lights, C = %d, D = %d; T = %d, overlap %d, epsilon %.4g, feather %d, %s scorer, %s view weights\n",
             exemplar_width, exemplar_height, views, lights, components, feature_dims, tile_size, overlap, epsilon, feather,
             backend.c_str(), view_weights.c_str());
+  if (epsilon_auto)
+    s += line("epsilon %.6g (auto: the %g quantile of max d/reference_rms over the %d scored sets); %d of %d sets met it (%.1f %%)\n",
+              epsilon, epsilon_quantile, tries, accepted_count, tries, 100.0 * accepted_share);
+  else
+    s += line("epsilon %.6g (given); %d of %d sets met it (%.1f %%)\n", epsilon, accepted_count, tries, 100.0 * accepted_share);
   s += line("search: %d tries (of %d drawn), %d accepted, kept set %d with max d/d_max %.4f%s, edge-strip gradient %.3f\n",
             tries, drawn, accepted_count, kept_index, max_ratio, accepted ? "" : " (NOT accepted)", kept_strip_gradient);
   s += line("random-pair epsilon %.4g (two random patches of the exemplar have d = d_max on average at this epsilon)\n",

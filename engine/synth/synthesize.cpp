@@ -1,6 +1,7 @@
 // synthesize_tile_set: the whole synthesis stage, timed stage by stage.
 #include "synth/synthesize.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
@@ -29,13 +30,13 @@ namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-std::string settings_json(const SynthesizeOptions& o) {
-  char b[512];
+std::string settings_json(const SynthesizeOptions& o, double epsilon) {
+  char b[640];
   std::snprintf(b, sizeof b,
-                "{\"tile_size\": %d, \"overlap\": %d, \"epsilon\": %.17g, \"tries\": %d, \"seed\": %llu, "
-                "\"view_weights\": \"%s\", \"backend\": \"%s\", \"feather\": %d, \"interiors\": %s, "
+                "{\"tile_size\": %d, \"overlap\": %d, \"epsilon\": %.17g, \"epsilon_rule\": \"%s\", \"tries\": %d, "
+                "\"seed\": %llu, \"view_weights\": \"%s\", \"backend\": \"%s\", \"feather\": %d, \"interiors\": %s, "
                 "\"interior_tries\": %d, \"edge_strip_tolerance\": %.17g}",
-                o.tile_size, o.overlap, o.epsilon, o.tries, static_cast<unsigned long long>(o.seed),
+                o.tile_size, o.overlap, epsilon, o.epsilon ? "given" : "auto", o.tries, static_cast<unsigned long long>(o.seed),
                 to_string(o.view_weights).c_str(), to_string(o.backend).c_str(), o.feather,
                 o.interiors ? "true" : "false", o.interior_tries, o.edge_strip_tolerance);
   return b;
@@ -44,16 +45,37 @@ std::string settings_json(const SynthesizeOptions& o) {
 }  // namespace
 
 void check_synthesize_options(const SynthesizeOptions& o) {
-  VKBTF_CHECK(o.tile_size >= 4 && (o.tile_size & (o.tile_size - 1)) == 0,
+  const bool auto_tile = o.tile_size == SynthesizeOptions::kAutoTileSize;
+  VKBTF_CHECK(auto_tile || (o.tile_size >= 4 && (o.tile_size & (o.tile_size - 1)) == 0),
               "tile size " << o.tile_size << " is not a power of two of at least 4");
-  VKBTF_CHECK(o.overlap >= 0 && o.overlap < o.tile_size / 4,
+  VKBTF_CHECK(o.overlap == SynthesizeOptions::kAutoOverlap || (o.overlap >= 0 && (auto_tile || o.overlap < o.tile_size / 4)),
               "overlap " << o.overlap << " must be at least 0 and less than T/4 = " << o.tile_size / 4 << " for tile size " << o.tile_size);
-  VKBTF_CHECK(o.epsilon > 0 && std::isfinite(o.epsilon), "epsilon " << o.epsilon << " must be a positive number");
+  VKBTF_CHECK(!o.epsilon || (*o.epsilon > 0 && std::isfinite(*o.epsilon)), "epsilon " << *o.epsilon << " must be a positive number");
   VKBTF_CHECK(o.tries >= 1, "tries " << o.tries << " must be at least 1");
   VKBTF_CHECK(o.feather >= 0 && o.feather <= 16, "seam feathering radius " << o.feather << " is not in 0..16");
   VKBTF_CHECK(o.interior_tries >= 1, "interior tries " << o.interior_tries << " must be at least 1");
   VKBTF_CHECK(o.edge_strip_tolerance >= 0 && std::isfinite(o.edge_strip_tolerance),
               "edge-strip tolerance " << o.edge_strip_tolerance << " must be 0 (off) or a positive number");
+}
+
+SynthesizeOptions resolve_synthesize_options(const SynthesizeOptions& options, int width, int height) {
+  check_synthesize_options(options);
+  SynthesizeOptions o = options;
+  if (o.tile_size == SynthesizeOptions::kAutoTileSize) {
+    const int side = std::min(width, height);
+    int t = 4;
+    while (2 * t <= SynthesizeOptions::kMaxAutoTileSize && 2 * t <= side / 2) t *= 2;
+    // T = 4 leaves no room for an interior (interiors_fit): with interiors on, T = 8 is the least.
+    const int least = o.interiors ? 8 : 4;
+    VKBTF_CHECK(t >= least && t <= side / 2,
+                "exemplar of " << width << "x" << height << " is too small for an automatic tile size: it needs T ≤ half its "
+                               << "smaller side and T ≥ " << least << (o.interiors ? " with interiors on" : "")
+                               << ", so at least " << 2 * least << "x" << 2 * least << " texels"
+                               << (o.interiors ? " (or turn the interiors off, or give a tile size)" : " (or give a tile size)"));
+    o.tile_size = t;
+  }
+  if (o.overlap == SynthesizeOptions::kAutoOverlap) o.overlap = o.tile_size / 8;
+  return o;
 }
 
 PicturePaths picture_paths(const fs::path& tile_set) {
@@ -62,14 +84,16 @@ PicturePaths picture_paths(const fs::path& tile_set) {
   return {stem.string() + ".atlas.png", stem.string() + ".seams.png", stem.string() + ".preview.png"};
 }
 
-SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& output, const SynthesizeOptions& o) {
+SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& output, const SynthesizeOptions& options) {
   const double t_start = now();
-  check_synthesize_options(o);
+  check_synthesize_options(options);
   if (is_tile_set_file(input)) throw file_error(input, "is a tile set, not a compressed BTF");
   const CompressedBtf file(input);
   const BtfInfo& info = file.info();
+  SynthesizeOptions o;
   std::unique_ptr<TileGeometry> geometry;
   try {
+    o = resolve_synthesize_options(options, info.width, info.height);
     geometry = std::make_unique<TileGeometry>(o.tile_size, o.overlap, info.width, info.height);
   } catch (const Error& e) {
     throw file_error(input, e.what());
@@ -88,7 +112,6 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
   r.overlap = o.overlap;
   r.tries = o.tries;
   r.feather = o.feather;
-  r.epsilon = o.epsilon;
   r.seed = o.seed;
 
   double t = now();
@@ -132,6 +155,10 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
   r.kept_index = search.kept_index;
   r.accepted = search.accepted;
   r.max_ratio = search.max_ratio;
+  r.epsilon = search.epsilon;
+  r.epsilon_auto = search.epsilon_auto;
+  r.epsilon_quantile = search.epsilon_auto ? kAutoEpsilonQuantile : 0.0;
+  r.accepted_share = r.tries > 0 ? static_cast<double>(r.accepted_count) / r.tries : 0.0;
   r.warning = search.warning;
   if (!r.warning.empty()) {
     char b[160];
@@ -174,7 +201,7 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
   TileSetHeader header;
   header.tile_size = o.tile_size;
   header.overlap = o.overlap;
-  header.epsilon = o.epsilon;
+  header.epsilon = r.epsilon;  // the ε used
   header.seed = o.seed;
   header.diamonds = d;
   header.exemplar_width = info.width;
@@ -186,7 +213,7 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
   header.source = input.string();
   header.source_btf = info.source;
   header.texel_size_mm = info.texel_size_mm;
-  header.settings = settings_json(o);
+  header.settings = settings_json(o, r.epsilon);
   header.weights = file.weights();
   for (std::size_t v = 0; v < r.views; ++v) {
     const std::vector<double> ev = file.eigenvalues(v);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,15 @@ class Context;
 
 namespace vkbtf::synth {
 
+// The settings of the stage; the defaults are those of `vkbtf synthesize`. Three of them are
+// "auto" by default and are settled per exemplar (resolve_synthesize_options, search.hpp):
 struct SynthesizeOptions {
-  int tile_size = 64;
-  int overlap = 8;
-  double epsilon = 0.1;
+  static constexpr int kAutoTileSize = 0;
+  static constexpr int kAutoOverlap = -1;
+  static constexpr int kMaxAutoTileSize = 64;
+  int tile_size = kAutoTileSize;   // auto: the largest power of two ≤ 64 and ≤ half the exemplar's smaller side
+  int overlap = kAutoOverlap;      // auto: T/8
+  std::optional<double> epsilon;   // none: ε_auto, the quantile rule of search.hpp
   int tries = 256;
   std::uint64_t seed = 1;  // the candidate draws and the tile set's default tiling seed
   ViewWeighting view_weights = ViewWeighting::uniform;
@@ -38,9 +44,19 @@ struct SynthesizeOptions {
   gpu::Context* gpu_context = nullptr;  // for the GPU backend; null: one from the environment
 };
 
-// Throws vkbtf::Error for settings no exemplar could take (T not a power of two ≥ 4, overlap
-// outside 0..T/4−1, ε ≤ 0 or not finite, tries < 1, feather outside 0..16, interior tries < 1).
+// Throws vkbtf::Error for settings no exemplar could take (T neither auto nor a power of two ≥ 4,
+// overlap neither auto nor in 0..T/4−1 for a given T, ε given and ≤ 0 or not finite, tries < 1,
+// feather outside 0..16, interior tries < 1).
 void check_synthesize_options(const SynthesizeOptions& options);
+
+// The options with the automatic tile size and overlap settled for an exemplar of the given size
+// (ε stays as given: ε_auto needs the scored sets). T auto: the largest power of two T ≤ 64 with
+// T ≤ min(width, height)/2, so every axis offers at least T + 1 diamond-centre positions; overlap
+// auto: T/8. Throws vkbtf::Error (after check_synthesize_options) when the exemplar is too small
+// for an automatic T: below 8 × 8 (T = 4), or below 16 × 16 (T = 8) with interiors on, since T = 4
+// leaves no room for an interior (interiors_fit).
+[[nodiscard]] SynthesizeOptions resolve_synthesize_options(const SynthesizeOptions& options, int exemplar_width,
+                                                           int exemplar_height);
 
 struct OverlapReport {
   std::string quadrant;
@@ -56,7 +72,10 @@ struct SynthesisReport {
   std::size_t views = 0, lights = 0;
   int components = 0, feature_dims = 0;
   int tile_size = 0, overlap = 0, tries = 0, feather = 0;
-  double epsilon = 0;
+  double epsilon = 0;              // the ε used
+  bool epsilon_auto = false;       // ε_auto (else given)
+  double epsilon_quantile = 0;     // the automatic rule's quantile (kAutoEpsilonQuantile) when epsilon_auto
+  double accepted_share = 0;       // accepted_count / tries
   std::uint64_t seed = 0;
   int accepted_count = 0, kept_index = 0;
   int drawn = 0;                       // candidate sets drawn (tries of them scored)

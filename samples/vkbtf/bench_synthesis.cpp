@@ -37,15 +37,15 @@ fs::path make_input(gpu::Context& ctx, const std::string& material, int size, co
 
 nlohmann::json bench_synthesis(gpu::Context& ctx, bool quick, const fs::path& scratch) {
   nlohmann::json j;
-  const int size = quick ? 64 : 128, tile = quick ? 32 : 64, overlap = quick ? 4 : 8;
+  const int size = quick ? 64 : 128;
   const DirectionSet dirs = quick ? test13() : bonn81();
   double t = wall();
   const fs::path input = make_input(ctx, "leather", size, dirs, scratch / "leather.exr");
   const double setup = wall() - t;
 
-  synth::SynthesizeOptions o;
-  o.tile_size = tile;
-  o.overlap = overlap;
+  // The defaults of `vkbtf synthesize`: T = 32, overlap 4 at 64²; T = 64, overlap 8 at 128²; ε auto.
+  synth::SynthesizeOptions o = synth::resolve_synthesize_options(synth::SynthesizeOptions{}, size, size);
+  const int tile = o.tile_size, overlap = o.overlap;
   o.backend = Backend::Gpu;
   o.gpu_context = &ctx;
   const synth::SynthesisReport r = synth::synthesize_tile_set(input, scratch / "tiles.exr", o);
@@ -75,8 +75,8 @@ nlohmann::json bench_synthesis(gpu::Context& ctx, bool quick, const fs::path& sc
   std::printf("  seconds: features %.2f, search %.2f, seams %.2f, interiors %.2f, atlas %.2f, write %.2f, quality %.2f, pictures %.2f; whole stage %.2f\n",
               r.seconds.features, r.seconds.search, r.seconds.seams, r.seconds.interiors, r.seconds.atlas, r.seconds.write, r.seconds.quality,
               r.seconds.pictures, r.seconds.total);
-  std::printf("  search: %d of %d accepted, max d/d_max %.3f at epsilon %g (random-pair epsilon %.3f)\n", r.accepted_count,
-              r.tries, r.max_ratio, r.epsilon, r.random_pair_epsilon);
+  std::printf("  search: %d of %d accepted, max d/d_max %.3f at epsilon %g%s (random-pair epsilon %.3f)\n", r.accepted_count,
+              r.tries, r.max_ratio, r.epsilon, r.epsilon_auto ? " (auto)" : "", r.random_pair_epsilon);
   std::printf("  overlap errors of %d sets: GPU %.3f s wall (%.3f CPU s), CPU %.3f s wall (%.3f CPU s): GPU/CPU time ratio %.3f\n",
               o.tries, gpu_wall, gpu_cpu, cpu_wall, cpu_cpu, gpu_wall / cpu_wall);
   j["config"] = config;

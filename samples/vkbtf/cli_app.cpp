@@ -99,25 +99,43 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   auto* synthesize = app.add_subcommand("synthesize", "Synthesize a Wang-tile set from a compressed BTF");
   synthesize->add_option("file", syn.input, "A compressed BTF (.exr)")->required();
   synthesize->add_option("--out", syn.out, "The tile-set file to write (.exr)")->required();
-  synthesize->add_option("--tile-size", syn.tile_size, "Tile size T, a power of two")->capture_default_str()
+  // Tile size, overlap and ε are "auto" unless given (synth::resolve_synthesize_options, search.hpp).
+  synth::SynthesizeOptions& ss = syn.settings;
+  synthesize->add_option("--tile-size", ss.tile_size, "Tile size T, a power of two (auto: the largest T <= 64 and <= half the exemplar's smaller side)")
+      ->default_str("auto")
       ->check(CLI::Range(4, 8192))
       ->check(CLI::Validator([](std::string& v) {
         long n = 0;  // CLI11's own conversion (it also reads 0x.., 0b..), so the check sees the value the option gets
         if (!CLI::detail::lexical_cast(v, n)) return "tile size " + v + " is not a number";
         return n > 0 && (n & (n - 1)) == 0 ? std::string() : "tile size " + v + " is not a power of two"; }, "POWER OF TWO"));
-  synthesize->add_option("--overlap", syn.overlap, "Overlap band half-width, less than T/4")->capture_default_str()
+  synthesize->add_option("--overlap", ss.overlap, "Overlap band half-width, less than T/4 (auto: T/8)")->default_str("auto")
       ->check(CLI::NonNegativeNumber);
-  synthesize->add_option("--epsilon", syn.epsilon, "Relative tolerance of the overlap error (> 0)")->capture_default_str()
-      ->check(kFinite)->check(CLI::PositiveNumber);
-  synthesize->add_option("--tries", syn.tries, "Candidate diamond sets")->capture_default_str()->check(CLI::Range(1, 1 << 24));
-  synthesize->add_option("--seed", syn.seed, "Seed of the candidate draws and of the default tiling")->capture_default_str();
-  synthesize->add_option("--feather", syn.feather, "Seam feathering radius in texels (0: hard seams)")->capture_default_str()
+  synthesize
+      ->add_option_function<std::string>(
+          "--epsilon",
+          [&ss](const std::string& v) {
+            double x = 0;  // the validator has read it, with the same conversion, as a finite positive number
+            if (v == "auto" || !CLI::detail::lexical_cast(v, x)) ss.epsilon.reset();
+            else ss.epsilon = x;
+          },
+          "Relative tolerance of the overlap error: a number > 0, or auto (the quarter of the candidate sets with the "
+          "smallest error is accepted)")
+      ->default_str("auto")
+      ->check(CLI::Validator([](std::string& v) {
+        if (v == "auto") return std::string();
+        double x = 0;
+        if (!CLI::detail::lexical_cast(v, x) || !std::isfinite(x)) return "epsilon " + v + " is neither auto nor a finite number";
+        return x > 0 ? std::string() : "epsilon " + v + " must be greater than 0";
+      }, "auto|NUMBER > 0"));
+  synthesize->add_option("--tries", ss.tries, "Candidate diamond sets")->capture_default_str()->check(CLI::Range(1, 1 << 24));
+  synthesize->add_option("--seed", ss.seed, "Seed of the candidate draws and of the default tiling")->capture_default_str();
+  synthesize->add_option("--feather", ss.feather, "Seam feathering radius in texels (0: hard seams)")->capture_default_str()
       ->check(CLI::Range(0, 16));
-  synthesize->add_option("--interiors", syn.interiors, "Give every tile an interior patch of its own (on | off)")
+  synthesize->add_option("--interiors", ss.interiors, "Give every tile an interior patch of its own (on | off)")
       ->capture_default_str();
-  synthesize->add_option("--interior-tries", syn.interior_tries, "Candidate interior patches per tile")->capture_default_str()
+  synthesize->add_option("--interior-tries", ss.interior_tries, "Candidate interior patches per tile")->capture_default_str()
       ->check(CLI::Range(1, 1 << 20));
-  synthesize->add_option("--edge-strip-tolerance", syn.edge_strip_tolerance,
+  synthesize->add_option("--edge-strip-tolerance", ss.edge_strip_tolerance,
                          "Score only diamond sets whose edge strips' gradient is within this relative tolerance of the exemplar's (0: off)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   synthesize->add_option("--view-weights", syn.view_weights, "uniform (1/V) | solid-angle")->capture_default_str()

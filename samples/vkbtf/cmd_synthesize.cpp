@@ -17,16 +17,7 @@ int run_synthesize(const SynthesizeOptions& o) {
       AtomicOutput probe_report(o.report);
     }
   }
-  synth::SynthesizeOptions s;
-  s.tile_size = o.tile_size;
-  s.overlap = o.overlap;
-  s.epsilon = o.epsilon;
-  s.tries = o.tries;
-  s.seed = o.seed;
-  s.feather = o.feather;
-  s.interiors = o.interiors;
-  s.interior_tries = o.interior_tries;
-  s.edge_strip_tolerance = o.edge_strip_tolerance;
+  synth::SynthesizeOptions s = o.settings;
   s.view_weights = synth::view_weighting_from_string(o.view_weights);
   s.backend = backend_from_string(o.backend);
   const synth::SynthesisReport report = synth::synthesize_tile_set(o.input, o.out, s);

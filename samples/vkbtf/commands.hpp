@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "synth/synthesize.hpp"
+
 namespace vkbtf::cli {
 
 struct GenerateOptions {
@@ -73,20 +75,14 @@ int run_decompress(const DecompressOptions& o);
 int run_convert(const ConvertOptions& o);
 
 // synthesize and tile
+// The engine's settings with the engine's defaults (tile size, overlap and ε "auto"); the
+// options given as names are strings here and converted by run_synthesize.
 struct SynthesizeOptions {
   std::string input;
   std::string out;
-  int tile_size = 64;
-  int overlap = 8;
-  double epsilon = 0.1;
-  int tries = 256;
-  std::uint64_t seed = 1;
-  int feather = 0;
-  bool interiors = true;
-  int interior_tries = 32;
-  double edge_strip_tolerance = 0.03;
-  std::string view_weights = "uniform";
-  std::string backend = "gpu";
+  synth::SynthesizeOptions settings;  // view_weights and backend are taken from the strings below
+  std::string view_weights = synth::to_string(synth::SynthesizeOptions{}.view_weights);
+  std::string backend = to_string(synth::SynthesizeOptions{}.backend);
   std::string report;
 };
 
