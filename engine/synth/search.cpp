@@ -105,8 +105,7 @@ double auto_epsilon(std::vector<double> r) {
     if (finite < 0) return 1.0;
     q = finite;
   }
-  const double e = q * (1 + kAutoEpsilonNudge);
-  return e > 0 ? e : std::numeric_limits<double>::denorm_min();
+  return std::max(q * (1 + kAutoEpsilonNudge), kAutoEpsilonFloor);
 }
 
 SearchResult search_diamonds(const TileGeometry& g, OverlapScorer& scorer, const SearchSettings& settings,

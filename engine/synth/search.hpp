@@ -60,13 +60,14 @@ class CpuOverlapScorer final : public OverlapScorer {
 // candidates are accepted, and always the kept one.
 inline constexpr double kAutoEpsilonQuantile = 0.25;
 inline constexpr double kAutoEpsilonNudge = 1e-9;
+inline constexpr double kAutoEpsilonFloor = 1e-12;  // ε_auto is at least this (a constant exemplar has r = 0)
 
 // The relative error r of one scored set (see above): a set is accepted at ε exactly when r < ε,
 // up to rounding of d / reference_rms against d < ε·reference_rms.
 [[nodiscard]] double relative_error(const OverlapScores& scores);
 
-// ε_auto of the relative errors of the scored sets (see above); the smallest positive double
-// when the quantile is 0 (a constant exemplar); 1 when no set has a finite r. Throws vkbtf::Error
+// ε_auto of the relative errors of the scored sets (see above), at least kAutoEpsilonFloor; when
+// the quantile is +inf, the largest finite r (nudged), and 1 when no set has a finite r. Throws vkbtf::Error
 // for an empty list.
 [[nodiscard]] double auto_epsilon(std::vector<double> relative_errors);
 

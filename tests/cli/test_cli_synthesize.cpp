@@ -212,3 +212,73 @@ TEST_CASE("cli synthesize: a failure after the atlas is written (a picture canno
   for (const auto& e : fs::directory_iterator(dir.path())) entries += e.path().filename() == "tiles.preview.png" ? 0 : 1;
   CHECK(entries == 0);  // no temporary left either
 }
+
+TEST_CASE("cli synthesize: with no options every built-in material at 64^2 and 128^2 synthesizes without a warning",
+          "[cli][synth]") {
+  test::ScratchDir dir("cli-synth-defaults");
+  for (const int size : {64, 128})
+    for (const char* material : {"knit", "leather", "pebbles", "weave"}) {
+      const fs::path input = test::compressed_material(material, size);
+      const std::string name = std::string(material) + "-" + std::to_string(size);
+      const fs::path tiles = dir / (name + ".exr"), report = dir / (name + ".json");
+      const auto r = run_cli({"synthesize", input.string(), "--out", tiles.string(), "--report", report.string()});
+      INFO(name << "\n" << r.out << r.err);
+      REQUIRE(r.exit_code == 0);
+      CHECK(r.err.find("warning") == std::string::npos);
+      CHECK(r.out.find("warning") == std::string::npos);
+      CHECK(r.out.find("(auto: the 0.25 quantile") != std::string::npos);
+      std::ifstream in(report);
+      const nlohmann::json j = nlohmann::json::parse(in);
+      // T: the largest power of two ≤ 64 and ≤ half the side; overlap T/8.
+      const int expected_tile = size == 64 ? 32 : 64;
+      CHECK(j["settings"]["tile_size"] == expected_tile);
+      CHECK(j["settings"]["overlap"] == expected_tile / 8);
+      const nlohmann::json& e = j["epsilon"];
+      CHECK(e["auto"] == true);
+      CHECK(e["quantile"] == 0.25);
+      CHECK(e["tries"] == 256);
+      const double share = e["accepted_share"].get<double>();
+      CHECK(share == Approx(e["accepted_count"].get<double>() / 256));
+      CHECK(share >= 0.2);
+      CHECK(share <= 0.3);
+      CHECK(j["search"]["accepted"] == true);
+      CHECK(j["search"]["warning"] == "");
+      const double epsilon = e["value"].get<double>();
+      CHECK(epsilon > 0);
+      CHECK(j["settings"]["epsilon"] == epsilon);
+      // The kept set meets the ε used, overlap by overlap.
+      for (const auto& o : j["overlaps"]) {
+        CHECK(o["d"].get<double>() < o["d_max"].get<double>());
+        CHECK(o["d_max"].get<double>() > 0);
+      }
+      // The tile-set header records the ε used and the resolved sizes.
+      const synth::TileSet set(tiles);
+      CHECK(set.header().epsilon == epsilon);
+      CHECK(set.tile_size() == expected_tile);
+      CHECK(set.header().overlap == expected_tile / 8);
+      CHECK(set.header().settings.find("\"epsilon_rule\": \"auto\"") != std::string::npos);
+    }
+}
+
+TEST_CASE("cli synthesize: a tile size alone takes the overlap T/8; a given epsilon is used as given", "[cli][synth]") {
+  const fs::path input = test::compressed_material("pebbles");
+  test::ScratchDir dir("cli-synth-given");
+  const fs::path tiles = dir / "tiles.exr", report = dir / "report.json";
+  const auto r = run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "32", "--epsilon", "2.5",
+                          "--tries", "16", "--backend", "cpu", "--report", report.string()});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(report);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  CHECK(j["settings"]["tile_size"] == 32);
+  CHECK(j["settings"]["overlap"] == 4);
+  CHECK(j["epsilon"]["auto"] == false);
+  CHECK(j["epsilon"]["value"] == 2.5);
+  CHECK(j["epsilon"]["quantile"].is_null());
+  CHECK(synth::TileSet(tiles).header().epsilon == 2.5);
+  CHECK(r.out.find("epsilon 2.5 (given)") != std::string::npos);
+  const auto bad = run_cli({"--quiet", "synthesize", input.string(), "--out", (dir / "x.exr").string(), "--epsilon", "often"});
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("neither auto nor a finite number") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "x.exr"));
+}

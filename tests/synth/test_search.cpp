@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/error.hpp"
@@ -178,9 +179,66 @@ TEST_CASE("synth search: a constant exemplar accepts the first set; bad settings
   CHECK(r.accepted_count == 10);
   CHECK(r.kept_index == 0);
   CHECK(r.max_ratio == 0);
+  const SearchResult a = search_diamonds(g, cpu, {std::nullopt, 10, 3});  // automatic ε: r = 0 everywhere
+  CHECK(a.accepted);
+  CHECK(a.accepted_count == 10);
+  CHECK(a.epsilon == kAutoEpsilonFloor);
   CHECK_THROWS_WITH(search_diamonds(g, cpu, {0.0, 10, 3}), Catch::Contains("epsilon 0 must be"));
   CHECK_THROWS_WITH(search_diamonds(g, cpu, {-1.0, 10, 3}), Catch::Contains("epsilon -1"));
   CHECK_THROWS_WITH(search_diamonds(g, cpu, {0.1, 0, 3}), Catch::Contains("tries 0 must be at least 1"));
   FeatureImage other{24, 20, 1, std::vector<float>(480, 0.3f)};
   CHECK_THROWS_WITH(CpuOverlapScorer(other, g), Catch::Contains("24x20 is not the 20x20 exemplar"));
+}
+
+TEST_CASE("synth search: the automatic epsilon is the nudged quarter quantile of max d/reference_rms", "[synth]") {
+  // The rule on a plain list: nearest rank ⌈n/4⌉ (the 3rd smallest of 12), raised by 1e-9.
+  const std::vector<double> r{0.9, 0.2, 0.7, 0.4, 1.1, 0.3, 0.8, 0.5, 0.6, 1.0, 0.35, 0.45};
+  CHECK(auto_epsilon(r) == Approx(0.35 * (1 + kAutoEpsilonNudge)).epsilon(1e-15));
+  CHECK(auto_epsilon({0.5}) > 0.5);
+  CHECK(auto_epsilon({0.5}) < 0.5 * (1 + 1e-8));
+  CHECK(auto_epsilon({0.0, 0.0, 0.0, 0.0}) == kAutoEpsilonFloor);  // a constant exemplar: every set still accepted
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK(auto_epsilon({inf, inf, 0.5, inf, inf}) == Approx(0.5 * (1 + kAutoEpsilonNudge)));  // the finite ones
+  CHECK(auto_epsilon({inf, inf}) == 1.0);
+  CHECK_THROWS(auto_epsilon({}));
+
+  // On a search: ε_auto of every scored set's r, a quarter accepted, the kept set the smallest r,
+  // and a search given that ε by hand decides the same.
+  const int size = 40, tries = 64;
+  const FeatureImage f = noise_image(size, 2, 5, 2.0f);
+  const TileGeometry g(16, 2, size, size);
+  CpuOverlapScorer cpu(f, g);
+  std::vector<CandidateSet> all;
+  for (int i = 0; i < tries; ++i) all.push_back(draw_candidate(g, 21, i));
+  std::vector<OverlapScores> raw;
+  cpu.score(all, raw);
+  std::vector<double> needed;
+  for (const auto& s : raw) {
+    double worst = 0;
+    for (const auto& e : s.overlaps) worst = std::max(worst, e.d / e.reference_rms);
+    needed.push_back(worst);
+  }
+  SearchSettings settings;
+  settings.tries = tries;
+  settings.seed = 21;
+  REQUIRE_FALSE(settings.epsilon.has_value());  // auto is the default
+  const SearchResult a = search_diamonds(g, cpu, settings);
+  std::vector<double> sorted = needed;
+  std::sort(sorted.begin(), sorted.end());
+  REQUIRE(sorted[tries / 4 - 1] < sorted[tries / 4]);  // distinct around the quantile
+  CHECK(a.epsilon_auto);
+  CHECK(a.epsilon == Approx(sorted[tries / 4 - 1] * (1 + kAutoEpsilonNudge)).epsilon(1e-12));
+  CHECK(a.accepted);
+  CHECK(a.warning.empty());
+  CHECK(a.accepted_count == tries / 4);
+  const int smallest = static_cast<int>(std::min_element(needed.begin(), needed.end()) - needed.begin());
+  CHECK(a.kept_index == smallest);
+  CHECK(a.max_ratio == Approx(needed[smallest] / a.epsilon).epsilon(1e-9));
+  for (const auto& e : a.scores.overlaps) CHECK(e.d_max == Approx(a.epsilon * e.reference_rms));
+  const SearchResult given = search_diamonds(g, cpu, {a.epsilon, tries, 21});
+  CHECK_FALSE(given.epsilon_auto);
+  CHECK(given.epsilon == a.epsilon);
+  CHECK(given.accepted_count == a.accepted_count);
+  CHECK(given.kept_index == a.kept_index);
+  CHECK(given.max_ratio == Approx(a.max_ratio).epsilon(1e-12));
 }

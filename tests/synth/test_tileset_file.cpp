@@ -28,7 +28,9 @@ TEST_CASE("synth tile-set file: header round trip, weights copied, validation", 
   CHECK(h.tile_size == 16);
   CHECK(h.atlas_size() == 64);
   CHECK(h.overlap == 2);
-  CHECK(h.epsilon == 0.1);
+  CHECK(h.epsilon == report.epsilon);  // the ε used: automatic, as small_synthesis gives none
+  CHECK(report.epsilon_auto);
+  CHECK(h.epsilon > 0);
   CHECK(h.colours == 2);
   CHECK(h.hash_version == kTileHashVersion);
   CHECK(h.seed == 3);
