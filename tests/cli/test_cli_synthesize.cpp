@@ -260,7 +260,7 @@ TEST_CASE("cli synthesize: with no options every built-in material at 64^2 and 1
     }
 }
 
-TEST_CASE("cli synthesize: a tile size alone takes the overlap T/8; a given epsilon is used as given", "[cli][synth]") {
+TEST_CASE("cli synthesize: a tile size alone takes the overlap T/8, and a given epsilon is used as given", "[cli][synth]") {
   const fs::path input = test::compressed_material("pebbles");
   test::ScratchDir dir("cli-synth-given");
   const fs::path tiles = dir / "tiles.exr", report = dir / "report.json";
