@@ -124,7 +124,8 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->check(CLI::Validator([](std::string& v) {
         if (v == "auto") return std::string();
         double x = 0;
-        if (!CLI::detail::lexical_cast(v, x) || !std::isfinite(x)) return "epsilon " + v + " is neither auto nor a finite number";
+        if (!CLI::detail::lexical_cast(v, x)) return "epsilon " + v + " is neither auto nor a number";
+        if (!std::isfinite(x)) return "value " + v + " is not a finite number";  // the wording of kFinite
         return x > 0 ? std::string() : "epsilon " + v + " must be greater than 0";
       }, "auto|NUMBER > 0"));
   synthesize->add_option("--tries", ss.tries, "Candidate diamond sets")->capture_default_str()->check(CLI::Range(1, 1 << 24));

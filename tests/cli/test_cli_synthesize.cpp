@@ -279,6 +279,6 @@ TEST_CASE("cli synthesize: a tile size alone takes the overlap T/8, and a given 
   CHECK(r.out.find("epsilon 2.5 (given)") != std::string::npos);
   const auto bad = run_cli({"--quiet", "synthesize", input.string(), "--out", (dir / "x.exr").string(), "--epsilon", "often"});
   CHECK(bad.exit_code == 2);
-  CHECK(bad.err.find("neither auto nor a finite number") != std::string::npos);
+  CHECK(bad.err.find("epsilon often is neither auto nor a number") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "x.exr"));
 }
