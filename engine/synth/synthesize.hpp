@@ -21,7 +21,7 @@ class Context;
 namespace vkbtf::synth {
 
 // The settings of the stage; the defaults are those of `vkbtf synthesize`. Three of them are
-// "auto" by default and are settled per exemplar (resolve_synthesize_options, search.hpp):
+// "auto" by default and are settled per exemplar (resolve_synthesize_options; ε in search.hpp).
 struct SynthesizeOptions {
   static constexpr int kAutoTileSize = 0;
   static constexpr int kAutoOverlap = -1;
