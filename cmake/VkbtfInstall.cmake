@@ -11,13 +11,16 @@ install(TARGETS vkbtf_engine vkbtf_shaders EXPORT vkbtfTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Headers keep their engine/-relative paths ("btf/directions.hpp"); the generated headers and the
 # shader interface headers (included by engine headers by bare name) sit beside them. The
-# engine-internal headers that include OpenEXR or Eigen (private dependencies: a consumer gets no
+# engine-internal headers that include OpenEXR, Eigen or nlohmann-json (private dependencies: a consumer gets no
 # include path for them) are not installed; the install test compiles every installed header.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/ DESTINATION include/vkbtf
   FILES_MATCHING PATTERN "*.hpp" PATTERN "*.inl"
   PATTERN "layer_parts.hpp" EXCLUDE
   PATTERN "weights_part.hpp" EXCLUDE
-  PATTERN "pca_kernels.hpp" EXCLUDE)
+  PATTERN "pca_kernels.hpp" EXCLUDE
+  PATTERN "gltf_document.hpp" EXCLUDE
+  PATTERN "gltf_draco.hpp" EXCLUDE
+  PATTERN "gltf_assembly.hpp" EXCLUDE)
 install(FILES
   ${PROJECT_BINARY_DIR}/engine/generated/vkbtf_version.hpp
   ${PROJECT_BINARY_DIR}/shaders/generated/vkbtf_shaders.hpp

@@ -6,7 +6,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslc glslang-tools spirv-tools
-  libglfw3-dev libglm-dev libtinygltf-dev libopenexr-dev libeigen3-dev
+  libglfw3-dev libglm-dev libdraco-dev libmeshoptimizer-dev libopenexr-dev libeigen3-dev
   catch2 libstb-dev libcli11-dev nlohmann-json3-dev libqhull-dev libpng-dev zlib1g-dev
   xvfb xauth
   clang libclang-rt-14-dev llvm

@@ -9,7 +9,7 @@ add_executable(vkbtf_tests main.cpp ${VKBTF_TEST_SOURCES})
 target_compile_options(vkbtf_tests PRIVATE ${VKBTF_WARNINGS})
 target_include_directories(vkbtf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkbtf_tests PRIVATE vkbtf::engine vkbtf_shaders Catch2::Catch2 nlohmann_json::nlohmann_json
-  Eigen3::Eigen OpenEXR::OpenEXR PNG::PNG)
+  Eigen3::Eigen OpenEXR::OpenEXR PNG::PNG draco::draco meshoptimizer::meshoptimizer)
 add_dependencies(vkbtf_tests vkbtf vkbtf-viewer vkbtf-host-sample vkbtf_soak)
 target_compile_definitions(vkbtf_tests PRIVATE
   VKBTF_CLI_PATH="$<TARGET_FILE:vkbtf>"

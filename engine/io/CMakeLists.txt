@@ -10,7 +10,16 @@ target_sources(vkbtf_engine PRIVATE
   srgb.cpp
   stb_image_impl.cpp)
 target_sources(vkbtf_engine PRIVATE
+  gltf_accessor.cpp
+  gltf_document.cpp
+  gltf_extensions.cpp
   gltf_mesh.cpp
+  gltf_primitive.cpp
+  gltf_write.cpp
+  mesh_box_mapping.cpp
   mesh_builtin.cpp
+  mesh_vase.cpp
   mesh_common.cpp
   mesh_tangents.cpp)
+# glTF decompression: Draco (KHR_draco_mesh_compression) and meshoptimizer (EXT_meshopt_compression).
+target_link_libraries(vkbtf_engine PRIVATE draco::draco meshoptimizer::meshoptimizer)

@@ -41,7 +41,29 @@ void validate_mesh(const Mesh& mesh, const std::string& source);
 // tangents[i].xyz is kept (orthogonalised) and only w is set from the UVs (kept if undetermined).
 void generate_tangents(Mesh& mesh, const std::vector<char>* keep_xyz = nullptr);
 
-// "builtin:NAME" (see io/mesh_builtin.hpp) or a path to a .gltf / .glb file.
+// How a loaded mesh gets its UVs. Auto: the file's TEXCOORD_0 where a primitive has one, else the
+// box mapping below. Uv: TEXCOORD_0 is required (an error names the primitive without it).
+// Triplanar: always the box mapping, whatever UVs the file has.
+enum class MeshMapping { Auto, Uv, Triplanar };
+
+// "auto", "uv" or "triplanar"; vkbtf::Error for any other name.
+[[nodiscard]] MeshMapping mesh_mapping_from_name(const std::string& name);
+
+struct MeshLoadOptions {
+  MeshMapping mapping = MeshMapping::Auto;
+  // Notes about accepted-but-ignored parts of a file (e.g. a required texture-only extension) are
+  // appended here; when null they go to stderr as "PATH: note: ...".
+  std::vector<std::string>* notes = nullptr;
+};
+
+// Box ("triplanar with infinite sharpness") mapping of a mesh in its own space: every triangle is
+// assigned to the dominant axis of its face normal and gets that axis's planar projection of the
+// positions as UVs (1 uv unit = 1 unit of the mesh's space; table in docs/gltf.md). Vertices
+// shared by triangles of different axes are duplicated; tangents are regenerated from the new UVs.
+void apply_box_mapping(Mesh& mesh);
+
+// "builtin:NAME" (see io/mesh_builtin.hpp) or a path to a .gltf / .glb file (see io/gltf_mesh.hpp).
+[[nodiscard]] Mesh load_mesh(const std::string& spec, const MeshLoadOptions& options);
 [[nodiscard]] Mesh load_mesh(const std::string& spec);
 
 }  // namespace vkbtf

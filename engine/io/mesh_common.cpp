@@ -30,10 +30,23 @@ void validate_mesh(const Mesh& m, const std::string& source) {
                 source << ": vertex " << i << " has a NaN or infinite attribute");
 }
 
-Mesh load_mesh(const std::string& spec) {
-  const std::string prefix = "builtin:";
-  if (spec.rfind(prefix, 0) == 0) return make_builtin_mesh(spec.substr(prefix.size()));
-  return load_gltf_mesh(spec);
+MeshMapping mesh_mapping_from_name(const std::string& name) {
+  if (name == "auto") return MeshMapping::Auto;
+  if (name == "uv") return MeshMapping::Uv;
+  VKBTF_CHECK(name == "triplanar", "unknown mesh mapping '" << name << "' (expected auto, uv or triplanar)");
+  return MeshMapping::Triplanar;
 }
+
+Mesh load_mesh(const std::string& spec, const MeshLoadOptions& options) {
+  const std::string prefix = "builtin:";
+  if (spec.rfind(prefix, 0) == 0) {
+    Mesh m = make_builtin_mesh(spec.substr(prefix.size()));
+    if (options.mapping == MeshMapping::Triplanar) apply_box_mapping(m);
+    return m;
+  }
+  return load_gltf_mesh(spec, options);
+}
+
+Mesh load_mesh(const std::string& spec) { return load_mesh(spec, MeshLoadOptions{}); }
 
 }  // namespace vkbtf

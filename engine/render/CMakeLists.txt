@@ -11,5 +11,3 @@ target_sources(vkbtf_engine PRIVATE
   physical_scale.cpp
   renderer.cpp)
 target_link_libraries(vkbtf_engine PRIVATE Qhull::qhull_r)
-# tiny_gltf.h (compiled only in io/gltf_mesh.cpp, with its implementation).
-target_include_directories(vkbtf_engine PRIVATE ${TINYGLTF_INCLUDE_DIR})

@@ -88,7 +88,7 @@ int run_render(const RenderOptions& o) {
     image = render::render_texture_space_image(*ctx, material, Direction{view[0], view[1]},
                                                Direction{light[0], light[1]});
   } else {
-    const Mesh mesh = load_mesh(o.mesh);
+    const Mesh mesh = load_mesh(o.mesh, {mesh_mapping_from_name(o.mapping)});
     render::SceneParams scene;
     const std::size_t x = o.size.find('x');
     scene.width = static_cast<std::uint32_t>(std::stoul(o.size.substr(0, x)));

@@ -105,6 +105,7 @@ int run_tile(const TileOptions& o);
 struct RenderOptions {
   std::string material;
   std::string mesh = "builtin:sphere";
+  std::string mapping = "auto";  // auto | uv | triplanar (io/mesh.hpp MeshMapping)
   std::string size = "128x128";                 // WxH
   std::string camera = "30,35,4";               // AZ,EL,DIST
   std::vector<std::string> lights;              // dir:AZ,EL[,I] | point:X,Y,Z[,I]

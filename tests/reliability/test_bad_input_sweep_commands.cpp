@@ -320,7 +320,7 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
   row("render: NaN weights", render(exr_nan, {}), 1, named(exr_nan, "non-finite"));
   row("render: a material of 2 views (cannot be triangulated)", render(P(good_exr), {}), 1,
       named(P(good_exr), "2 directions cannot be triangulated"));
-  row("render: glTF without UVs", render(P(big_exr), {"--mesh", gltf_no_uv}), 1, named(gltf_no_uv, "TEXCOORD_0"));
+  row("render: glTF without UVs, --mapping uv", render(P(big_exr), {"--mesh", gltf_no_uv, "--mapping", "uv"}), 1, named(gltf_no_uv, "TEXCOORD_0"));
   row("render: glTF with an index out of range", render(P(big_exr), {"--mesh", gltf_bad_index}), 1,
       named(gltf_bad_index, "index 7 at position 2 is out of range (3 vertices)"));
   row("render: glTF that is not JSON", render(P(big_exr), {"--mesh", gltf_not_json}), 1, named(gltf_not_json, "not a valid glTF"));

@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "io/gltf_mesh.hpp"
 #include "io/mesh.hpp"
+#include "io/gltf_writer.hpp"
 #include "support.hpp"
 
 using namespace vkbtf;
@@ -18,62 +19,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string base64(const std::vector<unsigned char>& in) {
-  static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < in.size(); i += 3) {
-    const uint32_t b = (in[i] << 16) | ((i + 1 < in.size() ? in[i + 1] : 0) << 8) | (i + 2 < in.size() ? in[i + 2] : 0);
-    out += abc[(b >> 18) & 63];
-    out += abc[(b >> 12) & 63];
-    out += i + 1 < in.size() ? abc[(b >> 6) & 63] : '=';
-    out += i + 2 < in.size() ? abc[b & 63] : '=';
-  }
-  return out;
-}
-
-// Builds a glTF document with one buffer: each added array gets its own buffer view and accessor.
-struct GltfBuilder {
-  std::vector<unsigned char> bin;
-  json doc = {{"asset", {{"version", "2.0"}}}, {"bufferViews", json::array()}, {"accessors", json::array()},
-              {"meshes", json::array()}, {"nodes", json::array()}};
-
-  template <typename T>
-  int add(const std::vector<T>& values, int component_type, const char* type, std::size_t count) {
-    while (bin.size() % 4) bin.push_back(0);
-    const std::size_t offset = bin.size(), bytes = values.size() * sizeof(T);
-    bin.resize(offset + bytes);
-    std::memcpy(bin.data() + offset, values.data(), bytes);
-    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}});
-    doc["accessors"].push_back({{"bufferView", doc["bufferViews"].size() - 1}, {"componentType", component_type},
-                                {"count", count}, {"type", type}});
-    return static_cast<int>(doc["accessors"].size() - 1);
-  }
-  int vec3(const std::vector<float>& v) { return add(v, 5126, "VEC3", v.size() / 3); }
-  int vec2(const std::vector<float>& v) { return add(v, 5126, "VEC2", v.size() / 2); }
-  int vec4(const std::vector<float>& v) { return add(v, 5126, "VEC4", v.size() / 4); }
-
-  std::string gltf_text() const {
-    json d = doc;
-    d["buffers"] = json::array({{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
-    return d.dump(1);
-  }
-  std::vector<unsigned char> glb() const {
-    json d = doc;
-    d["buffers"] = json::array({{{"byteLength", bin.size()}}});
-    std::string text = d.dump();
-    while (text.size() % 4) text += ' ';
-    std::vector<unsigned char> b = bin;
-    while (b.size() % 4) b.push_back(0);
-    std::vector<unsigned char> out;
-    auto u32 = [&](uint32_t v) { for (int i = 0; i < 4; ++i) out.push_back(static_cast<unsigned char>(v >> (8 * i))); };
-    u32(0x46546C67), u32(2), u32(static_cast<uint32_t>(12 + 8 + text.size() + 8 + b.size()));
-    u32(static_cast<uint32_t>(text.size())), u32(0x4E4F534A);
-    out.insert(out.end(), text.begin(), text.end());
-    u32(static_cast<uint32_t>(b.size())), u32(0x004E4942);
-    out.insert(out.end(), b.begin(), b.end());
-    return out;
-  }
-};
+using GltfBuilder = test::GltfWriter;
 
 // Three meshes, four primitives, index types u16 / u8 / u32 / none, a node hierarchy with TRS
 // and a matrix; mesh 1 has a TANGENT and no NORMAL.
@@ -157,12 +103,14 @@ TEST_CASE("glTF: a JSON file with a base64 buffer and the same .glb load with th
 
 TEST_CASE("glTF: bad files give clear errors naming the file", "[render]") {
   test::ScratchDir dir("gltf_bad");
-  {  // no UVs
+  {  // no UVs, when the mapping must be the file's UVs
     GltfBuilder g = test_scene();
     g.doc["meshes"][0]["primitives"][0]["attributes"].erase("TEXCOORD_0");
     const auto p = dir / "nouv.gltf";
     write_text(p, g.gltf_text());
-    CHECK_THROWS_WITH(load_gltf_mesh(p), p.string() + ": mesh has no TEXCOORD_0 (UVs), which BTF rendering needs");
+    CHECK_THROWS_WITH(load_gltf_mesh(p, {MeshMapping::Uv}),
+                      p.string() + ": meshes[0].primitives[0]: mesh has no TEXCOORD_0 (UVs), which BTF rendering needs");
+    CHECK(load_gltf_mesh(p).triangle_count() == 5);  // box-mapped by default
   }
   {  // truncated .glb
     const auto bytes = test_scene().glb();
