@@ -1,6 +1,6 @@
 // Fuzz target: glTF 2.0 loading through the project's mesh loader (load_mesh on a temporary file:
-// .glb when the bytes start with the binary magic, else .gltf; tinygltf behind GltfReader's
-// checks). A mesh that loads must pass validate_mesh. Only vkbtf::Error is acceptable.
+// .glb when the bytes start with the binary magic, else .gltf; the project's glTF parser, with Draco and
+// meshoptimizer behind it). A mesh that loads must pass validate_mesh. Only vkbtf::Error is acceptable.
 #include <cstdint>
 #include <cstring>
 

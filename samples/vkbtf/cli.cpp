@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
       case Subcommand::Synthesize: return run_synthesize(line.synthesize);
       case Subcommand::Tile: return run_tile(line.tile);
       case Subcommand::Render: return run_render(line.render);
+      case Subcommand::GenerateMesh: return run_generate_mesh(line.generate_mesh);
       case Subcommand::None: break;
     }
   } catch (const vkbtf::Error& e) {

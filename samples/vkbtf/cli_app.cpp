@@ -86,8 +86,8 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   bench_cmd->add_flag("--quick", bench.quick, "Smaller sizes (a smoke run, not the figures)");
   bench_cmd->add_option("--only", bench.only,
                         "Run one part only: render (the renderer's rows and its profile) or compress (the PNG folder "
-                        "and both compression rows)")
-      ->check(CLI::IsMember({"render", "compress"}));
+                        "and both compression rows) or gltf (loading a 1-million-triangle .glb)")
+      ->check(CLI::IsMember({"render", "compress", "gltf"}));
   bench_cmd->add_option("--compression-table", bench.compression_table,
                         "Instead: relative error and PSNR for C = 1..16 of every built-in material, as Markdown");
   bench_cmd->add_option("--table-size", bench.table_size, "Texels per side for --compression-table")
@@ -168,6 +168,13 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->check(numbers(2, 2));
   render_cmd->add_option("--out", render.out, "Output image: .png (display) or .exr (linear HDR)")->required();
 
+  auto* mesh_cmd = app.add_subcommand("generate-mesh", "Write a procedural vase (UVs in metres, a node transform) as .glb");
+  mesh_cmd->add_option("--out", line.generate_mesh.out, "The .glb file to write")->required();
+  mesh_cmd->add_option("--around", line.generate_mesh.around, "Segments around the axis")->capture_default_str()
+      ->check(CLI::Range(3, 8192));
+  mesh_cmd->add_option("--along", line.generate_mesh.along, "Segments along the profile")->capture_default_str()
+      ->check(CLI::Range(8, 8192));
+
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const auto* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];
@@ -207,6 +214,7 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
     line.command = Subcommand::Tile;
   }
   if (*render_cmd) line.command = Subcommand::Render;
+  if (*mesh_cmd) line.command = Subcommand::GenerateMesh;
   return line.command == Subcommand::None ? 2 : -1;
 }
 

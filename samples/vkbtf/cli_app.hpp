@@ -7,7 +7,7 @@
 
 namespace vkbtf::cli {
 
-enum class Subcommand { None, Generate, Info, Bench, Compress, Decompress, Convert, Synthesize, Tile, Render };
+enum class Subcommand { None, Generate, Info, Bench, Compress, Decompress, Convert, Synthesize, Tile, Render, GenerateMesh };
 
 struct CommandLine {
   Subcommand command = Subcommand::None;
@@ -21,6 +21,7 @@ struct CommandLine {
   SynthesizeOptions synthesize;
   TileOptions tile;
   RenderOptions render;
+  GenerateMeshOptions generate_mesh;
 };
 
 // Parses argv into `line`. Returns -1 when `line.command` should run, otherwise the exit code to

@@ -16,7 +16,10 @@
 #include "btf/image_folder.hpp"
 #include "compress/compressed_file.hpp"
 #include "compress/pca.hpp"
+#include "io/gltf_mesh.hpp"
+#include "io/gltf_write.hpp"
 #include "io/mesh_builtin.hpp"
+#include "io/mesh_vase.hpp"
 #include "render/headless.hpp"
 #include "synth/synthesize.hpp"
 #include "synth/tileset_file.hpp"
@@ -242,6 +245,28 @@ Row bench_compress(const fs::path& folder, const fs::path& out, Backend backend,
   return r;
 }
 
+// Loading and preparing a 1-million-triangle .glb (the vase at 1024 × 490 segments, written here
+// without tangents): parse, accessors, node transform, validation and tangent generation.
+Row bench_gltf_load(const fs::path& scratch, std::size_t* triangles) {
+  const fs::path file = scratch / "vase_1m.glb";
+  GlbNode node;
+  node.translation = {0, 0.1, 0};
+  node.write_tangents = false;
+  write_glb(make_vase_mesh(1024, 490), file, node);
+  const double t0 = now_seconds();
+  const Mesh m = load_gltf_mesh(file);
+  const double t = now_seconds() - t0;
+  *triangles = m.triangle_count();
+  Row r;
+  r.stage = "gltf_load";
+  r.config = std::to_string(m.triangle_count()) + " triangles, .glb, + tangents";
+  r.seconds = t;
+  r.rate = static_cast<double>(m.triangle_count()) / t / 1e6;
+  r.unit = "Mtri/s";
+  r.peak_bytes = peak_resident_bytes();
+  return r;
+}
+
 }  // namespace
 
 int run_bench(const BenchOptions& o) {
@@ -256,6 +281,7 @@ int run_bench(const BenchOptions& o) {
   const bool everything = o.only.empty();  // --only render | compress: those rows alone
   const bool with_render = everything || o.only == "render";
   const bool with_compress = everything || o.only == "compress";
+  const bool with_gltf = everything || o.only == "gltf";
   std::fprintf(stderr, "bench: device %s\n", ctx->properties().deviceName);
   double ratio = 0, compress_ratio = 0;
   if (everything) {
@@ -278,6 +304,12 @@ int run_bench(const BenchOptions& o) {
     rows.push_back(bench_compress(folder, scratch / "gpu.exr", Backend::Gpu, ctx.get(), compress_stages));
     rows.push_back(bench_compress(folder, scratch / "cpu.exr", Backend::Cpu, nullptr, compress_stages));
     compress_ratio = rows[rows.size() - 1].seconds / rows[rows.size() - 2].seconds;
+  }
+  double gltf_seconds = 0;
+  std::size_t gltf_triangles = 0;
+  if (with_gltf) {
+    rows.push_back(bench_gltf_load(scratch, &gltf_triangles));
+    gltf_seconds = rows.back().seconds;
   }
   if (everything) {
     const fs::path synth_scratch = scratch / "synthesis";
@@ -315,6 +347,10 @@ int run_bench(const BenchOptions& o) {
   if (with_compress) {
     j["compress_stages_seconds"] = compress_stages;
     j["compress_cpu_seconds_over_gpu_seconds"] = compress_ratio;
+  }
+  if (with_gltf) {
+    j["gltf_load_1m_seconds"] = gltf_seconds;
+    j["gltf_load_1m_triangles"] = gltf_triangles;
   }
   for (const auto& r : rows)
     j["rows"].push_back({{"stage", r.stage}, {"config", r.config}, {"seconds", r.seconds}, {"rate", r.rate},

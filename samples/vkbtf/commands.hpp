@@ -27,7 +27,7 @@ struct BenchOptions {
   bool quick = false;
   std::string compression_table;  // write the error-vs-C table (Markdown) here instead of the benchmark
   int table_size = 64;
-  std::string only;  // "render" or "compress": those rows only; empty: every stage
+  std::string only;  // "render", "compress" or "gltf": those rows only; empty: every stage
 };
 
 int run_generate(const GenerateOptions& o);
@@ -126,5 +126,12 @@ std::string check_render_size(const std::string& value);
 std::string check_render_numbers(const std::string& value, int min_count, int max_count);
 std::string check_render_light(const std::string& value);
 int run_render(const RenderOptions& o);
+
+// vkbtf generate-mesh: the procedural vase (io/mesh_vase.hpp) as a .glb with a node transform.
+struct GenerateMeshOptions {
+  std::string out;
+  int around = 192, along = 96;
+};
+int run_generate_mesh(const GenerateMeshOptions& o);
 
 }  // namespace vkbtf::cli
