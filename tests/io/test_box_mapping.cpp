@@ -61,13 +61,15 @@ TEST_CASE("box mapping: on the built-in plane it is the plane's UVs mapped by uv
   const Mesh uv = load_mesh("builtin:plane");
   const Mesh box = load_mesh("builtin:plane", {MeshMapping::Triplanar});
   REQUIRE(box.vertex_count() == uv.vertex_count());  // one face: nothing duplicated
-  CHECK(box.indices == uv.indices);
-  for (std::size_t i = 0; i < uv.vertex_count(); ++i) {
-    CHECK(box.uvs[i].x == Approx(2 * uv.uvs[i].x - 1).margin(1e-6));
-    CHECK(box.uvs[i].y == Approx(2 * uv.uvs[i].y - 1).margin(1e-6));
-    CHECK(box.tangents[i].x == Approx(uv.tangents[i].x).margin(1e-6));
-    CHECK(box.tangents[i].z == Approx(uv.tangents[i].z).margin(1e-6));
-    CHECK(box.tangents[i].w == uv.tangents[i].w);
+  REQUIRE(box.indices.size() == uv.indices.size());
+  for (std::size_t k = 0; k < uv.indices.size(); ++k) {  // corner by corner (vertices are renumbered)
+    const uint32_t a = uv.indices[k], b = box.indices[k];
+    CHECK(box.positions[b] == uv.positions[a]);
+    CHECK(box.uvs[b].x == Approx(2 * uv.uvs[a].x - 1).margin(1e-6));
+    CHECK(box.uvs[b].y == Approx(2 * uv.uvs[a].y - 1).margin(1e-6));
+    CHECK(box.tangents[b].x == Approx(uv.tangents[a].x).margin(1e-6));
+    CHECK(box.tangents[b].z == Approx(uv.tangents[a].z).margin(1e-6));
+    CHECK(box.tangents[b].w == uv.tangents[a].w);
   }
 }
 
