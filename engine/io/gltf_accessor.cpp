@@ -12,6 +12,10 @@ namespace vkbtf::gltf {
 
 namespace {
 
+// Accessors without a buffer view (zeros, perhaps with sparse values) take no room in the file:
+// their size is capped so a count alone cannot ask for unbounded memory.
+constexpr std::size_t kMaxZeroFilledBytes = std::size_t{1} << 30;
+
 template <typename T>
 void convert(const uint8_t* src, std::size_t count, std::size_t stride, int comps, bool normalized, float* dst) {
   const std::size_t n = static_cast<std::size_t>(comps);
@@ -78,12 +82,18 @@ const uint8_t* checked_range(Document& d, int view, std::size_t offset, std::siz
 std::vector<uint8_t> packed_elements(Document& d, const AccessorInfo& a) {
   const json& acc = d.element("accessors", static_cast<std::size_t>(a.index));
   const std::size_t elem = component_size(a.component_type) * static_cast<std::size_t>(a.components);
-  std::vector<uint8_t> out(a.count * elem, 0);
   const int view = index_field(d, acc, a.where, "bufferView", "bufferViews");
+  if (view < 0 && a.count * elem > kMaxZeroFilledBytes)
+    d.fail(a.where + ": " + std::to_string(a.count) + " elements without a buffer view exceed the " +
+           std::to_string(kMaxZeroFilledBytes >> 20) + " MiB limit");
+  const uint8_t* src = nullptr;
+  std::size_t stride = 0;
   if (view >= 0) {
     const auto offset = static_cast<std::size_t>(int_field(d, acc, a.where, "byteOffset", 0, 0, int64_t{1} << 40));
-    std::size_t stride = 0;
-    const uint8_t* src = checked_range(d, view, offset, a.count, elem, a.where, &stride);
+    src = checked_range(d, view, offset, a.count, elem, a.where, &stride);
+  }
+  std::vector<uint8_t> out(a.count * elem, 0);
+  if (src) {
     if (stride == elem) std::memcpy(out.data(), src, out.size());
     else
       for (std::size_t i = 0; i < a.count; ++i) std::memcpy(out.data() + i * elem, src + i * stride, elem);

@@ -73,6 +73,12 @@ void decode_meshopt_view(Document& d, int view, const json& ext, const std::stri
     d.fail(w + ": " + std::to_string(length) + " bytes at " + std::to_string(offset) + " run past the end of buffers[" +
            std::to_string(buffer) + "] (" + std::to_string(data.size()) + " bytes)");
   const unsigned char* src = data.data() + offset;
+  const json& bv = d.element("bufferViews", static_cast<std::size_t>(view));
+  const auto view_length = static_cast<std::size_t>(int_field(d, bv, vw, "byteLength", 0, 1, int64_t{1} << 40, true));
+  if (count * stride != view_length)
+    d.fail(w + ": count " + std::to_string(count) + " × byteStride " + std::to_string(stride) +
+           " differs from the buffer view's byteLength " + std::to_string(view_length));
+  if (count * stride > (std::size_t{1} << 30)) d.fail(w + ": more than 1 GiB of decoded data");
   std::vector<uint8_t> out(count * stride);
   int rc = 0;
   if (mode == "ATTRIBUTES") {

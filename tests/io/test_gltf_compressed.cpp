@@ -151,6 +151,10 @@ TEST_CASE("glTF: a meshopt-compressed file (EXT_meshopt_compression) decodes exa
   bad.write_glb(dir / "bad.glb");
   CHECK_THROWS_WITH(load_gltf_mesh(dir / "bad.glb"),
                     Catch::Contains("bufferViews[2].extensions.EXT_meshopt_compression: the compressed data does not decode"));
+  GltfWriter length = g;
+  length.doc["bufferViews"][2]["byteLength"] = 4;
+  length.write_glb(dir / "length.glb");
+  CHECK_THROWS_WITH(load_gltf_mesh(dir / "length.glb"), Catch::Contains("differs from the buffer view's byteLength 4"));
   GltfWriter mode = g;
   mode.doc["bufferViews"][2]["extensions"]["EXT_meshopt_compression"]["mode"] = "VERTICES";
   mode.write_glb(dir / "mode.glb");

@@ -312,6 +312,8 @@ TEST_CASE("glTF: schema errors name the field, never 'no triangles'", "[io]") {
       {"mode out of range", [](json& d) { d["meshes"][0]["primitives"][0]["mode"] = 9; }, "meshes[0].primitives[0].mode: 9 is outside [0, 6]"},
       {"two parents", [](json& d) { d["nodes"].push_back({{"children", {0}}}); d["nodes"].push_back({{"children", {0}}}); }, "nodes[0] is already a child of nodes[1]"},
       {"version 1", [](json& d) { d["asset"]["version"] = "1.0"; }, "asset.version is \"1.0\"; only glTF 2.x is supported"},
+      {"a count alone asking for gigabytes", [](json& d) { d["accessors"][0].erase("bufferView"); d["accessors"][0]["count"] = 200000000; },
+       "accessors[0]: 200000000 elements without a buffer view exceed the 1024 MiB limit"},
       {"position as VEC2", [](json& d) { d["accessors"][0]["type"] = "VEC2"; }, "attributes.POSITION (accessors[0]) has 2 components, expected 3"},
   };
   for (const Case& c : cases) {
