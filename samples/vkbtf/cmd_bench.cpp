@@ -246,20 +246,23 @@ Row bench_compress(const fs::path& folder, const fs::path& out, Backend backend,
 }
 
 // Loading and preparing a 1-million-triangle .glb (the vase at 1024 × 490 segments, written here
-// without tangents): parse, accessors, node transform, validation and tangent generation.
-Row bench_gltf_load(const fs::path& scratch, std::size_t* triangles) {
+// without tangents): parse, accessors, node transform, validation and tangent generation; with
+// `triplanar` the box mapping (face choice, vertex duplication) replaces the file's UVs.
+Row bench_gltf_load(const fs::path& scratch, bool triplanar, std::size_t* triangles) {
   const fs::path file = scratch / "vase_1m.glb";
-  GlbNode node;
-  node.translation = {0, 0.1, 0};
-  node.write_tangents = false;
-  write_glb(make_vase_mesh(1024, 490), file, node);
+  if (!fs::exists(file)) {
+    GlbNode node;
+    node.translation = {0, 0.1, 0};
+    node.write_tangents = false;
+    write_glb(make_vase_mesh(1024, 490), file, node);
+  }
   const double t0 = now_seconds();
-  const Mesh m = load_gltf_mesh(file);
+  const Mesh m = load_gltf_mesh(file, {triplanar ? MeshMapping::Triplanar : MeshMapping::Uv});
   const double t = now_seconds() - t0;
   *triangles = m.triangle_count();
   Row r;
   r.stage = "gltf_load";
-  r.config = std::to_string(m.triangle_count()) + " triangles, .glb, + tangents";
+  r.config = std::to_string(m.triangle_count()) + " tri .glb, " + (triplanar ? "box-mapped" : "UVs") + " + tangents";
   r.seconds = t;
   r.rate = static_cast<double>(m.triangle_count()) / t / 1e6;
   r.unit = "Mtri/s";
@@ -305,11 +308,13 @@ int run_bench(const BenchOptions& o) {
     rows.push_back(bench_compress(folder, scratch / "cpu.exr", Backend::Cpu, nullptr, compress_stages));
     compress_ratio = rows[rows.size() - 1].seconds / rows[rows.size() - 2].seconds;
   }
-  double gltf_seconds = 0;
+  double gltf_seconds = 0, gltf_triplanar_seconds = 0;
   std::size_t gltf_triangles = 0;
   if (with_gltf) {
-    rows.push_back(bench_gltf_load(scratch, &gltf_triangles));
+    rows.push_back(bench_gltf_load(scratch, false, &gltf_triangles));
     gltf_seconds = rows.back().seconds;
+    rows.push_back(bench_gltf_load(scratch, true, &gltf_triangles));
+    gltf_triplanar_seconds = rows.back().seconds;
   }
   if (everything) {
     const fs::path synth_scratch = scratch / "synthesis";
@@ -350,6 +355,7 @@ int run_bench(const BenchOptions& o) {
   }
   if (with_gltf) {
     j["gltf_load_1m_seconds"] = gltf_seconds;
+    j["gltf_load_1m_triplanar_seconds"] = gltf_triplanar_seconds;
     j["gltf_load_1m_triangles"] = gltf_triangles;
   }
   for (const auto& r : rows)
