@@ -254,9 +254,15 @@ Document read_document(const std::filesystem::path& path, const MeshLoadOptions&
   } else {
     text = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   }
-  d.root = json::parse(text, nullptr, false);
   const std::string kind = binary ? "binary (.glb)" : "JSON";
-  if (d.root.is_discarded()) d.fail("not a valid glTF 2.0 " + kind + " file: the JSON does not parse");
+  try {
+    d.root = json::parse(text);
+  } catch (const json::exception& e) {
+    std::string why = e.what();
+    const std::size_t bracket = why.find("] ");
+    if (why.rfind("[json.", 0) == 0 && bracket != std::string::npos) why = why.substr(bracket + 2);
+    d.fail("not a valid glTF 2.0 " + kind + " file: the JSON does not parse (" + why + ")");
+  }
   if (!d.root.is_object()) d.fail("not a valid glTF 2.0 " + kind + " file: the JSON is not an object");
   const json* asset = field(d, d.root, "", "asset", Kind::Object);
   if (!asset) d.fail("not a valid glTF 2.0 " + kind + " file: no \"asset\" object");

@@ -137,8 +137,9 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
     return CLI::Validator([lo, hi](std::string& v) { return check_render_numbers(v, lo, hi); }, "NUMBERS");
   };
   render_cmd->add_option("--material", render.material, "Compressed BTF file (.exr)")->required();
-  render_cmd->add_option("--mesh", render.mesh, "builtin:NAME or a glTF 2.0 file (.gltf, .glb; Draco, meshopt and quantised "
-                          "geometry decoded; texture/material extensions ignored; docs/gltf.md)")->capture_default_str();
+  render_cmd->add_option("--mesh", render.mesh, "builtin:NAME or a glTF 2.0 file (.gltf, .glb) with KHR_draco_mesh_compression, "
+                          "EXT_meshopt_compression, KHR_mesh_quantization; texture/material-only extensions are "
+                          "ignored, others refused (docs/gltf.md)")->capture_default_str();
   render_cmd->add_option("--mapping", render.mapping, "auto (the file's UVs, a box mapping where a mesh has none) | uv | "
                           "triplanar (box mapping in each node's space, 1 uv unit = 1 scene unit)")
       ->capture_default_str()->check(CLI::IsMember({"auto", "uv", "triplanar"}));
