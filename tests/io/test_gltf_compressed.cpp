@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 
+#include <glm/geometric.hpp>
+
 #include <draco/compression/encode.h>
 #include <draco/mesh/triangle_soup_mesh_builder.h>
 #include <meshoptimizer.h>
@@ -145,6 +147,31 @@ TEST_CASE("glTF: a meshopt-compressed file (EXT_meshopt_compression) decodes exa
   CHECK(m.positions == src.positions);
   CHECK(m.uvs == src.uvs);
   CHECK(m.indices == src.indices);
+
+  // Normals through the OCTAHEDRAL filter: 8-bit octahedral, stored as normalised bytes.
+  std::vector<float> nrm4(n * 4);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) nrm4[4 * i + static_cast<std::size_t>(c)] = src.normals[i][c];
+  std::vector<unsigned char> oct(n * 4);
+  meshopt_encodeFilterOct(oct.data(), n, 4, 8, nrm4.data());
+  std::vector<unsigned char> nbuf(meshopt_encodeVertexBufferBound(n, 4));
+  nbuf.resize(meshopt_encodeVertexBuffer(nbuf.data(), nbuf.size(), oct.data(), n, 4));
+  GltfWriter gn = g;
+  const int nsrc = gn.view(nbuf.data(), nbuf.size());
+  gn.doc["bufferViews"].push_back({{"buffer", 1}, {"byteLength", n * 4}, {"byteStride", 4},
+                                   {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0},
+                                    {"byteOffset", gn.doc["bufferViews"][static_cast<std::size_t>(nsrc)]["byteOffset"]},
+                                    {"byteLength", nbuf.size()}, {"byteStride", 4}, {"count", n}, {"mode", "ATTRIBUTES"},
+                                    {"filter", "OCTAHEDRAL"}}}}}});
+  gn.doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] =
+      gn.accessor(static_cast<int>(gn.doc["bufferViews"].size() - 1), GltfWriter::kByte, "VEC3", n, true);
+  gn.doc["buffers"][1]["byteLength"] = n * sizeof(Vertex) + src.indices.size() * 4 + n * 4;
+  gn.write_glb(dir / "normals.glb");
+  const Mesh mn = load_gltf_mesh(dir / "normals.glb");
+  float worst = 1;
+  for (std::size_t i = 0; i < n; ++i) worst = std::min(worst, glm::dot(mn.normals[i], src.normals[i]));
+  CHECK(worst > 0.999f);  // 8-bit octahedral: within about 2.5°
+  CHECK(worst < 1.0f);    // and really quantised
 
   GltfWriter bad = g;
   bad.bin[voff] = 0x00;  // the vertex stream's header byte
