@@ -95,8 +95,9 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   bench_cmd->add_option("--only", bench.only,
                         "Run one part only: render (the renderer's rows and its profile), compress (the PNG folder "
                         "and both compression rows), realism (near-black shares and compression of every "
-                        "generated material) or generate (the in-memory generator rows, both lighting models)")
-      ->check(CLI::IsMember({"render", "compress", "realism", "generate"}));
+                        "generated material), generate (the in-memory generator rows, both lighting models) or "
+                        "gltf (loading a 1-million-triangle .glb)")
+      ->check(CLI::IsMember({"render", "compress", "realism", "generate", "gltf"}));
   bench_cmd->add_option("--lighting", bench.lighting, "Lighting model of the realism rows: measured | direct")
       ->capture_default_str()->check(CLI::IsMember({"measured", "direct"}));
   bench_cmd->add_option("--camera-blur", bench.camera_blur, "Camera blur σ (texels, 0 … 0.7) of the realism rows")
@@ -178,7 +179,12 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
     return CLI::Validator([lo, hi](std::string& v) { return check_render_numbers(v, lo, hi); }, "NUMBERS");
   };
   render_cmd->add_option("--material", render.material, "Compressed BTF file (.exr)")->required();
-  render_cmd->add_option("--mesh", render.mesh, "builtin:NAME or a .gltf/.glb file")->capture_default_str();
+  render_cmd->add_option("--mesh", render.mesh, "builtin:NAME or a glTF 2.0 file (.gltf, .glb) with KHR_draco_mesh_compression, "
+                          "EXT_meshopt_compression, KHR_mesh_quantization; texture/material-only extensions are "
+                          "ignored, others refused (docs/gltf.md)")->capture_default_str();
+  render_cmd->add_option("--mapping", render.mapping, "auto (the file's UVs, a box mapping where a mesh has none) | uv | "
+                          "triplanar (box mapping in each node's space, 1 uv unit = 1 scene unit)")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "uv", "triplanar"}));
   render_cmd->add_option("--size", render.size, "Image size WxH")->capture_default_str()
       ->check(CLI::Validator([](std::string& v) { return check_render_size(v); }, "WxH"));
   render_cmd->add_option("--camera", render.camera,
@@ -221,6 +227,13 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->check(numbers(2, 2));
   render_cmd->add_option("--out", render.out, "Output image: .png (display) or .exr (linear HDR)")->required();
 
+  auto* mesh_cmd = app.add_subcommand("generate-mesh", "Write a procedural vase (UVs in metres, a node transform) as .glb");
+  mesh_cmd->add_option("--out", line.generate_mesh.out, "The .glb file to write")->required();
+  mesh_cmd->add_option("--around", line.generate_mesh.around, "Segments around the axis")->capture_default_str()
+      ->check(CLI::Range(3, 8192));
+  mesh_cmd->add_option("--along", line.generate_mesh.along, "Segments along the profile")->capture_default_str()
+      ->check(CLI::Range(8, 8192));
+
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const auto* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];
@@ -261,6 +274,7 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   }
   if (*render_cmd) line.command = Subcommand::Render;
   line.render.quiet = line.quiet;
+  if (*mesh_cmd) line.command = Subcommand::GenerateMesh;
   return line.command == Subcommand::None ? 2 : -1;
 }
 

@@ -17,7 +17,10 @@
 #include "btf/image_folder.hpp"
 #include "compress/compressed_file.hpp"
 #include "compress/pca.hpp"
+#include "io/gltf_mesh.hpp"
+#include "io/gltf_write.hpp"
 #include "io/mesh_builtin.hpp"
+#include "io/mesh_vase.hpp"
 #include "render/headless.hpp"
 #include "synth/synthesize.hpp"
 #include "synth/tileset_file.hpp"
@@ -244,6 +247,31 @@ Row bench_compress(const fs::path& folder, const fs::path& out, Backend backend,
   return r;
 }
 
+// Loading and preparing a 1-million-triangle .glb (the vase at 1024 × 490 segments, written here
+// without tangents): parse, accessors, node transform, validation and tangent generation; with
+// `triplanar` the box mapping (face choice, vertex duplication) replaces the file's UVs.
+Row bench_gltf_load(const fs::path& scratch, bool triplanar, std::size_t* triangles) {
+  const fs::path file = scratch / "vase_1m.glb";
+  if (!fs::exists(file)) {
+    GlbNode node;
+    node.translation = {0, 0.1, 0};
+    node.write_tangents = false;
+    write_glb(make_vase_mesh(1024, 490), file, node);
+  }
+  const double t0 = now_seconds();
+  const Mesh m = load_gltf_mesh(file, {triplanar ? MeshMapping::Triplanar : MeshMapping::Uv});
+  const double t = now_seconds() - t0;
+  *triangles = m.triangle_count();
+  Row r;
+  r.stage = "gltf_load";
+  r.config = std::to_string(m.triangle_count()) + " tri .glb, " + (triplanar ? "box-mapped" : "UVs") + " + tangents";
+  r.seconds = t;
+  r.rate = static_cast<double>(m.triangle_count()) / t / 1e6;
+  r.unit = "Mtri/s";
+  r.peak_bytes = peak_resident_bytes();
+  return r;
+}
+
 }  // namespace
 
 int run_bench(const BenchOptions& o) {
@@ -260,6 +288,7 @@ int run_bench(const BenchOptions& o) {
   const bool with_compress = everything || o.only == "compress";
   const bool with_realism = everything || o.only == "realism";
   const bool with_generate = everything || o.only == "generate";
+  const bool with_gltf = everything || o.only == "gltf";
   std::fprintf(stderr, "bench: device %s\n", ctx->properties().deviceName);
   double ratio = 0, compress_ratio = 0;
   double measured_over_direct[2] = {0, 0}, pebbles_measured_over_direct[2] = {0, 0};  // time, gpu and cpu
@@ -303,6 +332,14 @@ int run_bench(const BenchOptions& o) {
   }
   if (with_realism)
     realism = bench_realism(*ctx, o.quick, lighting_by_name(o.lighting), o.camera_blur, scratch);
+  double gltf_seconds = 0, gltf_triplanar_seconds = 0;
+  std::size_t gltf_triangles = 0;
+  if (with_gltf) {
+    rows.push_back(bench_gltf_load(scratch, false, &gltf_triangles));
+    gltf_seconds = rows.back().seconds;
+    rows.push_back(bench_gltf_load(scratch, true, &gltf_triangles));
+    gltf_triplanar_seconds = rows.back().seconds;
+  }
   if (everything) {
     const fs::path synth_scratch = scratch / "synthesis";
     fs::create_directories(synth_scratch);
@@ -352,6 +389,11 @@ int run_bench(const BenchOptions& o) {
     j["compress_cpu_seconds_over_gpu_seconds"] = compress_ratio;
   }
   if (with_realism) j["realism"] = realism;
+  if (with_gltf) {
+    j["gltf_load_1m_seconds"] = gltf_seconds;
+    j["gltf_load_1m_triplanar_seconds"] = gltf_triplanar_seconds;
+    j["gltf_load_1m_triangles"] = gltf_triangles;
+  }
   for (const auto& r : rows)
     j["rows"].push_back({{"stage", r.stage}, {"config", r.config}, {"seconds", r.seconds}, {"rate", r.rate},
                          {"unit", r.unit}, {"peak_resident_bytes", r.peak_bytes}});

@@ -177,7 +177,7 @@ int run_render(const RenderOptions& o) {
                                                Direction{light[0], light[1]}, 1.0f,
                                                render::parse_light_blend(o.light_blend));
   } else {
-    const Mesh mesh = load_mesh(o.mesh);
+    const Mesh mesh = load_mesh(o.mesh, {mesh_mapping_from_name(o.mapping)});
     render::SceneParams scene;
     const std::size_t x = o.size.find('x');
     scene.width = static_cast<std::uint32_t>(std::stoul(o.size.substr(0, x)));

@@ -31,7 +31,7 @@ struct BenchOptions {
   bool quick = false;
   std::string compression_table;  // write the error-vs-C table (Markdown) here instead of the benchmark
   int table_size = 64;
-  std::string only;  // "render", "compress", "realism" or "generate": those rows only; empty: every stage
+  std::string only;  // "render", "compress", "realism", "generate" or "gltf": those rows only; empty: every stage
   std::string lighting = "measured";  // the realism rows' lighting model
   double camera_blur = 0;             // and camera blur
 };
@@ -105,6 +105,7 @@ int run_tile(const TileOptions& o);
 struct RenderOptions {
   std::string material;
   std::string mesh = "builtin:sphere";
+  std::string mapping = "auto";  // auto | uv | triplanar (io/mesh.hpp MeshMapping)
   std::string size = "128x128";                 // WxH
   std::string camera;                           // AZ,EL[,DIST|auto]; empty: framed (render/framing.hpp)
   std::string target;                           // X,Y,Z; empty: the centre of the mesh's bounds
@@ -132,5 +133,12 @@ std::string check_render_light(const std::string& value);
 std::string check_render_camera(const std::string& value);
 std::string check_render_background(const std::string& value);
 int run_render(const RenderOptions& o);
+
+// vkbtf generate-mesh: the procedural vase (io/mesh_vase.hpp) as a .glb with a node transform.
+struct GenerateMeshOptions {
+  std::string out;
+  int around = 192, along = 96;
+};
+int run_generate_mesh(const GenerateMeshOptions& o);
 
 }  // namespace vkbtf::cli
