@@ -8,6 +8,9 @@
 #   out/leather-tiled.exr   a 256² tiling materialised as a compressed BTF, one image of it as PNG
 #   out/leather-torus.png   the tile set rendered on the built-in torus under two lights
 #   out/leather-sphere.exr  the compressed BTF on a sphere, linear HDR
+#   out/vase.glb            a procedural vase written as glTF by the project itself
+#   out/leather-vase.png    the tile set on the vase with render's defaults (framed, lit from the
+#                           camera's side, grey background), out/vase-render.json its report
 #   out/summary.txt         what `vkbtf info` says of the compressed file
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,5 +31,8 @@ $vkbtf render --material out/leather-tiles.exr --mesh builtin:torus --size 640x4
   --light dir:40,50,3 --light point:-2,2,1.5,6 --uv-scale 2 --out out/leather-torus.png
 $vkbtf render --material out/leather.exr --mesh builtin:sphere --size 256x256 --light dir:120,20,3 \
   --out out/leather-sphere.exr
+$vkbtf generate-mesh --out out/vase.glb
+$vkbtf render --material out/leather-tiles.exr --mesh out/vase.glb --size 480x640 --report out/vase-render.json \
+  --out out/leather-vase.png
 $vkbtf info out/leather.exr | tee out/summary.txt
 echo "main job: wrote the generated, compressed, synthesized, tiled and rendered leather into out/"
