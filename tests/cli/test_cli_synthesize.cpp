@@ -214,7 +214,7 @@ TEST_CASE("cli synthesize: a failure after the atlas is written (a picture canno
 }
 
 TEST_CASE("cli synthesize: with no options every built-in material at 64^2 and 128^2 synthesizes without a warning",
-          "[cli][synth]") {
+          "[cli][synth][gpu]") {
   test::ScratchDir dir("cli-synth-defaults");
   for (const int size : {64, 128})
     for (const char* material : {"knit", "leather", "pebbles", "weave"}) {
