@@ -55,8 +55,7 @@ Image display_image(const Image& linear, double exposure, const std::string& ton
 
 // The camera of --camera AZ,EL[,DIST|auto] and --target X,Y,Z: what is not given frames the
 // mesh's bounds (render/framing.hpp); the clip planes always follow the bounds.
-void frame_scene(const RenderOptions& o, const Mesh& mesh, render::SceneParams& scene) {
-  const render::SceneBounds bounds = render::mesh_bounds(mesh);
+void frame_scene(const RenderOptions& o, const render::SceneBounds& bounds, render::SceneParams& scene) {
   render::CameraParams& camera = scene.camera;
   camera.azimuth_deg = render::kFramingAzimuthDeg;
   camera.elevation_deg = render::kFramingElevationDeg;
@@ -81,8 +80,8 @@ void frame_scene(const RenderOptions& o, const Mesh& mesh, render::SceneParams& 
 
 // What render used, on stderr (unless -q) and in --report: the mesh, its bounds, the camera, the
 // lights and the coverage, with a warning when the mesh covers no pixel, under 1 % or all of them.
-void describe_render(const RenderOptions& o, const Mesh& mesh, const render::SceneParams& scene, const Image& image) {
-  const render::SceneBounds b = render::mesh_bounds(mesh);
+void describe_render(const RenderOptions& o, const Mesh& mesh, const render::SceneBounds& b,
+                     const render::SceneParams& scene, const Image& image) {
   const render::CameraParams& c = scene.camera;
   const double covered = render::coverage(image);
   const std::string warning = render::coverage_warning(covered);
@@ -182,7 +181,8 @@ int run_render(const RenderOptions& o) {
     const std::size_t x = o.size.find('x');
     scene.width = static_cast<std::uint32_t>(std::stoul(o.size.substr(0, x)));
     scene.height = static_cast<std::uint32_t>(std::stoul(o.size.substr(x + 1)));
-    frame_scene(o, mesh, scene);
+    const render::SceneBounds bounds = render::mesh_bounds(mesh);
+    frame_scene(o, bounds, scene);
     if (o.lights.empty()) scene.lights.push_back(render::default_light(scene.camera));
     for (const std::string& l : o.lights) scene.lights.push_back(light_of(l));
     VKBTF_CHECK(scene.lights.size() <= 4, "render: at most 4 lights, got " << scene.lights.size());
@@ -199,7 +199,7 @@ int run_render(const RenderOptions& o) {
     scene.shading = o.shading == "forward" ? render::SceneParams::Shading::Forward : render::SceneParams::Shading::Deferred;
     scene.background = {0.0f, 0.0f, 0.0f, 0.0f};  // alpha 0: the coverage is the alpha channel
     image = render::render_mesh_image(*ctx, material, mesh, scene);
-    describe_render(o, mesh, scene, image);
+    describe_render(o, mesh, bounds, scene, image);
   }
   AtomicOutput output(out);
   if (ext == ".exr") {
