@@ -1,13 +1,13 @@
 # Installs the engine as a CMake package: `find_package(vkbtf)` gives vkbtf::engine (the static
-# library, its public headers under include/vkbtf/ and the static vkbtf::shaders it links).
+# stage libraries, their public headers under include/vkbtf/ and the static vkbtf::shaders they link).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(VKBTF_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/vkbtf)
-set_target_properties(vkbtf_engine PROPERTIES EXPORT_NAME engine)
 set_target_properties(vkbtf_shaders PROPERTIES EXPORT_NAME shaders)
 
-install(TARGETS vkbtf_engine vkbtf_shaders EXPORT vkbtfTargets
+install(TARGETS vkbtf_engine vkbtf_core vkbtf_gpu vkbtf_io vkbtf_btf vkbtf_compress vkbtf_synth
+  vkbtf_render vkbtf_shaders EXPORT vkbtfTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Headers keep their engine/-relative paths ("btf/directions.hpp"); the generated headers and the
 # shader interface headers (included by engine headers by bare name) sit beside them. The

@@ -1,20 +1,31 @@
-# The engine library, vkbtf::engine: one folder per stage, each adding its sources here.
-add_library(vkbtf_engine STATIC)
-add_library(vkbtf::engine ALIAS vkbtf_engine)
-target_compile_options(vkbtf_engine PRIVATE ${VKBTF_WARNINGS})
-target_include_directories(vkbtf_engine PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/vkbtf>)
+# The engine: one static library per stage (vkbtf::core, ::gpu, ::io, ::btf, ::compress, ::synth,
+# ::render), each linking only the stages before it (docs/design.md §2), so a stage can include
+# only what the stages it depends on export. vkbtf::engine is all of them together.
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/vkbtf_version.hpp @ONLY)
-target_include_directories(vkbtf_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
-target_link_libraries(vkbtf_engine
-  PUBLIC Vulkan::Vulkan glm::glm Threads::Threads
-  PRIVATE vkbtf_shaders Eigen3::Eigen OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json)
+
+# vkbtf_add_stage(NAME): the static library vkbtf_NAME (vkbtf::NAME), its headers under engine/.
+function(vkbtf_add_stage name)
+  add_library(vkbtf_${name} STATIC)
+  add_library(vkbtf::${name} ALIAS vkbtf_${name})
+  set_target_properties(vkbtf_${name} PROPERTIES EXPORT_NAME ${name})
+  target_compile_options(vkbtf_${name} PRIVATE ${VKBTF_WARNINGS})
+  target_include_directories(vkbtf_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/engine>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/engine/generated>
+    $<INSTALL_INTERFACE:include>
+    $<INSTALL_INTERFACE:include/vkbtf>)
+endfunction()
 
 add_subdirectory(core)
 add_subdirectory(gpu)
-add_subdirectory(btf)
 add_subdirectory(io)
+add_subdirectory(btf)
 add_subdirectory(compress)
 add_subdirectory(synth)
 add_subdirectory(render)
+
+add_library(vkbtf_engine INTERFACE)
+add_library(vkbtf::engine ALIAS vkbtf_engine)
+set_target_properties(vkbtf_engine PROPERTIES EXPORT_NAME engine)
+target_link_libraries(vkbtf_engine INTERFACE
+  vkbtf_core vkbtf_gpu vkbtf_io vkbtf_btf vkbtf_compress vkbtf_synth vkbtf_render)

@@ -5,10 +5,11 @@ include(Catch)
 file(GLOB VKBTF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 list(FILTER VKBTF_TEST_SOURCES EXCLUDE REGEX "/install_consumer/")  # its own project
 list(SORT VKBTF_TEST_SOURCES)
+add_subdirectory(shaders)
 add_executable(vkbtf_tests main.cpp ${VKBTF_TEST_SOURCES})
 target_compile_options(vkbtf_tests PRIVATE ${VKBTF_WARNINGS})
 target_include_directories(vkbtf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vkbtf_tests PRIVATE vkbtf::engine vkbtf_shaders Catch2::Catch2 nlohmann_json::nlohmann_json
+target_link_libraries(vkbtf_tests PRIVATE vkbtf::engine vkbtf_shaders vkbtf_test_shaders Catch2::Catch2 nlohmann_json::nlohmann_json
   Eigen3::Eigen OpenEXR::OpenEXR PNG::PNG draco::draco meshoptimizer::meshoptimizer)
 add_dependencies(vkbtf_tests vkbtf vkbtf-viewer vkbtf-host-sample vkbtf_soak)
 target_compile_definitions(vkbtf_tests PRIVATE
@@ -46,3 +47,8 @@ add_test(NAME "vkbtf:install: find_package(vkbtf) consumer builds and runs"
     -DEXPECTED_VERSION=${PROJECT_VERSION}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/install_and_build.cmake)
 set_tests_properties("vkbtf:install: find_package(vkbtf) consumer builds and runs" PROPERTIES TIMEOUT 300)
+
+# The stage boundaries (docs/design.md §2): no stage includes a later stage's headers or another
+# stage's private ones.
+add_test(NAME "vkbtf:architecture: every stage includes only the stages it depends on"
+  COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine -P ${PROJECT_SOURCE_DIR}/cmake/CheckStageIncludes.cmake)

@@ -1,5 +1,7 @@
 # engine/btf: directions and samplings, the dataset interface, readers/writers, the generator.
-target_sources(vkbtf_engine PRIVATE
+vkbtf_add_stage(btf)
+target_link_libraries(vkbtf_btf PUBLIC vkbtf_gpu vkbtf_io PRIVATE vkbtf_shaders Eigen3::Eigen)
+target_sources(vkbtf_btf PRIVATE
   contact_sheet.cpp
   dataset.cpp
   dfmf.cpp

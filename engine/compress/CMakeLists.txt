@@ -1,6 +1,9 @@
 # engine/compress: per-view PCA (CPU and GPU kernels), the compressed file (writer, reader,
 # decompression as a dataset) and the error report.
-target_sources(vkbtf_engine PRIVATE
+vkbtf_add_stage(compress)
+target_link_libraries(vkbtf_compress PUBLIC vkbtf_btf
+  PRIVATE vkbtf_shaders Eigen3::Eigen OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
+target_sources(vkbtf_compress PRIVATE
   compress_btf.cpp
   compressed_file.cpp
   compressed_summary.cpp

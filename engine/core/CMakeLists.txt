@@ -1,5 +1,7 @@
 # engine/core: errors, atomic outputs, progress reporting, the image type.
-target_sources(vkbtf_engine PRIVATE
+vkbtf_add_stage(core)
+target_link_libraries(vkbtf_core PUBLIC Threads::Threads)
+target_sources(vkbtf_core PRIVATE
   atomic_output.cpp
   progress.cpp
   resources.cpp)

@@ -1,5 +1,7 @@
 # engine/gpu: Vulkan instance/device, memory, upload/readback, pipelines, descriptors, timestamps.
-target_sources(vkbtf_engine PRIVATE
+vkbtf_add_stage(gpu)
+target_link_libraries(vkbtf_gpu PUBLIC vkbtf_core Vulkan::Vulkan glm::glm PRIVATE vkbtf_shaders)
+target_sources(vkbtf_gpu PRIVATE
   barriers.cpp
   buffer.cpp
   context.cpp

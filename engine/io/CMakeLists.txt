@@ -1,5 +1,8 @@
 # engine/io: images (PNG, JPEG, EXR, Radiance HDR), meshes (built-in, glTF), JSON reports.
-target_sources(vkbtf_engine PRIVATE
+vkbtf_add_stage(io)
+target_link_libraries(vkbtf_io PUBLIC vkbtf_core glm::glm
+  PRIVATE OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json)
+target_sources(vkbtf_io PRIVATE
   exr_header_check.cpp
   exr_io.cpp
   image_common.cpp
@@ -9,7 +12,7 @@ target_sources(vkbtf_engine PRIVATE
   rgbe.cpp
   srgb.cpp
   stb_image_impl.cpp)
-target_sources(vkbtf_engine PRIVATE
+target_sources(vkbtf_io PRIVATE
   gltf_accessor.cpp
   gltf_document.cpp
   gltf_extensions.cpp
@@ -22,4 +25,4 @@ target_sources(vkbtf_engine PRIVATE
   mesh_common.cpp
   mesh_tangents.cpp)
 # glTF decompression: Draco (KHR_draco_mesh_compression) and meshoptimizer (EXT_meshopt_compression).
-target_link_libraries(vkbtf_engine PRIVATE draco::draco meshoptimizer::meshoptimizer)
+target_link_libraries(vkbtf_io PRIVATE draco::draco meshoptimizer::meshoptimizer)

@@ -1,6 +1,9 @@
 # engine/render: direction triangulations and lookup cubemaps (CPU side), the GPU material, the
 # BTF renderer and headless rendering.
-target_sources(vkbtf_engine PRIVATE
+vkbtf_add_stage(render)
+target_link_libraries(vkbtf_render PUBLIC vkbtf_synth
+  PRIVATE vkbtf_shaders Eigen3::Eigen nlohmann_json::nlohmann_json Qhull::qhull_r)
+target_sources(vkbtf_render PRIVATE
   deferred.cpp
   direction_lookup.cpp
   direction_triangulation.cpp
@@ -11,4 +14,3 @@ target_sources(vkbtf_engine PRIVATE
   material_gpu.cpp
   physical_scale.cpp
   renderer.cpp)
-target_link_libraries(vkbtf_engine PRIVATE Qhull::qhull_r)

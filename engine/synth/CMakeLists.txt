@@ -1,7 +1,10 @@
 # engine/synth: Wang-tile synthesis (docs/design.md §5): feature space and overlap error, tile geometry,
 # Dijkstra seams, diamond-set search, tile assembly, the Wei atlas, tilings and quality metrics,
 # the tile-set file, and the whole stage (synthesize) with its report and pictures.
-target_sources(vkbtf_engine PRIVATE
+vkbtf_add_stage(synth)
+target_link_libraries(vkbtf_synth PUBLIC vkbtf_compress
+  PRIVATE vkbtf_shaders Eigen3::Eigen OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
+target_sources(vkbtf_synth PRIVATE
   atlas.cpp
   compressed_features.cpp
   edge_strips.cpp

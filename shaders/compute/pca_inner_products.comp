@@ -9,10 +9,10 @@
 #version 460
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
-#include "dispatch_grid.h"
 #include "pca_interface.h"
+#define VKBTF_LOCAL_SIZE_X 64
+#include "dispatch_grid.h"
 
-layout(local_size_x = 64) in;
 layout(set = 0, binding = 0) uniform samplerBuffer columns_a;
 layout(set = 0, binding = 1) uniform samplerBuffer columns_b;
 layout(std430, set = 0, binding = 2) writeonly buffer Partials { float partials[]; };

@@ -7,10 +7,10 @@
 #version 460
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
-#include "dispatch_grid.h"
 #include "synth_overlap_interface.h"
+#define VKBTF_LOCAL_SIZE_X SYNTH_OVERLAP_LOCAL_SIZE
+#include "dispatch_grid.h"
 
-layout(local_size_x = SYNTH_OVERLAP_LOCAL_SIZE) in;
 // Feature part: texel t, chunk j at element t * p.chunks + j.
 layout(set = 0, binding = 0) uniform samplerBuffer features;
 // Per (quadrant, band texel): texel-index offsets from the horizontal (x) and vertical (y) centre.

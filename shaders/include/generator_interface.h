@@ -10,7 +10,7 @@ VKBTF_INTERFACE_BEGIN
 
 // Frames are ivec4(origin column, origin row, width, height): the absolute texel (column, row)
 // of index (0, 0) and the size. Texel (c, r) of the image has its centre at (c + 0.5, r + 0.5).
-VKBTF_STRUCT GenPush {
+struct GenPush {
   ivec4 lattice;    // the surface lattice (heights and attributes)
   ivec4 grid;       // the direct grid (visibility, direct radiance): receivers grown by the bounce margin
   ivec4 receivers;  // the receiver grid (indirect irradiance): the image grown by the view margin
@@ -25,7 +25,7 @@ VKBTF_ASSERT_SIZE(GenPush, 128);
 
 // What the view ray sees at one output texel: the surface attributes interpolated at the hit,
 // with the shading frame and n·v finished once per view.
-VKBTF_STRUCT GenHit {
+struct GenHit {
   vec4 albedo_ks;  // albedo RGB, glossy weight
   vec4 normal_u;   // unit normal (sample frame), hit column (absolute, continuous)
   vec4 tangent_r;  // unit tangent perpendicular to the normal, hit row

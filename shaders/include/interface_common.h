@@ -10,12 +10,12 @@ using glm::vec2; using glm::vec4; using glm::ivec2; using glm::ivec4; using glm:
 }
 #define VKBTF_INTERFACE_BEGIN namespace vkbtf::gpu_interface {
 #define VKBTF_INTERFACE_END }
-#define VKBTF_STRUCT struct
+#define struct struct
 #define VKBTF_ASSERT_SIZE(T, n) static_assert(sizeof(T) == (n), #T " size differs from its GLSL layout")
 #else
 #define VKBTF_INTERFACE_BEGIN
 #define VKBTF_INTERFACE_END
-#define VKBTF_STRUCT struct
+#define struct struct
 #define VKBTF_ASSERT_SIZE(T, n)
 #endif
 #endif

@@ -6,7 +6,7 @@
 #define VKBTF_PCA_TILE 8u        // columns per tile side: a group computes 8 × 8 inner products (fixed by the shader)
 #define VKBTF_PCA_GROUP_SIZE 64u // invocations per work group
 VKBTF_INTERFACE_BEGIN
-VKBTF_STRUCT PcaInnerPush {
+struct PcaInnerPush {
   uint texels_per_column;  // Q = ceil(P / 4); column c occupies texels [c·Q, (c+1)·Q)
   uint columns_a;          // columns in texel buffer a
   uint columns_b;          // columns in texel buffer b

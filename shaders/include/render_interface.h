@@ -35,7 +35,7 @@ VKBTF_INTERFACE_BEGIN
 #define VKBTF_LIGHT_DIRECTIONAL 0u
 #define VKBTF_LIGHT_POINT 1u
 
-VKBTF_STRUCT RenderFrame {
+struct RenderFrame {
   mat4 view_projection;  // world -> clip
   mat4 model;            // object -> world (normals use its upper 3x3; no non-uniform scale)
   vec4 camera_position;  // world; w = 1: a position, w = 0: unit direction towards the camera (orthographic)

@@ -8,7 +8,7 @@
 #define SYNTH_OVERLAP_GROUPS_PER_SET 4
 #define SYNTH_OVERLAP_SUMS_PER_GROUP 2
 VKBTF_INTERFACE_BEGIN
-VKBTF_STRUCT SynthOverlapPush {
+struct SynthOverlapPush {
   uint groups;      // work groups with work: sets of the batch * SYNTH_OVERLAP_GROUPS_PER_SET
   uint band_size;   // texel pairs per overlap (TileGeometry::band().size())
   uint chunks;      // RGBA chunks per texel in the bound feature part

@@ -14,7 +14,7 @@
 #include "gpu/timestamps.hpp"
 #include "gpu_test_context.hpp"
 #include "gpu_test_interface.h"
-#include "vkbtf_shaders.hpp"
+#include "vkbtf_test_shaders.hpp"
 
 using namespace vkbtf::gpu;
 

@@ -11,7 +11,7 @@
 #include "gpu/pipeline.hpp"
 #include "gpu_test_context.hpp"
 #include "gpu_test_interface.h"
-#include "vkbtf_shaders.hpp"
+#include "vkbtf_test_shaders.hpp"
 
 using namespace vkbtf::gpu;
 

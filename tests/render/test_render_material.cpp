@@ -19,7 +19,7 @@
 #include "support.hpp"
 #include "synth/atlas.hpp"
 #include "synth/tiling.hpp"
-#include "vkbtf_shaders.hpp"
+#include "vkbtf_test_shaders.hpp"
 
 using namespace vkbtf;
 using namespace vkbtf::render;

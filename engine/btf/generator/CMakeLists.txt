@@ -1,5 +1,5 @@
 # engine/btf/generator: procedural materials, the CPU reference and the GPU backend of `vkbtf generate`.
-target_sources(vkbtf_engine PRIVATE
+target_sources(vkbtf_btf PRIVATE
   generator.cpp
   gpu_generator.cpp
   layout.cpp

@@ -3,7 +3,7 @@
 #define VKBTF_RENDER_TEST_INTERFACE_H
 #include "interface_common.h"
 VKBTF_INTERFACE_BEGIN
-VKBTF_STRUCT RenderTestHashPush {
+struct RenderTestHashPush {
   uint count;
   uint seed32;
 };

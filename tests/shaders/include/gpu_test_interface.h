@@ -3,23 +3,23 @@
 #define VKBTF_GPU_TEST_INTERFACE_H
 #include "interface_common.h"
 VKBTF_INTERFACE_BEGIN
-VKBTF_STRUCT GpuTestTexelPush {
+struct GpuTestTexelPush {
   uint count;
   float scale;
 };
 VKBTF_ASSERT_SIZE(GpuTestTexelPush, 8);
-VKBTF_STRUCT GpuTestGridPush {
+struct GpuTestGridPush {
   uint count;
 };
 VKBTF_ASSERT_SIZE(GpuTestGridPush, 4);
-VKBTF_STRUCT GpuTestSamplePush {
+struct GpuTestSamplePush {
   uint width;
   uint height;
   float layer;
   float lod;
 };
 VKBTF_ASSERT_SIZE(GpuTestSamplePush, 16);
-VKBTF_STRUCT GpuTestTrianglePush {
+struct GpuTestTrianglePush {
   vec4 color;
   float depth;
   float pad0;

@@ -2,7 +2,7 @@
 // compare it with engine/synth/tiling.cpp bit for bit: (horizontal colour, vertical colour, atlas
 // cell column, atlas cell row) per coordinate pair.
 #version 460
-layout(local_size_x = 64) in;  // before dispatch_grid.h, which reads gl_WorkGroupSize
+#define VKBTF_LOCAL_SIZE_X 64
 #include "dispatch_grid.h"
 #include "render_test_interface.h"
 #include "render_tiling.h"

@@ -3,7 +3,7 @@
 #define VKBTF_FILL_INTERFACE_H
 #include "interface_common.h"
 VKBTF_INTERFACE_BEGIN
-VKBTF_STRUCT FillPush {
+struct FillPush {
   uint count;
   float value;
 };

@@ -1,0 +1,41 @@
+# The stage boundaries of docs/design.md §2, checked on the sources: `cmake -DENGINE_DIR=engine -P
+# CheckStageIncludes.cmake` fails when a file of one stage includes a header of a stage it does not
+# depend on (a later stage, or one beside it), or a header another stage keeps to itself. Run as
+# a test; the stage libraries' link dependencies (engine/*/CMakeLists.txt) say the same for symbols.
+cmake_minimum_required(VERSION 3.25)
+if(NOT ENGINE_DIR)
+  message(FATAL_ERROR "usage: cmake -DENGINE_DIR=<engine folder> -P CheckStageIncludes.cmake")
+endif()
+# Each stage and the stages it may include (itself included).
+set(allowed_core core)
+set(allowed_gpu core gpu)
+set(allowed_io core io)
+set(allowed_btf core gpu io btf)
+set(allowed_compress core gpu io btf compress)
+set(allowed_synth core gpu io btf compress synth)
+set(allowed_render core gpu io btf compress synth render)
+# Headers a stage keeps to itself (its kernels and parsers' internals).
+set(private_headers compress/pca_kernels.hpp io/gltf_document.hpp io/gltf_draco.hpp io/gltf_assembly.hpp)
+
+set(problems "")
+foreach(stage core gpu io btf compress synth render)
+  file(GLOB_RECURSE files ${ENGINE_DIR}/${stage}/*.hpp ${ENGINE_DIR}/${stage}/*.cpp ${ENGINE_DIR}/${stage}/*.inl)
+  foreach(f ${files})
+    file(STRINGS ${f} lines REGEX "^#include \"[a-z_]+/")
+    foreach(line ${lines})
+      string(REGEX MATCH "\"([a-z_]+)/([^\"]+)\"" _ "${line}")
+      set(target_stage ${CMAKE_MATCH_1})
+      set(header ${CMAKE_MATCH_1}/${CMAKE_MATCH_2})
+      file(RELATIVE_PATH rel ${ENGINE_DIR} ${f})
+      if(NOT target_stage IN_LIST allowed_${stage})
+        string(APPEND problems "  ${rel}: includes ${header}, but ${stage} does not depend on ${target_stage}\n")
+      elseif(NOT target_stage STREQUAL stage AND header IN_LIST private_headers)
+        string(APPEND problems "  ${rel}: includes ${header}, which ${target_stage} keeps to itself\n")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(problems)
+  message(FATAL_ERROR "stage boundaries crossed:\n${problems}")
+endif()
+message(STATUS "stage boundaries hold")
