@@ -28,10 +28,6 @@ Progress::Progress(std::string label, std::size_t total, std::string unit, bool 
 
 Progress::~Progress() { finish(); }
 
-double Progress::elapsed_seconds() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-}
-
 void Progress::advance(std::size_t n) {
   done_.fetch_add(n);
   if (quiet_) return;

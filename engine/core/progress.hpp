@@ -20,7 +20,6 @@ class Progress {
   void advance(std::size_t n = 1);
   void finish();  // prints the final line (also done by the destructor)
 
-  [[nodiscard]] double elapsed_seconds() const;
   [[nodiscard]] std::size_t done() const { return done_.load(); }
 
   // Globally silence every Progress (tests, --quiet).

@@ -18,8 +18,6 @@ void barrier_transfer_to_compute(VkCommandBuffer cmd);
 void barrier_transfer_to_host(VkCommandBuffer cmd);
 // Compute-shader writes -> host reads (of a mapped buffer).
 void barrier_compute_to_host(VkCommandBuffer cmd);
-// Compute-shader writes -> vertex input and vertex/fragment shader reads.
-void barrier_compute_to_graphics(VkCommandBuffer cmd);
 // Every earlier write -> every later read and write (coarse, for one-shot transfers).
 void barrier_all(VkCommandBuffer cmd);
 

@@ -188,7 +188,7 @@ TEST_CASE("generator lighting: measured light leaves a fraction of the direct mo
     // Knit, leather and pebbles keep under a sixth of them; the weave (its gaps have albedo 0.03) 1.7× fewer.
     CHECK(nb.measured.mean() < nb.direct.mean() / (name == "weave" ? 1.6 : 6.0));
   }
-  // Where no texel is structurally black, the issue's target holds in every image.
+  // Where no texel is structurally black, at most 5 % of texels are near black in every image.
   CHECK(near_black_at_grazing_lights("pebbles").measured.max() <= 0.05);
 }
 

@@ -22,10 +22,5 @@ struct CellularResult {
 };
 [[nodiscard]] CellularResult cellular(double x, double y, std::uint32_t seed, std::uint32_t salt);
 
-[[nodiscard]] inline double smoothstep(double e0, double e1, double x) {
-  double t = (x - e0) / (e1 - e0);
-  t = t < 0 ? 0 : (t > 1 ? 1 : t);
-  return t * t * (3 - 2 * t);
-}
 
 }  // namespace vkbtf::generator
