@@ -18,6 +18,7 @@
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/exit_codes.hpp"
 #include "core/progress.hpp"
 #include "core/resources.hpp"
 #include "gpu/context.hpp"
@@ -203,7 +204,9 @@ int run(const Settings& s) {
   std::fputs(text.c_str(), stdout);
   if (!s.json_path.empty()) write_file_atomically(s.json_path, text.data(), text.size());
   for (const std::string& f : failures) std::fprintf(stderr, "vkbtf_soak: FAIL: %s\n", f.c_str());
-  return failures.empty() ? 0 : 1;
+  // Validation messages exit 3 as in every vkbtf program (docs/design.md §2); other failures 1.
+  if (validation != 0) return kExitValidation;
+  return failures.empty() ? kExitOk : kExitFailure;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "compress/compressed_file.hpp"
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/exit_codes.hpp"
 #include "gpu/context.hpp"
 #include "gpu/vk_check.hpp"
 #include "io/image_io.hpp"
@@ -412,7 +413,7 @@ int run_viewer(const ViewerOptions& o) {
   ctx.reset();
   glfwDestroyWindow(window);
   if (validation) std::printf("validation messages: %zu\n", validation_count);
-  return validation && validation_count > 0 ? 3 : 0;
+  return validation && validation_count > 0 ? kExitValidation : kExitOk;
 }
 
 }  // namespace vkbtf::viewer

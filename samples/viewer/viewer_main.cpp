@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/exit_codes.hpp"
 #include "viewer_app.hpp"
 
 int main(int argc, char** argv) {
@@ -36,23 +37,29 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"cosine", "paper"}));
   bool no_vsync = false;
   app.add_flag("--no-vsync", no_vsync, "present with mailbox/immediate mode when available");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version print and exit 0; every other parse error is a usage error (exit 2).
+    const int rc = app.exit(e);
+    return rc == 0 ? vkbtf::kExitOk : vkbtf::kExitUsage;
+  }
   o.vsync = !no_vsync;
   o.deferred = shading == "deferred";
   o.paper_light_blend = light_blend == "paper";
   if (!resize.empty() && (std::sscanf(resize.c_str(), "%ux%u", &o.resize_width, &o.resize_height) != 2 ||
                           o.resize_width < 16 || o.resize_height < 16 || o.frames == 0)) {
     std::fprintf(stderr, "vkbtf-viewer: --resize-to must be WxH (at least 16x16) and needs --frames N\n");
-    return 2;
+    return vkbtf::kExitUsage;
   }
   if (!o.screenshot.empty() && o.frames == 0) {
     std::fprintf(stderr, "vkbtf-viewer: --screenshot needs --frames N\n");
-    return 2;
+    return vkbtf::kExitUsage;
   }
   try {
     return vkbtf::viewer::run_viewer(o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vkbtf-viewer: %s\n", e.what());
-    return 1;
+    return vkbtf::kExitFailure;
   }
 }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "compress/compressed_file.hpp"
+#include "core/exit_codes.hpp"
 #include "io/image_io.hpp"
 #include "io/srgb.hpp"
 #include "render/render_test_support.hpp"
@@ -91,4 +92,17 @@ TEST_CASE("viewer: without xvfb-run the viewer test is skipped, or fails when VK
   CHECK(required.signal == 0);
   CHECK(required.exit_code != 0);
   CHECK(required.out.find("VKBTF_REQUIRE_XVFB=1 requires the viewer test") != std::string::npos);
+}
+
+TEST_CASE("viewer: usage errors exit 2 before any window or device, --help exits 0", "[viewer]") {
+  // Parsing happens before GLFW or Vulkan start, so these need no display.
+  const test::CliResult unknown = test::run_program(VKBTF_VIEWER_PATH, {"--no-such-option"});
+  CHECK(unknown.exit_code == kExitUsage);
+  const test::CliResult bad_value = test::run_program(VKBTF_VIEWER_PATH, {"--shading", "sideways"});
+  CHECK(bad_value.exit_code == kExitUsage);
+  const test::CliResult bad_resize = test::run_program(VKBTF_VIEWER_PATH, {"--material", VKBTF_VIEWER_PATH, "--resize-to", "12by7", "--frames", "3"});
+  CHECK(bad_resize.exit_code == kExitUsage);
+  CHECK(bad_resize.err.find("--resize-to") != std::string::npos);
+  const test::CliResult help = test::run_program(VKBTF_VIEWER_PATH, {"--help"});
+  CHECK(help.exit_code == kExitOk);
 }
