@@ -14,7 +14,10 @@ SANITIZE_GPU=${SANITIZE_GPU:-1}
 
 start=$(date +%s)
 rm -rf "$BUILD"
-cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVKBTF_SANITIZE=ON -DVKBTF_WERROR=ON >/dev/null
+# Line tables only (-g1): the sanitizers' stack traces keep file and line, and the build is about a
+# third faster than with full debug information.
+cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVKBTF_SANITIZE=ON -DVKBTF_WERROR=ON \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" >/dev/null
 cmake --build "$BUILD" -j"$JOBS"
 built=$(date +%s)
 
