@@ -9,24 +9,20 @@ set_target_properties(vkbtf_shaders PROPERTIES EXPORT_NAME shaders)
 install(TARGETS vkbtf_engine vkbtf_core vkbtf_gpu vkbtf_io vkbtf_btf vkbtf_compress vkbtf_synth
   vkbtf_render vkbtf_shaders EXPORT vkbtfTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# Headers keep their engine/-relative paths ("btf/directions.hpp"); the generated headers and the
-# shader interface headers (included by engine headers by bare name) sit beside them. The
-# engine-internal headers that include OpenEXR, Eigen or nlohmann-json (private dependencies: a consumer gets no
-# include path for them) are not installed; the install test compiles every installed header.
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/ DESTINATION include/vkbtf
-  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.inl"
-  PATTERN "layer_parts.hpp" EXCLUDE
-  PATTERN "weights_part.hpp" EXCLUDE
-  PATTERN "pca_kernels.hpp" EXCLUDE
-  PATTERN "gltf_document.hpp" EXCLUDE
-  PATTERN "gltf_draco.hpp" EXCLUDE
-  PATTERN "gltf_assembly.hpp" EXCLUDE)
-install(FILES
-  ${PROJECT_BINARY_DIR}/engine/generated/vkbtf_version.hpp
-  ${PROJECT_BINARY_DIR}/shaders/generated/vkbtf_shaders.hpp
-  DESTINATION include/vkbtf)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/include/ DESTINATION include/vkbtf
-  FILES_MATCHING PATTERN "*.h")
+# Headers: PREFIX/include/vkbtf/<stage>/… with their includes rewritten to "vkbtf/…"
+# (cmake/InstallHeaders.cmake), so the package's include root is PREFIX/include alone. The generated
+# headers and the shader interface headers sit in include/vkbtf/. The engine-internal headers that
+# include OpenEXR, Eigen or nlohmann-json (private dependencies: a consumer gets no include path
+# for them) are not installed; the install test compiles every installed header.
+set(VKBTF_PRIVATE_HEADERS layer_parts.hpp weights_part.hpp pca_kernels.hpp gltf_document.hpp gltf_draco.hpp
+  gltf_assembly.hpp)
+install(CODE "
+  set(ENGINE_DIR \"${PROJECT_SOURCE_DIR}/engine\")
+  set(SHADER_INCLUDE_DIR \"${PROJECT_SOURCE_DIR}/shaders/include\")
+  set(GENERATED_HEADERS \"${PROJECT_BINARY_DIR}/engine/generated/vkbtf_version.hpp;${PROJECT_BINARY_DIR}/shaders/generated/vkbtf_shaders.hpp\")
+  set(EXCLUDED \"${VKBTF_PRIVATE_HEADERS}\")
+  set(DESTINATION \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_INCLUDEDIR}/vkbtf\")
+  include(\"${CMAKE_CURRENT_LIST_DIR}/InstallHeaders.cmake\")")
 
 install(EXPORT vkbtfTargets NAMESPACE vkbtf:: DESTINATION ${VKBTF_INSTALL_CMAKEDIR})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/vkbtfConfig.cmake.in

@@ -2,6 +2,10 @@
 # ::render), each linking only the stages before it (docs/design.md §2), so a stage can include
 # only what the stages it depends on export. vkbtf::engine is all of them together.
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/vkbtf_version.hpp @ONLY)
+# In the build tree a host's `#include <vkbtf/render/renderer.hpp>` works as with the installed
+# package (cmake/InstallHeaders.cmake): include_root/vkbtf is a link to engine/.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include_root)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/engine ${PROJECT_BINARY_DIR}/include_root/vkbtf SYMBOLIC)
 
 # vkbtf_add_stage(NAME): the static library vkbtf_NAME (vkbtf::NAME), its headers under engine/.
 function(vkbtf_add_stage name)
@@ -12,8 +16,8 @@ function(vkbtf_add_stage name)
   target_include_directories(vkbtf_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/engine>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/engine/generated>
-    $<INSTALL_INTERFACE:include>
-    $<INSTALL_INTERFACE:include/vkbtf>)
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include_root>
+    $<INSTALL_INTERFACE:include>)
 endfunction()
 
 add_subdirectory(core)

@@ -11,19 +11,20 @@
 #include <string>
 #include <vector>
 
-#include "compress/compressed_file.hpp"
-#include "core/atomic_output.hpp"
-#include "core/error.hpp"
-#include "gpu/context.hpp"
-#include "gpu/pipeline_cache.hpp"
+#include <vkbtf/compress/compressed_file.hpp>
+#include <vkbtf/core/atomic_output.hpp>
+#include <vkbtf/core/error.hpp>
+#include <vkbtf/gpu/context.hpp>
+#include <vkbtf/gpu/pipeline_cache.hpp>
+#include <vkbtf/io/image_io.hpp>
+#include <vkbtf/io/mesh.hpp>
+#include <vkbtf/io/srgb.hpp>
+#include <vkbtf/render/headless.hpp>
+#include <vkbtf/render/renderer.hpp>
+#include <vkbtf/synth/tileset_file.hpp>
+
 #include "host_device.hpp"
 #include "host_ground.hpp"
-#include "io/image_io.hpp"
-#include "io/mesh.hpp"
-#include "io/srgb.hpp"
-#include "render/headless.hpp"
-#include "render/renderer.hpp"
-#include "synth/tileset_file.hpp"
 
 namespace {
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "btf/directions.hpp"
-#include "btf/generator/generator.hpp"
-#include "core/error.hpp"
-#include "vkbtf_version.hpp"
+#include "vkbtf/btf/directions.hpp"
+#include "vkbtf/btf/generator/generator.hpp"
+#include "vkbtf/core/error.hpp"
+#include "vkbtf/vkbtf_version.hpp"
 
 int main() {
   try {
