@@ -1,6 +1,6 @@
 # The command-line program `vkbtf`, the viewer (viewer/) and the sample host (host_sample/).
 # The command-line definition (CLI11, heavy) is its own library so that a fuzz target can parse alone.
-add_library(vkbtf_cli_app STATIC vkbtf/cli_app.cpp vkbtf/render_arguments.cpp)
+add_library(vkbtf_cli_app STATIC vkbtf/cli_app.cpp)
 target_compile_options(vkbtf_cli_app PRIVATE ${VKBTF_WARNINGS})
 target_include_directories(vkbtf_cli_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/vkbtf)
 target_link_libraries(vkbtf_cli_app PUBLIC vkbtf::engine CLI11::CLI11)

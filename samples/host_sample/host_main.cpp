@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "app/arguments.hpp"
+#include "app/material_file.hpp"
 #include "compress/compressed_file.hpp"
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
@@ -45,9 +47,10 @@ Args parse(int argc, char** argv) {
     else if (k == "--out") a.out = v;
     else if (k == "--pipeline-cache") a.cache = v;
     else if (k == "--size") {
-      if (std::sscanf(v.c_str(), "%ux%u", &a.width, &a.height) != 2 || a.width == 0 || a.height == 0 ||
-          a.width > 8192 || a.height > 8192)
+      int w = 0, h = 0;
+      if (!vkbtf::app::parse_size(v, w, h) || w <= 0 || h <= 0 || w > 8192 || h > 8192)
         throw std::invalid_argument("--size must be WxH, got " + v);
+      a.width = static_cast<std::uint32_t>(w), a.height = static_cast<std::uint32_t>(h);
     } else {
       throw std::invalid_argument("unknown option " + k);
     }
@@ -75,12 +78,6 @@ void barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkIm
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-vkbtf::render::MaterialGpu open_material(const vkbtf::gpu::Context& ctx, const std::string& path) {
-  if (vkbtf::synth::is_tile_set_file(path))
-    return vkbtf::render::MaterialGpu::from_tile_set(ctx, vkbtf::synth::TileSet(path));
-  return vkbtf::render::MaterialGpu::from_compressed(ctx, vkbtf::CompressedBtf(path));
-}
-
 // Everything drawn with vkbtf, on the host's device; returns the target's RGBA8 sRGB texels.
 std::vector<std::uint8_t> draw_frame(const host::HostDevice& dev, const Args& args) {
   vkbtf::gpu::ExternalDevice external;
@@ -96,7 +93,7 @@ std::vector<std::uint8_t> draw_frame(const host::HostDevice& dev, const Args& ar
   vkbtf::gpu::PipelineCache cache = args.cache.empty() ? vkbtf::gpu::PipelineCache(*ctx)
                                                        : vkbtf::gpu::PipelineCache::load(*ctx, args.cache);
   if (!args.cache.empty()) std::printf("%s\n", cache.load_note().c_str());
-  const vkbtf::render::MaterialGpu material = open_material(*ctx, args.material);
+  const vkbtf::render::MaterialGpu material = vkbtf::app::upload_material(*ctx, vkbtf::app::open_material_file(args.material));
   vkbtf::render::RendererOptions options;
   options.color_format = kColor;
   options.depth_format = kDepth;

@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/arguments.hpp"
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
@@ -55,10 +56,9 @@ bool parse_settings(int argc, char** argv, Settings& s, std::string& problem) {
     const std::string v = argv[++i];
     char* end = nullptr;
     if (a == "--size") {
-      unsigned w = 0, h = 0;
-      char tail = 0;
-      if (std::sscanf(v.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0) return problem = "--size must be WxH", false;
-      s.width = w, s.height = h;
+      int w = 0, h = 0;
+      if (!vkbtf::app::parse_size(v, w, h) || w <= 0 || h <= 0) return problem = "--size must be WxH", false;
+      s.width = static_cast<unsigned>(w), s.height = static_cast<unsigned>(h);
     } else if (a == "--json") {
       s.json_path = v;
     } else if (a == "--rss-margin-mib") {

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <memory>
 
+#include "app/material_file.hpp"
 #include "compress/compressed_file.hpp"
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
@@ -35,16 +36,6 @@ namespace {
 
 constexpr std::uint32_t kOverlayScale = 3;
 constexpr std::uint32_t kOverlayMaxBytes = 64 * 1024 * 4;
-
-render::MaterialGpu open_material(const gpu::Context& ctx, const std::string& path) {
-  if (synth::is_tile_set_file(path)) return render::MaterialGpu::from_tile_set(ctx, synth::TileSet(path));
-  if (!is_compressed_file(path)) {
-    const std::string damage = openexr_damage(path);  // a truncated or corrupt OpenEXR file says so
-    if (!damage.empty()) throw Error(damage);
-    throw file_error(path, "not a vkbtf compressed BTF or tile set (vkbtf.kind = compressed | tileset)");
-  }
-  return render::MaterialGpu::from_compressed(ctx, CompressedBtf(path));
-}
 
 // What the GLFW callbacks change; read by the loop.
 struct Input {
@@ -200,7 +191,7 @@ int run_viewer(const ViewerOptions& o) {
     };
     make_deferred();
     std::vector<render::MaterialGpu> materials;
-    for (const std::string& m : o.materials) materials.push_back(open_material(*ctx, m));
+    for (const std::string& m : o.materials) materials.push_back(app::upload_material(*ctx, app::open_material_file(m)));
     std::vector<render::MeshGpu> meshes;
     std::vector<render::SceneBounds> bounds;
     for (const std::string& m : o.meshes) {

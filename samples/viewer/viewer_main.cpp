@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "app/arguments.hpp"
 #include "core/error.hpp"
 #include "viewer_app.hpp"
 
@@ -40,11 +41,13 @@ int main(int argc, char** argv) {
   o.vsync = !no_vsync;
   o.deferred = shading == "deferred";
   o.paper_light_blend = light_blend == "paper";
-  if (!resize.empty() && (std::sscanf(resize.c_str(), "%ux%u", &o.resize_width, &o.resize_height) != 2 ||
-                          o.resize_width < 16 || o.resize_height < 16 || o.frames == 0)) {
+  int resize_w = 0, resize_h = 0;
+  if (!resize.empty() && (!vkbtf::app::parse_size(resize, resize_w, resize_h) || resize_w < 16 || resize_h < 16 ||
+                          o.frames == 0)) {
     std::fprintf(stderr, "vkbtf-viewer: --resize-to must be WxH (at least 16x16) and needs --frames N\n");
     return 2;
   }
+  o.resize_width = static_cast<std::uint32_t>(resize_w), o.resize_height = static_cast<std::uint32_t>(resize_h);
   if (!o.screenshot.empty() && o.frames == 0) {
     std::fprintf(stderr, "vkbtf-viewer: --screenshot needs --frames N\n");
     return 2;

@@ -5,6 +5,10 @@
 #include <filesystem>
 #include <memory>
 
+#include "app/arguments.hpp"
+#include "app/compress_command.hpp"
+#include "app/display.hpp"
+#include "app/material_file.hpp"
 #include "btf/dfmf.hpp"
 #include "btf/image_folder.hpp"
 #include "commands.hpp"
@@ -26,40 +30,10 @@ namespace vkbtf::cli {
 
 namespace {
 
-Direction parse_direction(const std::string& text, const char* what) {
-  double theta = 0, phi = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%lf,%lf%c", &theta, &phi, &tail) != 2 || !std::isfinite(theta) || !std::isfinite(phi))
-    throw Error(std::string("--") + what + " '" + text + "': expected THETA,PHI in degrees");
-  return {theta, phi};
-}
-
-std::string describe(const Direction& d) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%g,%g", d.theta_deg, d.phi_deg);
-  return b;
-}
-
-std::size_t match_direction(const DirectionSet& set, const Direction& want, const fs::path& file, const char* what) {
-  if (auto i = set.find(want.theta_deg, want.phi_deg, 0.05)) return *i;
-  throw file_error(file, std::string("has no sampled ") + what + " direction at " + describe(want) +
-                             " (within 0.05°); the nearest is " + describe(set[set.nearest(want)]));
-}
-
 ImageFolderFormat folder_format(const std::string& f) {
   if (f == "png") return ImageFolderFormat::Png8;
   if (f == "png16") return ImageFolderFormat::Png16;
   return ImageFolderFormat::Exr32;
-}
-
-// Writes one image by the output's extension (.png 8-bit sRGB, .exr 32-bit float), atomically.
-void write_image_by_extension(const fs::path& out, const Image& image) {
-  const std::string ext = out.extension().string();
-  if (ext != ".png" && ext != ".exr") throw file_error(out, "unknown image extension (expected .png or .exr)");
-  AtomicOutput file(out);
-  if (ext == ".png") write_png(file.temp_path(), image, 8, 6);
-  else write_exr(file.temp_path(), image, false);
-  file.commit();
 }
 
 // Streams every view of `source` into `sink`, with progress.
@@ -74,26 +48,6 @@ void copy_views(BtfSource& source, BtfSink& sink, const std::string& label) {
   sink.finish();
 }
 
-CompressReport compress_to(BtfSource& source, const fs::path& input, const fs::path& out, int components,
-                           const std::string& backend, const std::string& storage) {
-  CompressOptions opts;
-  opts.components = components;
-  opts.storage = storage_from_string(storage);
-  opts.backend = backend_from_string(backend);
-  try {
-    check_components(components, source.info().lights.size());
-  } catch (const Error& e) {
-    throw file_error(input, e.what());
-  }
-  std::unique_ptr<gpu::Context> ctx;
-  if (opts.backend == Backend::Gpu) {
-    ctx = gpu::Context::create();
-    opts.gpu_context = ctx.get();
-  }
-  Progress progress("compress", source.info().views.size(), "views");
-  return compress_btf_to_file(source, opts, out, &progress);
-}
-
 }  // namespace
 
 int run_compress(const CompressCliOptions& o) {
@@ -104,7 +58,7 @@ int run_compress(const CompressCliOptions& o) {
   if (!o.report.empty()) {
     AtomicOutput probe(o.report);  // an unwritable report path fails before the work
   }
-  const CompressReport report = compress_to(*source, o.input, o.out, o.components, o.backend, o.storage);
+  const CompressReport report = app::compress_source(*source, o.input, o.out, o.components, o.backend, o.storage);
   std::fputs(report.to_table().c_str(), stdout);
   if (!o.report.empty()) {
     const std::string json = report.to_json();
@@ -124,24 +78,26 @@ int run_decompress(const DecompressOptions& o) {
     return 0;
   }
   if (o.view.empty() || o.light.empty()) throw Error("decompress: give --view and --light, or --all");
+  app::DecompressRequest request;
+  request.out = o.out;
+  request.seed = o.seed;
+  request.seed_given = o.seed_given;
+  app::MaterialFile file;
+  file.path = o.input;
   if (synth::is_tile_set_file(o.input)) {
     if (o.size.empty()) throw file_error(o.input, "is a tile set: give --size WxH to evaluate its tiling");
-    int width = 0, height = 0, consumed = 0;
-    if (std::sscanf(o.size.c_str(), "%dx%d%n", &width, &height, &consumed) != 2 ||
-        consumed != static_cast<int>(o.size.size()))
+    if (!app::parse_size(o.size, request.width, request.height))
       throw Error("--size must be WxH (e.g. 512x512), not '" + o.size + "'");
-    const synth::TileSet tiles(o.input);
-    synth::check_tiling_size(o.out, width, height);
-    const std::size_t v = match_direction(tiles.header().views, parse_direction(o.view, "view"), o.input, "view");
-    const std::size_t l = match_direction(tiles.header().lights, parse_direction(o.light, "light"), o.input, "light");
-    write_image_by_extension(o.out, synth::evaluate_tiling(tiles, width, height, o.seed_given ? o.seed : tiles.seed(), v, l));
-    return 0;
+    file.tiles = std::make_unique<synth::TileSet>(o.input);
+    synth::check_tiling_size(o.out, request.width, request.height);
+  } else {
+    if (!o.size.empty()) throw file_error(o.input, "--size applies to tile sets only; this is not one");
+    file.compressed = std::make_unique<CompressedBtf>(o.input);
   }
-  if (!o.size.empty()) throw file_error(o.input, "--size applies to tile sets only; this is not one");
-  CompressedBtf file(o.input);
-  const std::size_t v = match_direction(file.info().views, parse_direction(o.view, "view"), o.input, "view");
-  const std::size_t l = match_direction(file.info().lights, parse_direction(o.light, "light"), o.input, "light");
-  write_image_by_extension(o.out, file.reconstruct(v, l));
+  request.view = app::parse_direction(o.view, "view");
+  (void)app::match_direction(file.views(), request.view, o.input, "view");
+  request.light = app::parse_direction(o.light, "light");
+  app::write_image_by_extension(o.out, app::decompress_image(file, request));
   return 0;
 }
 
@@ -155,7 +111,7 @@ int run_convert(const ConvertOptions& o) {
       return 0;
     }
     auto source = open_btf_input(o.input);
-    std::fputs(compress_to(*source, o.input, out, o.components, "gpu", "half").to_table().c_str(), stdout);
+    std::fputs(app::compress_source(*source, o.input, out, o.components, "gpu", "half").to_table().c_str(), stdout);
     return 0;
   }
   if (ext == ".btf") {

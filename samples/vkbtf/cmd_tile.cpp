@@ -2,6 +2,7 @@
 // ordinary compressed BTF file.
 #include <cstdio>
 
+#include "app/arguments.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
@@ -9,19 +10,9 @@
 
 namespace vkbtf::cli {
 
-namespace {
-
-bool parse_size(const std::string& text, int& width, int& height) {
-  int consumed = 0;
-  if (std::sscanf(text.c_str(), "%dx%d%n", &width, &height, &consumed) != 2) return false;
-  return consumed == static_cast<int>(text.size());
-}
-
-}  // namespace
-
 int run_tile(const TileOptions& o) {
   int width = 0, height = 0;
-  if (!parse_size(o.size, width, height)) {
+  if (!app::parse_size(o.size, width, height)) {
     std::fprintf(stderr, "vkbtf tile: --size must be WxH (e.g. 512x512), not '%s'\n", o.size.c_str());
     return 2;
   }

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "app/arguments.hpp"
+#include "app/render_command.hpp"
 #include "synth/synthesize.hpp"
 
 namespace vkbtf::cli {
@@ -101,37 +103,14 @@ struct TileOptions {
 int run_synthesize(const SynthesizeOptions& o);
 int run_tile(const TileOptions& o);
 
-// vkbtf render.
-struct RenderOptions {
-  std::string material;
-  std::string mesh = "builtin:sphere";
-  std::string mapping = "auto";  // auto | uv | triplanar (io/mesh.hpp MeshMapping)
-  std::string size = "128x128";                 // WxH
-  std::string camera;                           // AZ,EL[,DIST|auto]; empty: framed (render/framing.hpp)
-  std::string target;                           // X,Y,Z; empty: the centre of the mesh's bounds
-  std::string background = "grey";             // PNG: grey | black | white | transparent | R,G,B
-  std::string report;                           // a .json file: bounds, camera, lights, coverage
-  bool quiet = false;                           // -q: no description line on stderr
-  std::vector<std::string> lights;              // dir:AZ,EL[,I] | point:X,Y,Z[,I]
-  double uv_scale = 0.0;                        // 0: not given (physical size from the file, else 1)
-  double uv_rotate = 0.0;
-  double exposure = 0.0;                        // stops, PNG only
-  std::string tone_map = "clamp";               // clamp | reinhard, PNG only
-  bool nearest_mip_level = false;               // RendererOptions::nearest_mip_level
-  std::string shading = "deferred";             // deferred | forward (SceneParams::Shading)
-  std::string light_blend = "cosine";           // cosine | paper (render::LightBlend)
-  bool texture_space = false;
-  std::string view = "0,0";                     // THETA,PHI (texture space)
-  std::string out;
-};
-// Empty when the value parses, else the problem (CLI11 validators of `vkbtf render`).
-// Comma-separated finite numbers; false when any item is not one.
-bool parse_number_list(const std::string& text, std::vector<double>& out);
-std::string check_render_size(const std::string& value);
-std::string check_render_numbers(const std::string& value, int min_count, int max_count);
-std::string check_render_light(const std::string& value);
-std::string check_render_camera(const std::string& value);
-std::string check_render_background(const std::string& value);
+// vkbtf render: the options are the application layer's (app/render_command.hpp).
+using RenderOptions = app::RenderOptions;
+// The validators of its arguments (CLI11 checks in cli_app.cpp), from the application layer.
+using app::check_render_background;
+using app::check_render_camera;
+using app::check_render_light;
+using app::check_render_numbers;
+using app::check_render_size;
 int run_render(const RenderOptions& o);
 
 // vkbtf generate-mesh: the procedural vase (io/mesh_vase.hpp) as a .glb with a node transform.

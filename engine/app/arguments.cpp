@@ -1,13 +1,14 @@
-// Checks of `vkbtf render`'s argument syntax (sizes, number lists, light specs), shared by the
-// command-line definition (cli_app.cpp, via CLI11 validators) and the command itself.
+// The shared argument syntax: number lists, sizes, directions and light specs, and the checks of
+// `vkbtf render`'s arguments (the CLI's validators; the Python module's keyword checks).
+#include "app/arguments.hpp"
+
 #include <cmath>
+#include <cstdio>
 #include <sstream>
-#include <string>
-#include <vector>
 
-#include "commands.hpp"
+#include "core/error.hpp"
 
-namespace vkbtf::cli {
+namespace vkbtf::app {
 
 bool parse_number_list(const std::string& text, std::vector<double>& out) {
   out.clear();
@@ -24,6 +25,38 @@ bool parse_number_list(const std::string& text, std::vector<double>& out) {
     }
   }
   return !text.empty() && text.back() != ',';
+}
+
+std::vector<double> numbers_of(const std::string& text) {
+  std::vector<double> v;
+  (void)parse_number_list(text, v);
+  return v;
+}
+
+bool parse_size(const std::string& text, int& width, int& height) {
+  int consumed = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%n", &width, &height, &consumed) != 2) return false;
+  return consumed == static_cast<int>(text.size());
+}
+
+Direction parse_direction(const std::string& text, const char* what) {
+  double theta = 0, phi = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf%c", &theta, &phi, &tail) != 2 || !std::isfinite(theta) || !std::isfinite(phi))
+    throw Error(std::string("--") + what + " '" + text + "': expected THETA,PHI in degrees");
+  return {theta, phi};
+}
+
+render::Light light_from_spec(const std::string& spec) {
+  render::Light light;
+  const bool point = spec.rfind("point:", 0) == 0;
+  const std::vector<double> v = numbers_of(spec.substr(spec.find(':') + 1));
+  light.type = point ? render::LightType::Point : render::LightType::Directional;
+  light.vector = point ? glm::vec3(float(v[0]), float(v[1]), float(v[2]))
+                       : render::direction_from_azimuth_elevation(v[0], v[1]);
+  const std::size_t n = point ? 3 : 2;
+  light.radiance = glm::vec3(v.size() > n ? static_cast<float>(v[n]) : 1.0f);
+  return light;
 }
 
 std::string check_render_size(const std::string& value) {
@@ -68,4 +101,4 @@ std::string check_render_background(const std::string& value) {
   return "the background is grey, black, white, transparent or R,G,B (linear, 0 to 1), got '" + value + "'";
 }
 
-}  // namespace vkbtf::cli
+}  // namespace vkbtf::app
