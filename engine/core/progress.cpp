@@ -8,6 +8,8 @@ namespace vkbtf {
 
 namespace {
 std::atomic<bool> g_quiet{false};
+std::mutex g_observer_mutex;
+Progress::Observer g_observer;
 
 std::string format_duration(double s) {
   if (s < 0 || s > 1e7) return "--:--";
@@ -20,6 +22,20 @@ std::string format_duration(double s) {
 }  // namespace
 
 void Progress::set_quiet(bool quiet) { g_quiet.store(quiet); }
+
+void Progress::set_observer(Observer observer) {
+  std::lock_guard lock(g_observer_mutex);
+  g_observer = std::move(observer);
+}
+
+void Progress::notify() {
+  Observer observer;
+  {
+    std::lock_guard lock(g_observer_mutex);
+    observer = g_observer;
+  }
+  if (observer) observer(label_, std::min(done_.load(), total_), total_);
+}
 
 Progress::Progress(std::string label, std::size_t total, std::string unit, bool quiet)
     : label_(std::move(label)), unit_(std::move(unit)), total_(total),
@@ -34,6 +50,7 @@ double Progress::elapsed_seconds() const {
 
 void Progress::advance(std::size_t n) {
   done_.fetch_add(n);
+  notify();
   if (quiet_) return;
   std::unique_lock lock(mutex_, std::try_to_lock);
   if (!lock.owns_lock()) return;  // another thread is drawing
@@ -44,6 +61,7 @@ void Progress::finish() {
   std::lock_guard lock(mutex_);
   if (finished_) return;
   finished_ = true;
+  notify();
   if (!quiet_) draw(true);
 }
 

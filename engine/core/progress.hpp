@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -26,8 +27,15 @@ class Progress {
   // Globally silence every Progress (tests, --quiet).
   static void set_quiet(bool quiet);
 
+  // A function told (label, done, total) after every advance() and at finish(), from the thread
+  // that advanced (an embedding host's progress report, e.g. the Python module's callback);
+  // empty: none. Called whether or not the Progress prints.
+  using Observer = std::function<void(const std::string& label, std::size_t done, std::size_t total)>;
+  static void set_observer(Observer observer);
+
  private:
   void draw(bool final_line);
+  void notify();
   std::string label_, unit_;
   std::size_t total_;
   std::atomic<std::size_t> done_{0};
