@@ -14,11 +14,12 @@ set(allowed_btf core gpu io btf)
 set(allowed_compress core gpu io btf compress)
 set(allowed_synth core gpu io btf compress synth)
 set(allowed_render core gpu io btf compress synth render)
+set(allowed_app core gpu io btf compress synth render app)
 # Headers a stage keeps to itself (its kernels and parsers' internals).
 set(private_headers compress/pca_kernels.hpp io/gltf_document.hpp io/gltf_draco.hpp io/gltf_assembly.hpp)
 
 set(problems "")
-foreach(stage core gpu io btf compress synth render)
+foreach(stage core gpu io btf compress synth render app)
   file(GLOB_RECURSE files ${ENGINE_DIR}/${stage}/*.hpp ${ENGINE_DIR}/${stage}/*.cpp ${ENGINE_DIR}/${stage}/*.inl)
   foreach(f ${files})
     file(STRINGS ${f} lines REGEX "^#include \"[a-z_]+/")

@@ -6,7 +6,7 @@
 # "vkbtf/render_interface.h", so nothing of vkbtf sits at the top of a host's include path.
 #   Inputs: ENGINE_DIR, SHADER_INCLUDE_DIR, GENERATED_HEADERS (list), EXCLUDED (list of file names),
 #   DESTINATION (the include/vkbtf folder, DESTDIR already applied).
-set(stages core gpu io btf compress synth render)
+set(stages core gpu io btf compress synth render app)
 list(JOIN stages "|" stage_pattern)
 
 function(vkbtf_install_header source relative)

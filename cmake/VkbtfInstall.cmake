@@ -7,7 +7,7 @@ set(VKBTF_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/vkbtf)
 set_target_properties(vkbtf_shaders PROPERTIES EXPORT_NAME shaders)
 
 install(TARGETS vkbtf_engine vkbtf_core vkbtf_gpu vkbtf_io vkbtf_btf vkbtf_compress vkbtf_synth
-  vkbtf_render vkbtf_shaders EXPORT vkbtfTargets
+  vkbtf_render vkbtf_app vkbtf_shaders EXPORT vkbtfTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Headers: PREFIX/include/vkbtf/<stage>/… with their includes rewritten to "vkbtf/…"
 # (cmake/InstallHeaders.cmake), so the package's include root is PREFIX/include alone. The generated

@@ -12,7 +12,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 find_package(vkbtf REQUIRED)
 # vkbtf::engine is every stage library; the include root comes with each of them.
 set(vkbtf_includes)
-foreach(stage core gpu io btf compress synth render)
+foreach(stage core gpu io btf compress synth render app)
   get_target_property(dirs vkbtf::${stage} INTERFACE_INCLUDE_DIRECTORIES)
   list(APPEND vkbtf_includes ${dirs})
 endforeach()
