@@ -8,7 +8,7 @@
 namespace vkbtf::render {
 
 std::vector<gpu::DescriptorBinding> material_bindings() {
-  return {{VKBTF_RENDER_BINDING_LAYERS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+  return {{VKBTF_RENDER_BINDING_LAYERS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VKBTF_RENDER_MAX_LAYER_IMAGES},
           {VKBTF_RENDER_BINDING_WEIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
           {VKBTF_RENDER_BINDING_VIEW_GEOMETRY, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
           {VKBTF_RENDER_BINDING_VIEW_LOOKUP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
@@ -59,8 +59,12 @@ gpu::DescriptorSet& DrawSlots::next(const void* frame, const MaterialGpu& m, VkS
   const VkDeviceSize offset = stride_ * slot.used;
   slot.uniforms.write(frame, sizeof(gpu_interface::RenderFrame), offset);
   gpu::DescriptorSet& set = slot.sets[slot.used++];
-  set.combined_image_sampler(VKBTF_RENDER_BINDING_LAYERS, m.layers().view(), layer_sampler)
-      .uniform_texel_buffer(VKBTF_RENDER_BINDING_WEIGHTS, m.weights())
+  // Every element of the layer array is written (the shader indexes it dynamically): the material's
+  // images, then its image 0 again.
+  for (std::uint32_t i = 0; i < VKBTF_RENDER_MAX_LAYER_IMAGES; ++i)
+    set.combined_image_sampler(VKBTF_RENDER_BINDING_LAYERS, m.layers(i < m.layer_image_count() ? i : 0).view(),
+                               layer_sampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, i);
+  set.uniform_texel_buffer(VKBTF_RENDER_BINDING_WEIGHTS, m.weights())
       .uniform_texel_buffer(VKBTF_RENDER_BINDING_VIEW_GEOMETRY, m.view_directions().geometry_view)
       .combined_image_sampler(VKBTF_RENDER_BINDING_VIEW_LOOKUP, m.view_directions().cubemap.view(), lookup_sampler)
       .uniform_texel_buffer(VKBTF_RENDER_BINDING_LIGHT_GEOMETRY, m.light_directions().geometry_view)

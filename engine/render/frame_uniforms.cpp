@@ -18,6 +18,7 @@ void fill_material(RenderFrame& f, const MaterialGpu& m, LightBlend blend) {
   f.counts.w = static_cast<std::uint32_t>(m.components());
   f.material = {static_cast<std::uint32_t>(m.view_count()), static_cast<std::uint32_t>(m.light_count()),
                 layers_per_view(m.components()), static_cast<std::uint32_t>((m.components() + 4) / 4)};
+  f.layer_split = {m.size().split.per_image, m.size().split.images, 0u, 0u};
   f.tiling = {static_cast<std::uint32_t>(m.tile_size()), m.seed32(), 4u * static_cast<std::uint32_t>(m.tile_size()),
               0u};
   const auto set_counts = [](const DirectionSetGpu& d) {

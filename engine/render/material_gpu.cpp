@@ -63,18 +63,39 @@ std::uint64_t direction_set_gpu_bytes(const DirectionLookup& lookup) {
   return lookup.geometry_texels().size() * sizeof(float) + 6 * n * n * sizeof(std::uint32_t);
 }
 
+LayerSplit split_layers(std::size_t views, std::uint32_t per_view, std::uint32_t max_layers) {
+  LayerSplit s;
+  if (views == 0 || per_view == 0) return s;
+  if (max_layers == 0) return {per_view, 1};
+  const std::uint64_t most = std::min<std::uint64_t>(per_view, max_layers / views);
+  if (most == 0) return s;
+  s.images = static_cast<std::uint32_t>((per_view + most - 1) / most);
+  s.per_image = (per_view + s.images - 1) / s.images;
+  return s;
+}
+
+std::uint32_t max_layers_per_image(const gpu::Context& ctx, std::uint32_t override_limit) {
+  const std::uint32_t device = ctx.limits().maxImageArrayLayers;
+  return override_limit > 0 ? std::min(device, override_limit) : device;
+}
+
 MaterialGpuSize material_gpu_size(std::uint32_t width, std::uint32_t height, std::size_t views, std::size_t lights,
-                                  int components, std::uint64_t direction_bytes) {
+                                  int components, std::uint64_t direction_bytes, std::uint32_t max_layers_per_image) {
   MaterialGpuSize s;
   s.width = width;
   s.height = height;
-  const std::uint64_t layers = static_cast<std::uint64_t>(views) * layers_per_view(components);
+  const std::uint32_t per_view = layers_per_view(std::max(components, 0));
+  const std::uint64_t layers = static_cast<std::uint64_t>(views) * per_view;
   s.layers = static_cast<std::uint32_t>(std::min<std::uint64_t>(layers, 0xffffffffu));
+  s.split = split_layers(views, per_view, max_layers_per_image);
+  const std::uint64_t image_layers = static_cast<std::uint64_t>(views) * s.split.per_image;
+  s.image_layers = static_cast<std::uint32_t>(std::min<std::uint64_t>(image_layers, 0xffffffffu));
   s.mip_levels = width > 0 && height > 0 ? gpu::full_mip_count(width, height) : 0;
   std::uint64_t level_texels = 0;
   for (std::uint32_t l = 0; l < s.mip_levels; ++l)
     level_texels += static_cast<std::uint64_t>(std::max(1u, width >> l)) * std::max(1u, height >> l);
-  s.layer_bytes = level_texels * 8 * layers;
+  s.image_bytes = level_texels * 8 * image_layers;
+  s.layer_bytes = s.image_bytes * s.split.images;
   s.weight_texels = kLightBlendTables * static_cast<std::uint64_t>(views) * lights * weight_texels_per_pair(components);
   s.weight_bytes = s.weight_texels * 16;
   s.direction_bytes = direction_bytes;
@@ -85,28 +106,34 @@ void check_material_fits(const gpu::Context& ctx, const MaterialGpuSize& size, i
   const VkPhysicalDeviceLimits& lim = ctx.limits();
   const std::string device = ctx.device_name();
   VKBTF_CHECK(size.width > 0 && size.height > 0, what << ": material has no texels");
-  VKBTF_CHECK(components >= 1 && components <= VKBTF_RENDER_MAX_COMPONENTS,
-              what << ": " << components << " components; the renderer takes 1 to " << VKBTF_RENDER_MAX_COMPONENTS);
+  VKBTF_CHECK(components >= 1, what << ": " << components << " components; the renderer takes 1 or more");
   VKBTF_CHECK(size.width <= lim.maxImageDimension2D && size.height <= lim.maxImageDimension2D,
               what << ": material of " << size.width << " x " << size.height << " texels exceeds the device's "
                    << "maxImageDimension2D " << lim.maxImageDimension2D << " (" << device << ")");
-  VKBTF_CHECK(size.layers <= lim.maxImageArrayLayers,
+  VKBTF_CHECK(size.split.images > 0 && size.image_layers <= lim.maxImageArrayLayers,
               what << ": material needs " << size.layers << " RGBA16F layers (" << layers_per_view(components)
-                   << " per view), more than the device's maxImageArrayLayers " << lim.maxImageArrayLayers << " ("
-                   << device << ")");
+                   << " per view); each image holds at least one layer of every view, more than the device's "
+                   << "maxImageArrayLayers " << lim.maxImageArrayLayers << " (" << device << ")");
+  VKBTF_CHECK(size.split.images <= VKBTF_RENDER_MAX_LAYER_IMAGES,
+              what << ": material needs " << size.layers << " RGBA16F layers (" << layers_per_view(components)
+                   << " per view), " << size.split.images << " array images of at most " << size.image_layers
+                   << " layers under the device's maxImageArrayLayers " << lim.maxImageArrayLayers << " (" << device
+                   << "); the renderer binds at most " << VKBTF_RENDER_MAX_LAYER_IMAGES);
   VKBTF_CHECK(size.weight_texels <= lim.maxTexelBufferElements,
               what << ": material needs " << size.weight_texels << " weight texels, more than the device's "
                    << "maxTexelBufferElements " << lim.maxTexelBufferElements << " (" << device << ")");
   const VkDeviceSize max_alloc = ctx.properties11().maxMemoryAllocationSize;
-  VKBTF_CHECK(size.layer_bytes <= max_alloc,
-              what << ": the material's texture needs " << mib(size.layer_bytes) << ", more than the device's "
-                   << "maxMemoryAllocationSize " << mib(max_alloc) << " (" << device << ")");
+  VKBTF_CHECK(size.image_bytes <= max_alloc,
+              what << ": each of the material's " << size.split.images << " layer images needs "
+                   << mib(size.image_bytes) << ", more than the device's maxMemoryAllocationSize " << mib(max_alloc)
+                   << " (" << device << ")");
   VkDeviceSize heap = 0;
   const auto& mem = ctx.memory_properties();
   for (std::uint32_t h = 0; h < mem.memoryHeapCount; ++h)
     if (mem.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) heap = std::max(heap, mem.memoryHeaps[h].size);
   VKBTF_CHECK(size.total_bytes() <= heap,
-              what << ": the material needs " << mib(size.total_bytes()) << " of GPU memory, more than the device's "
+              what << ": the material needs " << mib(size.total_bytes()) << " of GPU memory (layers "
+                   << mib(size.layer_bytes) << ", weights " << mib(size.weight_bytes) << "), more than the device's "
                    << "largest device-local heap of " << mib(heap) << " (" << device << ")");
 }
 
@@ -176,7 +203,7 @@ MaterialGpu::MaterialGpu(const gpu::Context& ctx, const MaterialSource& src)
   } catch (const Error& e) {
     throw file_error(name_, e.what());
   }
-  size_ = material_gpu_size(src.width, src.height, V, L, C, dir_bytes);
+  size_ = material_gpu_size(src.width, src.height, V, L, C, dir_bytes, max_layers_per_image(ctx, src.max_layers_per_image));
   check_material_fits(ctx, size_, C, name_);
   VKBTF_CHECK(src.weights.size() == V * L * static_cast<std::size_t>(C),
               name_ << ": " << src.weights.size() << " weights, expected V·L·C = " << V * L * C);
@@ -209,20 +236,23 @@ MaterialGpu::MaterialGpu(const gpu::Context& ctx, const MaterialSource& src)
                                           VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, name_ + " weights");
   weights_view_ = gpu::BufferView(ctx, weights_, VK_FORMAT_R32G32B32A32_UINT, 0, VK_WHOLE_SIZE, name_ + " weights");
 
-  // Layers: view v owns layers [v·per_view, (v+1)·per_view).
-  const std::uint32_t per_view = layers_per_view(C);
-  gpu::ImageDesc desc;
-  desc.width = src.width;
-  desc.height = src.height;
-  desc.layers = size_.layers;
-  desc.mip_levels = size_.mip_levels;
-  desc.format = kLayerFormat;
-  desc.array_view = true;
-  desc.debug_name = name_ + " layers";
-  layers_ = gpu::Image2D(ctx, desc);
+  // Layers: view v's layer k is layer v·K + k % K of image k / K (LayerSplit); the padding layers
+  // of the last image (K · images − per_view of each view, fewer than the images) hold zeros.
+  const std::uint32_t K = size_.split.per_image, images = size_.split.images;
+  for (std::uint32_t i = 0; i < images; ++i) {
+    gpu::ImageDesc desc;
+    desc.width = src.width;
+    desc.height = src.height;
+    desc.layers = size_.image_layers;
+    desc.mip_levels = size_.mip_levels;
+    desc.format = kLayerFormat;
+    desc.array_view = true;
+    desc.debug_name = name_ + " layers" + (images > 1 ? " " + std::to_string(i) : std::string());
+    layers_.emplace_back(ctx, desc);
+  }
   const std::size_t texels = static_cast<std::size_t>(src.width) * src.height;
   const std::size_t P = texels * 3;
-  std::vector<float> mean, eigen, rgba(texels * 4 * per_view);
+  std::vector<float> mean, eigen, rgba(texels * 4 * K * images);
   for (std::size_t v = 0; v < V; ++v) {
     src.read_view(v, mean, eigen);
     VKBTF_CHECK(mean.size() == P && eigen.size() == P * static_cast<std::size_t>(C),
@@ -237,10 +267,12 @@ MaterialGpu::MaterialGpu(const gpu::Context& ctx, const MaterialSource& src)
       for (std::size_t t = 0; t < texels; ++t) to[t * 4] = from[t * 3 + channel];
     }
     const auto bytes = gpu::encode_rgba(kLayerFormat, rgba);
-    gpu::upload_image(ctx, layers_, bytes.data(), bytes.size(), static_cast<std::uint32_t>(v) * per_view, per_view,
-                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+    const std::size_t chunk = bytes.size() / images;  // K layers
+    for (std::uint32_t i = 0; i < images; ++i)
+      gpu::upload_image(ctx, layers_[i], bytes.data() + i * chunk, chunk, static_cast<std::uint32_t>(v) * K, K,
+                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
   }
-  gpu::generate_mipmaps(ctx, layers_);
+  for (gpu::Image2D& image : layers_) gpu::generate_mipmaps(ctx, image);
   views_ = upload_directions(ctx, src.views, name_ + " views");
   lights_ = upload_directions(ctx, src.lights, name_ + " lights");
 }

@@ -72,6 +72,18 @@ MeshGpu upload_mesh(const gpu::Context& ctx, const Mesh& mesh) {
 void Renderer::check_device(const gpu::Context& ctx, VkFormat color_format, VkFormat depth_format) {
   const std::string dev = ctx.device_name();
   VKBTF_CHECK(ctx.enabled_features13().dynamicRendering, dev << ": the BTF renderer needs dynamicRendering (Vulkan 1.3)");
+  // The layer images are an array indexed by a dynamically uniform value (render_shading.h).
+  VKBTF_CHECK(ctx.enabled_features().shaderSampledImageArrayDynamicIndexing,
+              dev << ": the BTF renderer needs shaderSampledImageArrayDynamicIndexing enabled (material layer images)");
+  // Per stage: the layer array, 2 lookup cubemaps and the deferred G-buffer; 3 texel buffers.
+  const VkPhysicalDeviceLimits& lim = ctx.limits();
+  const std::uint32_t samplers = VKBTF_RENDER_MAX_LAYER_IMAGES + 3;
+  VKBTF_CHECK(lim.maxPerStageDescriptorSamplers >= samplers && lim.maxPerStageDescriptorSampledImages >= samplers + 3 &&
+                  lim.maxPerStageResources >= samplers + 4,
+              dev << ": the BTF renderer binds " << samplers << " samplers and " << samplers + 3
+                  << " sampled images per stage; the device's maxPerStageDescriptorSamplers is "
+                  << lim.maxPerStageDescriptorSamplers << ", maxPerStageDescriptorSampledImages "
+                  << lim.maxPerStageDescriptorSampledImages);
   VKBTF_CHECK(color_format != VK_FORMAT_UNDEFINED && format_has(ctx, color_format, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT, 0),
               dev << ": colour format " << color_format << " is not usable as a colour attachment");
   VKBTF_CHECK(depth_format == VK_FORMAT_UNDEFINED ||
@@ -114,9 +126,8 @@ Renderer::Renderer(const gpu::Context& ctx, const RendererOptions& options) : ct
   tiled.fragment_spirv = shaders::btf_tiled_frag;
   tiled.debug_name = "btf mesh tile set";
   tiled_pipeline_ = gpu::GraphicsPipeline(ctx, tiled);
-  VKBTF_CHECK(options.specialised_components >= 0 && options.specialised_components <= VKBTF_RENDER_MAX_COMPONENTS,
-              "BTF renderer: specialised_components " << options.specialised_components << " is outside 0 .. "
-                                                      << VKBTF_RENDER_MAX_COMPONENTS);
+  VKBTF_CHECK(options.specialised_components >= 0,
+              "BTF renderer: specialised_components " << options.specialised_components << " is below 0");
   if (options.specialised_components > 0) {
     const std::vector<gpu::SpecializationConstant> c = {
         {VKBTF_RENDER_CONSTANT_COMPONENTS, static_cast<std::uint32_t>(options.specialised_components)}};

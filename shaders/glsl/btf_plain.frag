@@ -2,7 +2,7 @@
 // one trilinear fetch of the first layer of view 0 (its mean RGB) times a Lambert term per light.
 #version 460
 #include "render_interface.h"
-layout(set = 0, binding = VKBTF_RENDER_BINDING_LAYERS) uniform sampler2DArray layers;
+layout(set = 0, binding = VKBTF_RENDER_BINDING_LAYERS) uniform sampler2DArray layers[VKBTF_RENDER_MAX_LAYER_IMAGES];
 layout(set = 0, binding = VKBTF_RENDER_BINDING_FRAME) uniform Frame { RenderFrame frame; };
 layout(location = 0) in vec2 in_uv;
 layout(location = 1) in vec3 in_view;
@@ -10,7 +10,7 @@ layout(location = 2) in vec3 in_light[VKBTF_RENDER_MAX_LIGHTS];
 layout(location = 0) out vec4 out_color;
 
 void main() {
-  vec3 albedo = texture(layers, vec3(in_uv, 0.0)).rgb;
+  vec3 albedo = texture(layers[0], vec3(in_uv, 0.0)).rgb;
   vec3 radiance = vec3(0.0);
   for (int i = 0; i < int(frame.counts.x); ++i) {
     vec3 lv = in_light[i];

@@ -19,7 +19,7 @@
 #ifdef VKBTF_GBUFFER_LAYERS
 #include "render_interface.h"
 #include "render_lod.h"
-layout(set = 0, binding = VKBTF_RENDER_BINDING_LAYERS) uniform sampler2DArray layers;
+layout(set = 0, binding = VKBTF_RENDER_BINDING_LAYERS) uniform sampler2DArray layers[VKBTF_RENDER_MAX_LAYER_IMAGES];
 layout(location = 0) in vec2 in_uv;
 layout(location = 1) in vec3 in_view;
 layout(location = 2) in vec3 in_light[VKBTF_RENDER_MAX_LIGHTS];
@@ -34,7 +34,7 @@ layout(location = 4) out vec4 out_g4;
 #endif
 
 void vkbtf_gbuffer_main() {
-  float lod = vkbtf_uv_lod(in_uv, textureSize(layers, 0).xy);
+  float lod = vkbtf_uv_lod(in_uv, textureSize(layers[0], 0).xy);
   out_g0 = vec4(in_uv, lod, in_view.x);
   out_g1 = vec4(in_view.yz, in_light[0].xy);
   out_g2 = vec4(in_light[0].z, in_light[1]);

@@ -11,7 +11,7 @@ using glm::vec3;
 #endif
 VKBTF_INTERFACE_BEGIN
 
-#define VKBTF_RENDER_BINDING_LAYERS 0        // sampler2DArray: packed mean + eigen-texture layers
+#define VKBTF_RENDER_BINDING_LAYERS 0        // sampler2DArray[VKBTF_RENDER_MAX_LAYER_IMAGES]: packed mean + eigen-texture layers, split over images (RenderFrame.layer_split)
 #define VKBTF_RENDER_BINDING_WEIGHTS 1       // usamplerBuffer RGBA32UI: 1, β as halves, ceil((C+1)/8) texels per (view, light)
 #define VKBTF_RENDER_BINDING_VIEW_GEOMETRY 2 // samplerBuffer RGBA32F: view triangulation texels
 #define VKBTF_RENDER_BINDING_VIEW_LOOKUP 3   // usampler2DArray R32UI, 6 layers: view lookup cubemap faces
@@ -24,7 +24,10 @@ VKBTF_INTERFACE_BEGIN
 #define VKBTF_RENDER_CONSTANT_COMPONENTS 0
 
 #define VKBTF_RENDER_MAX_LIGHTS 4
-#define VKBTF_RENDER_MAX_COMPONENTS 64
+// Array images a material's layers may be split over (each up to maxImageArrayLayers; the
+// entries past the material's images repeat its image 0). 16 × 2048 layers hold 151 views at
+// any C up to 150.
+#define VKBTF_RENDER_MAX_LAYER_IMAGES 16
 
 #define VKBTF_RENDER_MODE_MESH 0u            // directions from the mesh, textureGrad from derivatives
 #define VKBTF_RENDER_MODE_TEXTURE_SPACE 1u   // forced local directions, level 0 texels
@@ -49,8 +52,9 @@ VKBTF_STRUCT RenderFrame {
   uvec4 tiling;          // tile set: (tile size T in texels, seed32, atlas width 4T, 0)
   uvec4 view_set;        // view directions: (triangles, hull edges, lookup cubemap face size, 1 = cosine light blend)
   uvec4 light_set;       // light directions: the same, w = first texel of the light blend's weight table
+  uvec4 layer_split;     // (K: layers of each view in one image, images, 0, 0): view v's layer k is layer v·K + k % K of image k / K
 };
-VKBTF_ASSERT_SIZE(RenderFrame, 2 * 64 + 16 + 8 * 16 + 3 * 16 + 5 * 16);
+VKBTF_ASSERT_SIZE(RenderFrame, 2 * 64 + 16 + 8 * 16 + 3 * 16 + 6 * 16);
 
 VKBTF_INTERFACE_END
 #endif

@@ -22,7 +22,7 @@
 #include "render_locate.h"
 #include "render_tiling.h"
 #include "render_lod.h"
-layout(set = 0, binding = VKBTF_RENDER_BINDING_LAYERS) uniform sampler2DArray layers;
+layout(set = 0, binding = VKBTF_RENDER_BINDING_LAYERS) uniform sampler2DArray layers[VKBTF_RENDER_MAX_LAYER_IMAGES];
 layout(set = 0, binding = VKBTF_RENDER_BINDING_WEIGHTS) uniform usamplerBuffer weights;
 layout(set = 0, binding = VKBTF_RENDER_BINDING_VIEW_GEOMETRY) uniform samplerBuffer view_geometry;
 layout(set = 0, binding = VKBTF_RENDER_BINDING_VIEW_LOOKUP) uniform usampler2DArray view_lookup;
@@ -51,14 +51,20 @@ vec3 vkbtf_light_vector(int i);
 //   weight 0 (outside the view hull).
 float fetch_lod;
 
-vec4 fetch_layer(vec2 coord, int layer) {
-  vec3 p = vec3(coord, float(layer));
+// Layer k of `view` (0 <= k < layers per view): layer view·K + k % K of image k / K
+// (RenderFrame.layer_split). The image index depends on k and the frame block only, never on the
+// view, so it is the same for every fragment that fetches it: a dynamically uniform index, as
+// arrays of samplers require (shaderSampledImageArrayDynamicIndexing).
+vec4 fetch_layer(vec2 coord, int view, int k) {
+  int per_image = int(frame.layer_split.x);
+  int image = k / per_image;
+  vec3 p = vec3(coord, float(view * per_image + (k - image * per_image)));
 #if defined(VKBTF_FETCH_IMPLICIT)
-  return texture(layers, p);
+  return texture(layers[image], p);
 #elif defined(VKBTF_FETCH_LEVEL0)
-  return textureLod(layers, p, 0.0);
+  return textureLod(layers[image], p, 0.0);
 #else
-  return textureLod(layers, p, fetch_lod);
+  return textureLod(layers[image], p, fetch_lod);
 #endif
 }
 
@@ -169,7 +175,7 @@ vec3 view_radiance_specialised(int view, vec2 coord, int count) {
   combine_lights_specialised(view, count);
   vec3 acc = vec3(0.0);
   for (int k = 0; k < kPerView; ++k) {
-    vec4 t = fetch_layer(coord, view * kPerView + k);
+    vec4 t = fetch_layer(coord, view, k);
     for (int i = 0; i < 4; ++i) {
       int s = 4 * k + i, comp = s / 3, ch = s % 3;
       if (comp <= kC) acc[ch] += spec_coefficients[comp / 4][comp % 4][ch] * t[i];
@@ -183,16 +189,15 @@ vec3 view_radiance_specialised(int view, vec2 coord, int count) {
 vec3 view_radiance(int view, vec2 coord, int count) {
   if (kSpecComponents > 0) return view_radiance_specialised(view, coord, count);
   int per_view = int(frame.material.z), q = int(frame.material.w);
-  int first_layer = view * per_view;
   vec3 acc = vec3(0.0);
   for (int g = 0; g < q; ++g) {
     mat4x3 c = light_coefficients(view, g, count);
     // The group's 3 layers, unrolled: the last group of a view may have fewer (then the extra fetch
     // reads a neighbouring layer with coefficients 0); on lavapipe a loop of 1 to 3 steps costs more.
-    int layer = first_layer + 3 * g;
-    vec4 a = fetch_layer(coord, layer);
-    vec4 b = fetch_layer(coord, min(layer + 1, first_layer + per_view - 1));
-    vec4 d = fetch_layer(coord, min(layer + 2, first_layer + per_view - 1));
+    int layer = 3 * g;
+    vec4 a = fetch_layer(coord, view, layer);
+    vec4 b = fetch_layer(coord, view, min(layer + 1, per_view - 1));
+    vec4 d = fetch_layer(coord, view, min(layer + 2, per_view - 1));
     // Scalar s of the group is component s / 3, channel s % 3: layer a = (0R 0G 0B 1R), b = (1G 1B 2R 2G), d = (2B 3R 3G 3B).
     acc.r += c[0].r * a.x + c[1].r * a.w + c[2].r * b.z + c[3].r * d.y;
     acc.g += c[0].g * a.y + c[1].g * b.x + c[2].g * b.w + c[3].g * d.z;
@@ -253,7 +258,7 @@ vec3 vkbtf_shade_uv(vec2 uv, vec3 view) {
 
 #ifndef VKBTF_SHADING_FROM_GBUFFER
 void vkbtf_btf_main() {
-  fetch_lod = vkbtf_uv_lod(in_uv, textureSize(layers, 0).xy);
+  fetch_lod = vkbtf_uv_lod(in_uv, textureSize(layers[0], 0).xy);
   out_color = vec4(vkbtf_shade_uv(in_uv, in_view), 1.0);
 }
 #endif

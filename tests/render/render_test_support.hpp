@@ -25,6 +25,22 @@ inline std::filesystem::path make_compressed_material(const std::filesystem::pat
   return out;
 }
 
+// Per value, the magnitude of the terms of CompressedBtf::reconstruct(view, light) that are rounded
+// to half on the GPU (layers and weights): |m| + Σ_k |β_k E_k|; the GPU reconstruction is within
+// kHalfUnit of it.
+inline Image stored_magnitude(const CompressedBtf& file, std::size_t view, std::size_t light) {
+  const CompressedBtf::ViewBasis basis = file.read_view(view);
+  Image m = basis.mean;
+  for (float& v : m.rgb) v = std::abs(v);
+  for (int k = 0; k < file.components(); ++k) {
+    const float b = std::abs(file.weight(view, light, k));
+    for (std::size_t i = 0; i < m.rgb.size(); ++i) m.rgb[i] += b * std::abs(basis.eigen[k].rgb[i]);
+  }
+  return m;
+}
+
+inline constexpr double kHalfUnit = 1.0 / 2048.0;  // 2^-11: half's relative rounding step
+
 inline double max_abs_difference(const Image& a, const Image& b) {
   double m = 0;
   for (std::size_t i = 0; i < a.rgb.size(); ++i) m = std::max(m, std::abs(double(a.rgb[i]) - double(b.rgb[i])));

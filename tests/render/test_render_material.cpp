@@ -50,18 +50,28 @@ TEST_CASE("render material: layers per view and sizes", "[render]") {
 TEST_CASE("render material: sizes beyond the device's limits are clear errors", "[render][gpu]") {
   gpu::Context& ctx = test::gpu_context();
   const auto& lim = ctx.limits();
-  MaterialGpuSize layers = material_gpu_size(8, 8, lim.maxImageArrayLayers, 3, 1);
+  const std::uint32_t A = lim.maxImageArrayLayers;
+  // More views than one image's layers: not even one layer of every view fits an image.
+  MaterialGpuSize layers = material_gpu_size(8, 8, A + 1, 3, 1, 0, A);
   CHECK_THROWS_WITH(check_material_fits(ctx, layers, 1, "m.exr"),
                     Catch::StartsWith("m.exr: ") && Catch::Contains("maxImageArrayLayers"));
-  MaterialGpuSize wide = material_gpu_size(lim.maxImageDimension2D + 1, 8, 1, 3, 1);
+  // A views at C = 30 (24 layers a view): one layer of each view an image, 24 images > 16.
+  MaterialGpuSize images = material_gpu_size(8, 8, A, 3, 30, 0, A);
+  REQUIRE(images.split.images == 24);
+  CHECK_THROWS_WITH(check_material_fits(ctx, images, 30, "m.exr"),
+                    Catch::StartsWith("m.exr: ") && Catch::Contains("24 array images") &&
+                        Catch::Contains("at most " + std::to_string(VKBTF_RENDER_MAX_LAYER_IMAGES)));
+  // Views × layers past maxImageArrayLayers but within 16 images fits (ubo151 at C = 24).
+  CHECK_NOTHROW(check_material_fits(ctx, material_gpu_size(8, 8, 151, 151, 24, 0, A), 24, "m.exr"));
+  MaterialGpuSize wide = material_gpu_size(lim.maxImageDimension2D + 1, 8, 1, 3, 1, 0, A);
   CHECK_THROWS_WITH(check_material_fits(ctx, wide, 1, "m.exr"), Catch::Contains("maxImageDimension2D"));
-  MaterialGpuSize heavy = material_gpu_size(8192, 8192, 200, 3, 5);  // 200 views x 5 layers of 8192²: far too big
-  heavy.layers = 1;  // pass the layer check to reach the memory checks
+  // 200 views x 5 layers of 8192²: far too big for memory, named with what it needs.
+  MaterialGpuSize heavy = material_gpu_size(8192, 8192, 200, 3, 5, 0, A);
   CHECK_THROWS_WITH(check_material_fits(ctx, heavy, 5, "m.exr"),
                     Catch::Contains("maxMemoryAllocationSize") || Catch::Contains("heap"));
-  MaterialGpuSize ok = material_gpu_size(32, 32, 13, 13, 4);
+  MaterialGpuSize ok = material_gpu_size(32, 32, 13, 13, 4, 0, A);
   CHECK_NOTHROW(check_material_fits(ctx, ok, 4, "m.exr"));
-  CHECK_THROWS_WITH(check_material_fits(ctx, ok, VKBTF_RENDER_MAX_COMPONENTS + 1, "m.exr"), Catch::Contains("components"));
+  CHECK_THROWS_WITH(check_material_fits(ctx, ok, 0, "m.exr"), Catch::Contains("components"));
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
 

@@ -18,23 +18,8 @@
 using namespace vkbtf;
 using namespace vkbtf::render;
 
-namespace {
-
-// Per value, the magnitude of the terms that were rounded to half: |m| + Σ_k |β_k E_k|.
-Image stored_magnitude(const CompressedBtf& file, std::size_t view, std::size_t light) {
-  const CompressedBtf::ViewBasis basis = file.read_view(view);
-  Image m = basis.mean;
-  for (float& v : m.rgb) v = std::abs(v);
-  for (int k = 0; k < file.components(); ++k) {
-    const float b = std::abs(file.weight(view, light, k));
-    for (std::size_t i = 0; i < m.rgb.size(); ++i) m.rgb[i] += b * std::abs(basis.eigen[k].rgb[i]);
-  }
-  return m;
-}
-
-constexpr double kHalfUnit = 1.0 / 2048.0;  // 2^-11: half's relative rounding step
-
-}  // namespace
+using test::kHalfUnit;
+using test::stored_magnitude;
 
 TEST_CASE("render texture space: sampled directions reproduce the decompressed image", "[render][gpu]") {
   gpu::Context& ctx = test::gpu_context();
