@@ -277,7 +277,6 @@ void Context::create_device(const ContextOptions& options) {
   features10_.fillModeNonSolid = h.fillModeNonSolid;
   features10_.independentBlend = h.independentBlend;
   features10_.imageCubeArray = h.imageCubeArray;
-  features10_.shaderSampledImageArrayDynamicIndexing = h.shaderSampledImageArrayDynamicIndexing;
   VkPhysicalDeviceVulkan11Features want11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
   want11.storageBuffer16BitAccess = have11.storageBuffer16BitAccess;
   want11.uniformAndStorageBuffer16BitAccess = have11.uniformAndStorageBuffer16BitAccess;

@@ -2,6 +2,8 @@
 // pipelines, and the barriers between the two passes.
 #include "render/deferred.hpp"
 
+#include <tuple>
+
 #include "core/error.hpp"
 #include "gpu/barriers.hpp"
 #include "gpu/context.hpp"
@@ -143,13 +145,21 @@ VkDeviceSize DeferredRenderer::gbuffer_bytes() const {
   return texels * (16u * gbuffer_layers_ + (depth_stencil_.format() == VK_FORMAT_D32_SFLOAT_S8_UINT ? 8u : 4u));
 }
 
-const gpu::GraphicsPipeline& DeferredRenderer::resolve_pipeline(int components) {
-  auto it = resolve_pipelines_.find(components);
+const gpu::GraphicsPipeline& DeferredRenderer::resolve_pipeline(const MaterialGpu& material) {
+  const int components = material.components();
+  const LayerSplit split = material.size().split;
+  const auto key = std::make_tuple(components, split.images, split.per_image);
+  auto it = resolve_pipelines_.find(key);
   if (it != resolve_pipelines_.end()) return it->second;
   gpu::GraphicsPipelineDesc desc = resolve_desc_;
-  desc.fragment_constants = {{VKBTF_RENDER_CONSTANT_COMPONENTS, static_cast<std::uint32_t>(components)}};
+  // C, the layer images and K all constants: every layer fetch reads one image at a constant layer
+  // offset (render_shading.h, fetch_layer).
+  desc.fragment_constants = {{VKBTF_RENDER_CONSTANT_COMPONENTS, static_cast<std::uint32_t>(components)},
+                             {VKBTF_RENDER_CONSTANT_LAYER_IMAGES, split.images},
+                             {VKBTF_RENDER_CONSTANT_LAYERS_PER_IMAGE, split.per_image}};
   desc.debug_name += " C=" + std::to_string(components);
-  return resolve_pipelines_.emplace(components, gpu::GraphicsPipeline(*ctx_, desc)).first->second;
+  if (split.images > 1) desc.debug_name += " images=" + std::to_string(split.images);
+  return resolve_pipelines_.emplace(key, gpu::GraphicsPipeline(*ctx_, desc)).first->second;
 }
 
 void DeferredRenderer::begin_frame(std::uint32_t slot) {
@@ -201,7 +211,7 @@ void DeferredRenderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& materia
   gpu::DescriptorSet& set = slots_.next(&f, material, layer_sampler_.handle(), lookup_sampler_.handle());
   set.combined_image_sampler(VKBTF_RENDER_BINDING_GBUFFER, gbuffer_.view(), gbuffer_sampler_.handle());
   const std::uint32_t stencil = slots_.used();  // 1, 2, ...: 0 is the cleared background
-  draws_.push_back({&set, &resolve_pipeline(material.components()), stencil});
+  draws_.push_back({&set, &resolve_pipeline(material), stencil});
   geometry_pipeline_.bind(cmd, set);
   vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, stencil);
   const VkBuffer vb = mesh.vertices.handle();

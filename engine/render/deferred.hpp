@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <tuple>
 #include <vector>
 
 #include "gpu/graphics.hpp"
@@ -54,8 +55,8 @@ class DeferredRenderer {
   // Outside any rendering: starts the G-buffer pass (clears it; waits for the previous resolve's reads).
   void begin_geometry(VkCommandBuffer cmd);
   // Inside the G-buffer pass: rasterises the mesh; its pixels will be shaded with this material.
-  // The resolve is specialised for the material's component count: the first draw of a count not
-  // drawn before builds that pipeline (on lavapipe an LLVM compile of 0.1-0.4 s).
+  // The resolve is specialised for the material's component count and layer split (images, K): the
+  // first draw of a layout not drawn before builds that pipeline (on lavapipe an LLVM compile of 0.1-0.4 s).
   void draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& params);
   // Ends the G-buffer pass and makes it readable by the resolve.
   void end_geometry(VkCommandBuffer cmd);
@@ -71,13 +72,13 @@ class DeferredRenderer {
     std::uint32_t stencil;
   };
   // The resolve pipeline specialised for C components (built at the first draw that needs it).
-  const gpu::GraphicsPipeline& resolve_pipeline(int components);
+  const gpu::GraphicsPipeline& resolve_pipeline(const MaterialGpu& material);
   const gpu::Context* ctx_;
   DeferredOptions options_;
   std::uint32_t gbuffer_layers_ = 0;
   gpu::GraphicsPipeline geometry_pipeline_;
   gpu::GraphicsPipelineDesc resolve_desc_;
-  std::map<int, gpu::GraphicsPipeline> resolve_pipelines_;
+  std::map<std::tuple<int, std::uint32_t, std::uint32_t>, gpu::GraphicsPipeline> resolve_pipelines_;  // (C, images, K)
   gpu::Sampler layer_sampler_;
   gpu::Sampler lookup_sampler_;
   gpu::Sampler gbuffer_sampler_;

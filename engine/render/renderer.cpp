@@ -72,10 +72,8 @@ MeshGpu upload_mesh(const gpu::Context& ctx, const Mesh& mesh) {
 void Renderer::check_device(const gpu::Context& ctx, VkFormat color_format, VkFormat depth_format) {
   const std::string dev = ctx.device_name();
   VKBTF_CHECK(ctx.enabled_features13().dynamicRendering, dev << ": the BTF renderer needs dynamicRendering (Vulkan 1.3)");
-  // The layer images are an array indexed by a dynamically uniform value (render_shading.h).
-  VKBTF_CHECK(ctx.enabled_features().shaderSampledImageArrayDynamicIndexing,
-              dev << ": the BTF renderer needs shaderSampledImageArrayDynamicIndexing enabled (material layer images)");
-  // Per stage: the layer array, 2 lookup cubemaps and the deferred G-buffer; 3 texel buffers.
+  // Per stage: the array of layer images (render_interface.h), 2 lookup cubemaps and the deferred
+  // G-buffer; 3 texel buffers.
   const VkPhysicalDeviceLimits& lim = ctx.limits();
   const std::uint32_t samplers = VKBTF_RENDER_MAX_LAYER_IMAGES + 3;
   VKBTF_CHECK(lim.maxPerStageDescriptorSamplers >= samplers && lim.maxPerStageDescriptorSampledImages >= samplers + 3 &&
@@ -153,6 +151,9 @@ Renderer::Renderer(const gpu::Context& ctx, const RendererOptions& options) : ct
   ts.depth_write = false;
   ts.debug_name = "btf texture space";
   texture_space_pipeline_ = gpu::GraphicsPipeline(ctx, ts);
+  mesh_desc_ = mesh;
+  tiled_desc_ = tiled;
+  texture_space_desc_ = ts;
 
   layer_sampler_ =
       gpu::Sampler(ctx, layer_sampler_desc(options.nearest_mip_level, options.max_anisotropy), "btf layers");
@@ -167,12 +168,46 @@ gpu::DescriptorSet& Renderer::next_set(const MaterialGpu& m, const void* frame_d
   return slots_.next(frame_data, m, layer_sampler_.handle(), lookup_sampler_.handle());
 }
 
+Renderer::BtfPipelines Renderer::pipelines_for(const MaterialGpu& material) {
+  const std::uint32_t images = material.size().split.images;
+  if (images <= 1)
+    return {&mesh_pipeline_, &tiled_pipeline_, &mesh_specialised_, &tiled_specialised_, &texture_space_pipeline_};
+  auto it = split_pipelines_.find(images);
+  if (it == split_pipelines_.end()) {
+    // The split variants: the layer image count specialised (render_shading.h, fetch_layer); K
+    // from the frame block. Built without the host's pipeline cache (used by the constructor only).
+    const gpu::SpecializationConstant split{VKBTF_RENDER_CONSTANT_LAYER_IMAGES, images};
+    const auto build = [&](gpu::GraphicsPipelineDesc desc, int components) {
+      desc.cache = VK_NULL_HANDLE;
+      desc.fragment_constants = {split};
+      desc.debug_name += " images=" + std::to_string(images);
+      if (components > 0) {
+        desc.fragment_constants.push_back({VKBTF_RENDER_CONSTANT_COMPONENTS, static_cast<std::uint32_t>(components)});
+        desc.debug_name += " C=" + std::to_string(components);
+      }
+      return gpu::GraphicsPipeline(*ctx_, desc);
+    };
+    SplitPipelines p;
+    p.mesh = build(mesh_desc_, 0);
+    p.tiled = build(tiled_desc_, 0);
+    if (options_.specialised_components > 0) {
+      p.mesh_specialised = build(mesh_desc_, options_.specialised_components);
+      p.tiled_specialised = build(tiled_desc_, options_.specialised_components);
+    }
+    p.texture_space = build(texture_space_desc_, 0);
+    it = split_pipelines_.emplace(images, std::move(p)).first;
+  }
+  SplitPipelines& p = it->second;
+  return {&p.mesh, &p.tiled, &p.mesh_specialised, &p.tiled_specialised, &p.texture_space};
+}
+
 void Renderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& p) {
   const bool tiles = material.kind() == MaterialKind::TileSet;
+  const BtfPipelines pipes = pipelines_for(material);
   if (options_.specialised_components > 0 && material.components() == options_.specialised_components)
-    record_mesh(cmd, tiles ? tiled_specialised_ : mesh_specialised_, material, mesh, p);
+    record_mesh(cmd, tiles ? *pipes.tiled_specialised : *pipes.mesh_specialised, material, mesh, p);
   else
-    record_mesh(cmd, tiles ? tiled_pipeline_ : mesh_pipeline_, material, mesh, p);
+    record_mesh(cmd, tiles ? *pipes.tiled : *pipes.mesh, material, mesh, p);
 }
 
 void Renderer::draw_mesh_plain(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh,
@@ -195,8 +230,9 @@ void Renderer::record_mesh(VkCommandBuffer cmd, const gpu::GraphicsPipeline& pip
 void Renderer::draw_texture_space(VkCommandBuffer cmd, const MaterialGpu& material, glm::vec3 local_view,
                                   glm::vec3 local_light, float intensity, LightBlend blend) {
   const RenderFrame f = texture_space_frame(material, local_view, local_light, intensity, blend);
+  const gpu::GraphicsPipeline& pipeline = *pipelines_for(material).texture_space;
   gpu::DescriptorSet& set = next_set(material, &f);
-  texture_space_pipeline_.bind(cmd, set);
+  pipeline.bind(cmd, set);
   vkCmdDraw(cmd, 3, 1, 0, 0);
 }
 

@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -87,7 +88,8 @@ struct RendererOptions {
   // quarter cheaper), and draws of such materials use them; other materials use the generic ones.
   int specialised_components = 0;
   // The host's pipeline cache (or a gpu::PipelineCache's handle), used only while the constructor
-  // builds the pipelines; VK_NULL_HANDLE: none.
+  // builds the pipelines (not for those of split materials, built at their first draw);
+  // VK_NULL_HANDLE: none.
   VkPipelineCache pipeline_cache = VK_NULL_HANDLE;
 };
 
@@ -106,7 +108,9 @@ class Renderer {
   // the work last recorded with this slot.
   void begin_frame(std::uint32_t slot);
   // Inside the host's dynamic rendering (colour + depth formats as given): draws the mesh with
-  // the BTF shader. Writes this slot's next uniform region and descriptor set.
+  // the BTF shader. Writes this slot's next uniform region and descriptor set. A material split
+  // over several layer images (MaterialGpu::layer_image_count) is drawn with pipelines
+  // specialised for its image count, built at the first draw that needs them.
   void draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& params);
   // The benchmark's baseline: the same mesh pass with one texture fetch and Lambert shading.
   void draw_mesh_plain(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& params);
@@ -119,6 +123,15 @@ class Renderer {
   gpu::DescriptorSet& next_set(const MaterialGpu& material, const void* frame_data);
   void record_mesh(VkCommandBuffer cmd, const gpu::GraphicsPipeline& pipeline, const MaterialGpu& material,
                    const MeshGpu& mesh, const DrawParams& params);
+  // The BTF pipelines of one material layout: the constructor's for one layer image, else those
+  // specialised for `images` (built at the first draw of such a material).
+  struct BtfPipelines {
+    const gpu::GraphicsPipeline *mesh, *tiled, *mesh_specialised, *tiled_specialised, *texture_space;
+  };
+  [[nodiscard]] BtfPipelines pipelines_for(const MaterialGpu& material);
+  struct SplitPipelines {
+    gpu::GraphicsPipeline mesh, tiled, mesh_specialised, tiled_specialised, texture_space;
+  };
 
   const gpu::Context* ctx_;
   RendererOptions options_;
@@ -128,6 +141,8 @@ class Renderer {
   gpu::GraphicsPipeline tiled_pipeline_;
   gpu::GraphicsPipeline mesh_specialised_;   // when options_.specialised_components > 0
   gpu::GraphicsPipeline tiled_specialised_;
+  gpu::GraphicsPipelineDesc mesh_desc_, tiled_desc_, texture_space_desc_;  // for the split variants
+  std::map<std::uint32_t, SplitPipelines> split_pipelines_;              // by layer image count
   gpu::Sampler layer_sampler_;
   gpu::Sampler lookup_sampler_;
   DrawSlots slots_;

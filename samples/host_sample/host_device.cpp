@@ -93,15 +93,12 @@ HostDevice::HostDevice(std::atomic<std::uint64_t>& messages) {
   }
   if (physical_device == VK_NULL_HANDLE) throw std::runtime_error("host: no Vulkan 1.3 device with a graphics queue");
 
-  // What vkbtf's contract asks for (docs/embedding.md): dynamic rendering, synchronization2, maintenance4,
-  // and dynamically uniform indexing of sampled image arrays (the material's layer images).
-  enabled10.shaderSampledImageArrayDynamicIndexing = VK_TRUE;
+  // What vkbtf's contract asks for (docs/embedding.md): dynamic rendering, synchronization2, maintenance4.
   enabled13.dynamicRendering = VK_TRUE;
   enabled13.synchronization2 = VK_TRUE;
   enabled13.maintenance4 = VK_TRUE;
   enabled12.pNext = &enabled13;
   VkPhysicalDeviceFeatures2 want{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &enabled12};
-  want.features = enabled10;
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
   queue_info.queueFamilyIndex = queue_family;

@@ -25,7 +25,6 @@ class HostDevice {
   std::uint32_t queue_family = 0;
   bool validation = false;
   bool debug_utils = false;
-  VkPhysicalDeviceFeatures enabled10{};
   VkPhysicalDeviceVulkan12Features enabled12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   VkPhysicalDeviceVulkan13Features enabled13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
 

@@ -88,7 +88,6 @@ std::vector<std::uint8_t> draw_frame(const host::HostDevice& dev, const Args& ar
   external.physical_device = dev.physical_device;
   external.device = dev.device;
   external.queue_family_index = dev.queue_family;
-  external.enabled_features = dev.enabled10;
   external.enabled_features12 = dev.enabled12;
   external.enabled_features13 = dev.enabled13;
   external.debug_utils_enabled = dev.debug_utils;

@@ -22,11 +22,16 @@ VKBTF_INTERFACE_BEGIN
 
 // Specialisation constant of the BTF fragment stages: the material's C, or 0 (read from the frame block).
 #define VKBTF_RENDER_CONSTANT_COMPONENTS 0
+// Specialisation constants of the layer split (docs/rendering.md, "Layer images"): the number of
+// array images (1 by default: the pipelines of materials that fit one image), and K, the layers
+// of each view in one image, or 0 (read from the frame block).
+#define VKBTF_RENDER_CONSTANT_LAYER_IMAGES 1
+#define VKBTF_RENDER_CONSTANT_LAYERS_PER_IMAGE 2
 
 #define VKBTF_RENDER_MAX_LIGHTS 4
 // Array images a material's layers may be split over (each up to maxImageArrayLayers; the
-// entries past the material's images repeat its image 0). 16 × 2048 layers hold 151 views at
-// any C up to 150.
+// entries past the material's images repeat its image 0), indexed only by constants. 16 × 2048
+// layers hold 151 views at any C up to 150.
 #define VKBTF_RENDER_MAX_LAYER_IMAGES 16
 
 #define VKBTF_RENDER_MODE_MESH 0u            // directions from the mesh, textureGrad from derivatives

@@ -51,22 +51,45 @@ vec3 vkbtf_light_vector(int i);
 //   weight 0 (outside the view hull).
 float fetch_lod;
 
-// Layer k of `view` (0 <= k < layers per view): layer view·K + k % K of image k / K
-// (RenderFrame.layer_split). The image index depends on k and the frame block only, never on the
-// view, so it is the same for every fragment that fetches it: a dynamically uniform index, as
-// arrays of samplers require (shaderSampledImageArrayDynamicIndexing).
-vec4 fetch_layer(vec2 coord, int view, int k) {
-  int per_image = int(frame.layer_split.x);
-  int image = k / per_image;
-  vec3 p = vec3(coord, float(view * per_image + (k - image * per_image)));
+vec4 fetch_from(sampler2DArray image, vec2 coord, int layer) {
+  vec3 p = vec3(coord, float(layer));
 #if defined(VKBTF_FETCH_IMPLICIT)
-  return texture(layers[image], p);
+  return texture(image, p);
 #elif defined(VKBTF_FETCH_LEVEL0)
-  return textureLod(layers[image], p, 0.0);
+  return textureLod(image, p, 0.0);
 #else
-  return textureLod(layers[image], p, fetch_lod);
+  return textureLod(image, p, fetch_lod);
 #endif
 }
+
+// The layer split (RenderFrame.layer_split): the images and K as specialisation constants; K = 0
+// reads it from the frame block. Pipelines of materials that fit one image keep the default 1.
+layout(constant_id = VKBTF_RENDER_CONSTANT_LAYER_IMAGES) const int kLayerImages = 1;
+layout(constant_id = VKBTF_RENDER_CONSTANT_LAYERS_PER_IMAGE) const int kSpecPerImage = 0;
+
+// Layer k of `view` (0 <= k < layers per view): layer view·K + k % K of image k / K. The image
+// index depends on k and the frame block only, never on the located view, so the branch below is
+// uniform over a draw; the images are indexed by constants only (arrays of samplers may not be
+// indexed dynamically without shaderSampledImageArrayDynamicIndexing, which lavapipe lacks). With
+// one image the branches are removed when the pipeline is specialised (kLayerImages = 1); with K a
+// constant too (the deferred resolve) every branch folds and each fetch reads one image.
+#define VKBTF_FETCH_IMAGE(i) \
+  if (i < kLayerImages && image == i) r = fetch_from(layers[i], coord, layer);
+vec4 fetch_layer(vec2 coord, int view, int k) {
+  int per_image = kSpecPerImage > 0 ? kSpecPerImage : int(frame.layer_split.x);
+  if (kLayerImages == 1) return fetch_from(layers[0], coord, view * per_image + k);
+  int image = k / per_image;
+  int layer = view * per_image + (k - image * per_image);
+  vec4 r = vec4(0.0);
+  VKBTF_FETCH_IMAGE(0) VKBTF_FETCH_IMAGE(1) VKBTF_FETCH_IMAGE(2) VKBTF_FETCH_IMAGE(3)
+  VKBTF_FETCH_IMAGE(4) VKBTF_FETCH_IMAGE(5) VKBTF_FETCH_IMAGE(6) VKBTF_FETCH_IMAGE(7)
+  VKBTF_FETCH_IMAGE(8) VKBTF_FETCH_IMAGE(9) VKBTF_FETCH_IMAGE(10) VKBTF_FETCH_IMAGE(11)
+  VKBTF_FETCH_IMAGE(12) VKBTF_FETCH_IMAGE(13) VKBTF_FETCH_IMAGE(14) VKBTF_FETCH_IMAGE(15)
+  return r;
+}
+#if VKBTF_RENDER_MAX_LAYER_IMAGES != 16
+#error "fetch_layer names every layer image"
+#endif
 
 // How many of the 3 view weights matter: the trailing zeros are skipped (a clamp onto a hull edge
 // gives (1 - s, s, 0)); adding 0 · x would not change the sum.

@@ -1,7 +1,7 @@
 // Material layers split over several array images (docs/rendering.md, "Layer images"): the
 // split's arithmetic; a small material split by a lowered per-image limit reads back in the split
 // layout and renders exactly as in one image on every path (texture space, deferred, forward,
-// tile set) and as the CPU decompression; materials past maxImageArrayLayers at the device's own
+// tile set, to float rounding) and as the CPU decompression; materials past maxImageArrayLayers at the device's own
 // limit (ubo151 at C = 24, bonn81 at C = 48 and 80, 8² texels) render the decompression too.
 #include <catch2/catch.hpp>
 
@@ -104,7 +104,7 @@ TEST_CASE("render layer split: a material over 4 images renders as in one, on ev
         INFO("view " << v << " layer " << k << " level " << level);
         if (k < 10) {
           const auto want = gpu::readback_image(ctx, const_cast<gpu::Image2D&>(one.layers()), 10 * v + k, level);
-          REQUIRE(got == want);
+          REQUIRE((got == want));
         } else {
           for (const float x : gpu::decode_rgba(VK_FORMAT_R16G16B16A16_SFLOAT, got)) REQUIRE(x == 0.0f);
         }
@@ -112,13 +112,16 @@ TEST_CASE("render layer split: a material over 4 images renders as in one, on ev
 
   const std::vector<std::pair<std::size_t, std::size_t>> pairs = {{0, 0}, {3, 12}, {8, 2}, {12, 9}};
   check_sampled_directions(ctx, split, file, pairs);
+  // The same texels fetched and summed in the same order: equal up to the rounding of another
+  // compiled pipeline (the split one picks each layer's image in a branch).
+  constexpr double kSame = 1e-5;
   for (const auto& [v, l] : pairs) {
     const auto& d = file.info();
     CHECK(test::max_abs_difference(render_texture_space_image(ctx, split, d.views[v], d.lights[l]),
-                                   render_texture_space_image(ctx, one, d.views[v], d.lights[l])) == 0.0);
+                                   render_texture_space_image(ctx, one, d.views[v], d.lights[l])) <= kSame);
   }
   // A sphere: the fragments of one draw locate many different views, the image index stays the
-  // layer's. Deferred and forward, compressed and tile set: the same image bit for bit.
+  // layer's. Deferred and forward, compressed and tile set: the same image.
   SceneParams scene;
   scene.width = scene.height = 48;
   scene.uv_scale = 3.0f;
@@ -138,10 +141,10 @@ TEST_CASE("render layer split: a material over 4 images renders as in one, on ev
     INFO((shading == SceneParams::Shading::Deferred ? "deferred" : "forward"));
     const Image a = render_mesh_image(ctx, one, sphere, scene);
     CHECK(test::mean_value(a) > 1e-3);
-    CHECK(test::max_abs_difference(render_mesh_image(ctx, split, sphere, scene), a) == 0.0);
+    CHECK(test::max_abs_difference(render_mesh_image(ctx, split, sphere, scene), a) <= kSame);
     const Image t = render_mesh_image(ctx, tiles_one, sphere, scene);
     CHECK(test::mean_value(t) > 1e-3);
-    CHECK(test::max_abs_difference(render_mesh_image(ctx, tiles_split, sphere, scene), t) == 0.0);
+    CHECK(test::max_abs_difference(render_mesh_image(ctx, tiles_split, sphere, scene), t) <= kSame);
   }
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
@@ -158,7 +161,7 @@ TEST_CASE("render layer split: ubo151 at C = 24 and bonn81 at C = 48 and 80 rend
   };
   for (const Case& c : {Case{"ubo151", ubo151(), 24}, Case{"bonn81", bonn81(), 48}, Case{"bonn81", bonn81(), 80}}) {
     INFO(c.name << " C = " << c.components);
-    const auto path = test::make_compressed_material(dir / (std::string(c.name) + ".exr"), "knit", 8, c.dirs,
+    const auto path = test::make_compressed_material(dir / (std::string(c.name) + "_" + std::to_string(c.components) + ".exr"), "knit", 8, c.dirs,
                                                      c.components, Storage::Half);
     CompressedBtf file(path);
     const MaterialGpu material = MaterialGpu::from_compressed(ctx, file);
