@@ -59,7 +59,7 @@ gpu::DescriptorSet& DrawSlots::next(const void* frame, const MaterialGpu& m, VkS
   const VkDeviceSize offset = stride_ * slot.used;
   slot.uniforms.write(frame, sizeof(gpu_interface::RenderFrame), offset);
   gpu::DescriptorSet& set = slot.sets[slot.used++];
-  // Every element of the layer array is written (the shader indexes it dynamically): the material's
+  // Every element of the layer array is written (the shader names each one): the material's
   // images, then its image 0 again.
   for (std::uint32_t i = 0; i < VKBTF_RENDER_MAX_LAYER_IMAGES; ++i)
     set.combined_image_sampler(VKBTF_RENDER_BINDING_LAYERS, m.layers(i < m.layer_image_count() ? i : 0).view(),

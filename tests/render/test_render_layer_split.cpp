@@ -95,7 +95,7 @@ TEST_CASE("render layer split: a material over 4 images renders as in one, on ev
   REQUIRE(split.layers(3).layers() == 39);
 
   // View v's layer k is layer 3v + k % 3 of image k / 3, at every level; the last image's padding
-  // layer (k = 11 > 9) holds zeros.
+  // layers (k = 10, 11: 4 · 3 places for 10 layers) hold zeros.
   for (const std::uint32_t v : {0u, 7u, 12u})
     for (std::uint32_t k = 0; k < 12; ++k)
       for (const std::uint32_t level : {0u, 2u}) {
