@@ -22,7 +22,7 @@
 #include "render_locate.h"
 #include "render_tiling.h"
 #include "render_lod.h"
-layout(set = 0, binding = VKBTF_RENDER_BINDING_LAYERS) uniform sampler2DArray layers;
+layout(set = 0, binding = VKBTF_RENDER_BINDING_LAYERS) uniform sampler2DArray layers[VKBTF_RENDER_MAX_LAYER_IMAGES];
 layout(set = 0, binding = VKBTF_RENDER_BINDING_WEIGHTS) uniform usamplerBuffer weights;
 layout(set = 0, binding = VKBTF_RENDER_BINDING_VIEW_GEOMETRY) uniform samplerBuffer view_geometry;
 layout(set = 0, binding = VKBTF_RENDER_BINDING_VIEW_LOOKUP) uniform usampler2DArray view_lookup;
@@ -51,16 +51,45 @@ vec3 vkbtf_light_vector(int i);
 //   weight 0 (outside the view hull).
 float fetch_lod;
 
-vec4 fetch_layer(vec2 coord, int layer) {
+vec4 fetch_from(sampler2DArray image, vec2 coord, int layer) {
   vec3 p = vec3(coord, float(layer));
 #if defined(VKBTF_FETCH_IMPLICIT)
-  return texture(layers, p);
+  return texture(image, p);
 #elif defined(VKBTF_FETCH_LEVEL0)
-  return textureLod(layers, p, 0.0);
+  return textureLod(image, p, 0.0);
 #else
-  return textureLod(layers, p, fetch_lod);
+  return textureLod(image, p, fetch_lod);
 #endif
 }
+
+// The layer split (RenderFrame.layer_split): the images and K as specialisation constants; K = 0
+// reads it from the frame block. Pipelines of materials that fit one image keep the default 1.
+layout(constant_id = VKBTF_RENDER_CONSTANT_LAYER_IMAGES) const int kLayerImages = 1;
+layout(constant_id = VKBTF_RENDER_CONSTANT_LAYERS_PER_IMAGE) const int kSpecPerImage = 0;
+
+// Layer k of `view` (0 <= k < layers per view): layer view·K + k % K of image k / K. The image
+// index depends on k and the frame block only, never on the located view, so the branch below is
+// uniform over a draw; the images are indexed by constants only (arrays of samplers may not be
+// indexed dynamically without shaderSampledImageArrayDynamicIndexing, which lavapipe lacks). With
+// one image the branches are removed when the pipeline is specialised (kLayerImages = 1); with K a
+// constant too (the deferred resolve) every branch folds and each fetch reads one image.
+#define VKBTF_FETCH_IMAGE(i) \
+  if (i < kLayerImages && image == i) r = fetch_from(layers[i], coord, layer);
+vec4 fetch_layer(vec2 coord, int view, int k) {
+  int per_image = kSpecPerImage > 0 ? kSpecPerImage : int(frame.layer_split.x);
+  if (kLayerImages == 1) return fetch_from(layers[0], coord, view * per_image + k);
+  int image = k / per_image;
+  int layer = view * per_image + (k - image * per_image);
+  vec4 r = vec4(0.0);
+  VKBTF_FETCH_IMAGE(0) VKBTF_FETCH_IMAGE(1) VKBTF_FETCH_IMAGE(2) VKBTF_FETCH_IMAGE(3)
+  VKBTF_FETCH_IMAGE(4) VKBTF_FETCH_IMAGE(5) VKBTF_FETCH_IMAGE(6) VKBTF_FETCH_IMAGE(7)
+  VKBTF_FETCH_IMAGE(8) VKBTF_FETCH_IMAGE(9) VKBTF_FETCH_IMAGE(10) VKBTF_FETCH_IMAGE(11)
+  VKBTF_FETCH_IMAGE(12) VKBTF_FETCH_IMAGE(13) VKBTF_FETCH_IMAGE(14) VKBTF_FETCH_IMAGE(15)
+  return r;
+}
+#if VKBTF_RENDER_MAX_LAYER_IMAGES != 16
+#error "fetch_layer names every layer image"
+#endif
 
 // How many of the 3 view weights matter: the trailing zeros are skipped (a clamp onto a hull edge
 // gives (1 - s, s, 0)); adding 0 · x would not change the sum.
@@ -169,7 +198,7 @@ vec3 view_radiance_specialised(int view, vec2 coord, int count) {
   combine_lights_specialised(view, count);
   vec3 acc = vec3(0.0);
   for (int k = 0; k < kPerView; ++k) {
-    vec4 t = fetch_layer(coord, view * kPerView + k);
+    vec4 t = fetch_layer(coord, view, k);
     for (int i = 0; i < 4; ++i) {
       int s = 4 * k + i, comp = s / 3, ch = s % 3;
       if (comp <= kC) acc[ch] += spec_coefficients[comp / 4][comp % 4][ch] * t[i];
@@ -183,16 +212,15 @@ vec3 view_radiance_specialised(int view, vec2 coord, int count) {
 vec3 view_radiance(int view, vec2 coord, int count) {
   if (kSpecComponents > 0) return view_radiance_specialised(view, coord, count);
   int per_view = int(frame.material.z), q = int(frame.material.w);
-  int first_layer = view * per_view;
   vec3 acc = vec3(0.0);
   for (int g = 0; g < q; ++g) {
     mat4x3 c = light_coefficients(view, g, count);
     // The group's 3 layers, unrolled: the last group of a view may have fewer (then the extra fetch
     // reads a neighbouring layer with coefficients 0); on lavapipe a loop of 1 to 3 steps costs more.
-    int layer = first_layer + 3 * g;
-    vec4 a = fetch_layer(coord, layer);
-    vec4 b = fetch_layer(coord, min(layer + 1, first_layer + per_view - 1));
-    vec4 d = fetch_layer(coord, min(layer + 2, first_layer + per_view - 1));
+    int layer = 3 * g;
+    vec4 a = fetch_layer(coord, view, layer);
+    vec4 b = fetch_layer(coord, view, min(layer + 1, per_view - 1));
+    vec4 d = fetch_layer(coord, view, min(layer + 2, per_view - 1));
     // Scalar s of the group is component s / 3, channel s % 3: layer a = (0R 0G 0B 1R), b = (1G 1B 2R 2G), d = (2B 3R 3G 3B).
     acc.r += c[0].r * a.x + c[1].r * a.w + c[2].r * b.z + c[3].r * d.y;
     acc.g += c[0].g * a.y + c[1].g * b.x + c[2].g * b.w + c[3].g * d.z;
@@ -253,7 +281,7 @@ vec3 vkbtf_shade_uv(vec2 uv, vec3 view) {
 
 #ifndef VKBTF_SHADING_FROM_GBUFFER
 void vkbtf_btf_main() {
-  fetch_lod = vkbtf_uv_lod(in_uv, textureSize(layers, 0).xy);
+  fetch_lod = vkbtf_uv_lod(in_uv, textureSize(layers[0], 0).xy);
   out_color = vec4(vkbtf_shade_uv(in_uv, in_view), 1.0);
 }
 #endif
