@@ -17,6 +17,7 @@ add_executable(vkbtf
   vkbtf/cmd_synthesize.cpp
   vkbtf/cmd_tile.cpp
   vkbtf/cmd_render.cpp
+  vkbtf/cmd_generate_env.cpp
   vkbtf/cmd_generate_mesh.cpp)
 target_compile_options(vkbtf PRIVATE ${VKBTF_WARNINGS})
 target_link_libraries(vkbtf PRIVATE vkbtf_cli_app vkbtf::engine nlohmann_json::nlohmann_json)

@@ -11,6 +11,8 @@
 #   out/vase.glb            a procedural vase written as glTF by the project itself
 #   out/leather-vase.png    the tile set on the vase with render's defaults (framed, lit from the
 #                           camera's side, grey background), out/vase-render.json its report
+#   out/sky.exr, out/studio.exr  the project's procedural environments (vkbtf generate-env)
+#   out/leather-sphere-sky.png, out/leather-sphere-studio.png  the tile set on a sphere lit by each
 #   out/summary.txt         what `vkbtf info` says of the compressed file
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,5 +36,11 @@ $vkbtf render --material out/leather.exr --mesh builtin:sphere --size 256x256 --
 $vkbtf generate-mesh --out out/vase.glb
 $vkbtf render --material out/leather-tiles.exr --mesh out/vase.glb --size 480x640 --report out/vase-render.json \
   --out out/leather-vase.png
+$vkbtf generate-env --kind sky --width 512 --out out/sky.exr
+$vkbtf generate-env --kind studio --width 512 --out out/studio.exr
+for env in sky studio; do
+  $vkbtf render --material out/leather-tiles.exr --mesh builtin:sphere --size 384x384 --uv-scale 2 \
+    --env out/$env.exr --tone-map reinhard --out out/leather-sphere-$env.png
+done
 $vkbtf info out/leather.exr | tee out/summary.txt
 echo "main job: wrote the generated, compressed, synthesized, tiled and rendered leather into out/"

@@ -5,6 +5,10 @@ target_sources(vkbtf_engine PRIVATE
   direction_lookup.cpp
   direction_triangulation.cpp
   draw_slots.cpp
+  environment.cpp
+  environment_lights.cpp
+  environment_reference.cpp
+  environment_render.cpp
   frame_uniforms.cpp
   framing.cpp
   headless.cpp

@@ -31,6 +31,7 @@ int run_command(const CommandLine& line) {
       case Subcommand::Tile: return run_tile(line.tile);
       case Subcommand::Render: return run_render(line.render);
       case Subcommand::GenerateMesh: return run_generate_mesh(line.generate_mesh);
+      case Subcommand::GenerateEnv: return run_generate_env(line.generate_env);
       case Subcommand::None: break;
     }
   } catch (const vkbtf::Error& e) {

@@ -225,6 +225,14 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   render_cmd->add_flag("--texture-space", render.texture_space, "The material's texel grid at forced local directions");
   render_cmd->add_option("--view", render.view, "THETA,PHI local view direction (texture space)")->capture_default_str()
       ->check(numbers(2, 2));
+  render_cmd->add_option("--env", render.env,
+                         "Environment map lighting the scene (.exr or .hdr, equirectangular 2:1, docs/environment.md)");
+  render_cmd->add_option("--env-intensity", render.env_intensity, "Scale of the environment's radiance")
+      ->capture_default_str()->check(kFinite)->check(CLI::NonNegativeNumber);
+  render_cmd->add_option("--env-rotate", render.env_rotate, "Degrees added to every column's azimuth (about up)")
+      ->capture_default_str()->check(kFinite);
+  render_cmd->add_option("--env-lights", render.env_lights, "Directional lights the environment is cut into")
+      ->capture_default_str()->check(CLI::Range(1, 1024));
   render_cmd->add_option("--out", render.out, "Output image: .png (display) or .exr (linear HDR)")->required();
 
   auto* mesh_cmd = app.add_subcommand("generate-mesh", "Write a procedural vase (UVs in metres, a node transform) as .glb");
@@ -233,6 +241,13 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->check(CLI::Range(3, 8192));
   mesh_cmd->add_option("--along", line.generate_mesh.along, "Segments along the profile")->capture_default_str()
       ->check(CLI::Range(8, 8192));
+
+  auto* env_cmd = app.add_subcommand("generate-env", "Write a procedural environment map (sky with a sun, or studio) as EXR");
+  env_cmd->add_option("--out", line.generate_env.out, "The .exr file to write")->required();
+  env_cmd->add_option("--kind", line.generate_env.kind, "sky | studio")->capture_default_str()
+      ->check(CLI::IsMember({"sky", "studio"}));
+  env_cmd->add_option("--width", line.generate_env.width, "Width in texels (the height is half)")->capture_default_str()
+      ->check(CLI::Range(8, 16384));
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
@@ -275,6 +290,7 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   if (*render_cmd) line.command = Subcommand::Render;
   line.render.quiet = line.quiet;
   if (*mesh_cmd) line.command = Subcommand::GenerateMesh;
+  if (*env_cmd) line.command = Subcommand::GenerateEnv;
   return line.command == Subcommand::None ? 2 : -1;
 }
 

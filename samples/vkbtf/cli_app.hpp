@@ -7,7 +7,7 @@
 
 namespace vkbtf::cli {
 
-enum class Subcommand { None, Generate, Info, Bench, Compress, Decompress, Convert, Synthesize, Tile, Render, GenerateMesh };
+enum class Subcommand { None, Generate, Info, Bench, Compress, Decompress, Convert, Synthesize, Tile, Render, GenerateMesh, GenerateEnv };
 
 struct CommandLine {
   Subcommand command = Subcommand::None;
@@ -22,6 +22,7 @@ struct CommandLine {
   TileOptions tile;
   RenderOptions render;
   GenerateMeshOptions generate_mesh;
+  GenerateEnvOptions generate_env;
 };
 
 // Parses argv into `line`. Returns -1 when `line.command` should run, otherwise the exit code to

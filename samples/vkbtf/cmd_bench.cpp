@@ -20,7 +20,10 @@
 #include "io/gltf_mesh.hpp"
 #include "io/gltf_write.hpp"
 #include "io/mesh_builtin.hpp"
+#include "io/image_io.hpp"
 #include "io/mesh_vase.hpp"
+#include "render/environment.hpp"
+#include "render/environment_render.hpp"
 #include "render/headless.hpp"
 #include "synth/synthesize.hpp"
 #include "synth/tileset_file.hpp"
@@ -213,6 +216,34 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   ratios(0, 3, "tile_set", "tile set (deferred)");
   ratios(1, 3, "tile_set_forward", "tile set (forward)");
   ratios(4, 3, "tile_set_nearest_level", "tile set (deferred, nearest mip level)");
+  // Image-based lighting (docs/environment.md): load and prepare a 512 × 256 map (the procedural
+  // sky, written first), then the tile-set frame lit by its light set alone, against row 0's
+  // one-light frame.
+  write_exr(scratch / "render-sky.exr", render::generate_sky(512));
+  const double env_start = now_seconds();
+  const render::EnvironmentMap sky = render::load_environment(scratch / "render-sky.exr");
+  const std::vector<render::EnvironmentLight> sky_lights = render::environment_lights(sky.image, {});
+  const double env_prepare = now_seconds() - env_start;
+  extra["env_prepare_seconds"] = env_prepare;
+  render::SceneParams env_scene = scene;
+  env_scene.lights.clear();
+  const std::size_t env_passes = render::light_passes({}, sky_lights).size();
+  const render::FrameTiming env_t =
+      render::time_mesh_frames_lit(ctx, tile_material, torus, env_scene, sky_lights, warmup, frames);
+  Row env_row;
+  env_row.stage = "render";
+  env_row.config = where + ", tile set under the procedural sky (" + std::to_string(sky_lights.size()) + " lights, " +
+                   std::to_string(env_passes) + " passes)";
+  env_row.seconds = env_t.wall_ms * env_t.frames / 1000.0;
+  env_row.rate = 1000.0 / env_t.wall_ms;
+  env_row.unit = "fps";
+  env_row.peak_bytes = peak_resident_bytes();
+  rows.push_back(env_row);
+  extra["render_env_over_tile_set_frame_time"] = env_t.wall_ms / timings[0].wall_ms;
+  extra["render_env_over_tile_set_cpu_time"] = env_t.cpu_ms / timings[0].cpu_ms;
+  std::printf("render: environment: load + prepare 512x256 %.3f s; sky frame %.2f ms = %.2f x the tile-set frame "
+              "(CPU time %.2f x)\n",
+              env_prepare, env_t.wall_ms, env_t.wall_ms / timings[0].wall_ms, env_t.cpu_ms / timings[0].cpu_ms);
   extra["render_tile_set_gpu_bytes"] = tile_material.size().total_bytes();
   extra["render_materialised_1024_bytes"] = render::material_gpu_size(1024, 1024, 81, 81, 5).total_bytes();
   std::printf("render: tile-set material on the GPU %.2f MiB; a 1024² 81-view material at C=5 would need %.1f MiB\n",

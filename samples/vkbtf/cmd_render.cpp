@@ -15,6 +15,8 @@
 #include "gpu/context.hpp"
 #include "io/image_io.hpp"
 #include "io/mesh.hpp"
+#include "render/environment.hpp"
+#include "render/environment_render.hpp"
 #include "render/framing.hpp"
 #include "render/headless.hpp"
 #include "render/physical_scale.hpp"
@@ -108,6 +110,9 @@ void describe_render(const RenderOptions& o, const Mesh& mesh, const render::Sce
                       {"vector", {l.vector.x, l.vector.y, l.vector.z}},
                       {"intensity", {l.radiance.r, l.radiance.g, l.radiance.b}}});
   j["lights"] = lights;
+  if (!o.env.empty())
+    j["environment"] = {{"file", o.env}, {"intensity", o.env_intensity}, {"rotate_deg", o.env_rotate},
+                        {"lights", o.env_lights}};
   j["light_blend"] = render::light_blend_name(scene.light_blend);
   j["size"] = {scene.width, scene.height};
   j["coverage"] = covered;
@@ -142,8 +147,9 @@ int run_render(const RenderOptions& o) {
   const std::string ext = out.extension().string();
   VKBTF_CHECK(ext == ".png" || ext == ".exr", o.out << ": output must end in .png or .exr");
   if (o.texture_space)
-    VKBTF_CHECK(o.lights.size() == 1 && o.lights[0].find(':') == std::string::npos,
-                "render --texture-space: give exactly one --light THETA,PHI (local directions)");
+    VKBTF_CHECK((o.lights.size() == 1 || (o.lights.empty() && !o.env.empty())) &&
+                    (o.lights.empty() || o.lights[0].find(':') == std::string::npos),
+                "render --texture-space: give exactly one --light THETA,PHI (local directions), or --env with at most one");
   else
     for (const std::string& l : o.lights)
       VKBTF_CHECK(l.find(':') != std::string::npos, "render: light '" << l << "' must be dir:AZ,EL or point:X,Y,Z");
@@ -155,6 +161,17 @@ int run_render(const RenderOptions& o) {
     const std::string damage = openexr_damage(o.material);  // a truncated or corrupt OpenEXR file says so
     if (!damage.empty()) throw Error(damage);
     throw file_error(o.material, "not a vkbtf compressed BTF or tile set (vkbtf.kind = compressed | tileset)");
+  }
+  // The environment is read and checked before anything is rendered (a bad map writes nothing).
+  std::vector<render::EnvironmentLight> env_lights;
+  if (!o.env.empty()) {
+    const render::EnvironmentMap env = render::load_environment(o.env);
+    render::EnvironmentLightOptions lo;
+    lo.count = o.env_lights;
+    lo.intensity = o.env_intensity;
+    lo.rotate_deg = o.env_rotate;
+    lo.upper_only = o.texture_space;
+    env_lights = render::environment_lights(env.image, lo);
   }
   auto ctx = gpu::Context::create();
   std::unique_ptr<CompressedBtf> compressed;
@@ -171,10 +188,15 @@ int run_render(const RenderOptions& o) {
 
   Image image;
   if (o.texture_space) {
-    const std::vector<double> view = numbers_of(o.view), light = numbers_of(o.lights[0]);
-    image = render::render_texture_space_image(*ctx, material, Direction{view[0], view[1]},
-                                               Direction{light[0], light[1]}, 1.0f,
-                                               render::parse_light_blend(o.light_blend));
+    const std::vector<double> view = numbers_of(o.view);
+    const render::LightBlend blend = render::parse_light_blend(o.light_blend);
+    image = render::render_texture_space_lit(*ctx, material, Direction{view[0], view[1]}, env_lights, blend);
+    if (!o.lights.empty()) {
+      const std::vector<double> light = numbers_of(o.lights[0]);
+      const Image punctual = render::render_texture_space_image(*ctx, material, Direction{view[0], view[1]},
+                                                                Direction{light[0], light[1]}, 1.0f, blend);
+      for (std::size_t i = 0; i < image.rgb.size(); ++i) image.rgb[i] += punctual.rgb[i];
+    }
   } else {
     const Mesh mesh = load_mesh(o.mesh, {mesh_mapping_from_name(o.mapping)});
     render::SceneParams scene;
@@ -183,7 +205,7 @@ int run_render(const RenderOptions& o) {
     scene.height = static_cast<std::uint32_t>(std::stoul(o.size.substr(x + 1)));
     const render::SceneBounds bounds = render::mesh_bounds(mesh);
     frame_scene(o, bounds, scene);
-    if (o.lights.empty()) scene.lights.push_back(render::default_light(scene.camera));
+    if (o.lights.empty() && o.env.empty()) scene.lights.push_back(render::default_light(scene.camera));
     for (const std::string& l : o.lights) scene.lights.push_back(light_of(l));
     VKBTF_CHECK(scene.lights.size() <= 4, "render: at most 4 lights, got " << scene.lights.size());
     scene.uv_scale = static_cast<float>(o.uv_scale);
@@ -198,7 +220,7 @@ int run_render(const RenderOptions& o) {
     scene.light_blend = render::parse_light_blend(o.light_blend);
     scene.shading = o.shading == "forward" ? render::SceneParams::Shading::Forward : render::SceneParams::Shading::Deferred;
     scene.background = {0.0f, 0.0f, 0.0f, 0.0f};  // alpha 0: the coverage is the alpha channel
-    image = render::render_mesh_image(*ctx, material, mesh, scene);
+    image = render::render_mesh_image_lit(*ctx, material, mesh, scene, env_lights);
     describe_render(o, mesh, bounds, scene, image);
   }
   AtomicOutput output(out);

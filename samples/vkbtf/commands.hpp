@@ -122,6 +122,10 @@ struct RenderOptions {
   std::string light_blend = "cosine";           // cosine | paper (render::LightBlend)
   bool texture_space = false;
   std::string view = "0,0";                     // THETA,PHI (texture space)
+  std::string env;                              // an environment map (.exr, .hdr); empty: none
+  double env_intensity = 1.0;
+  double env_rotate = 0.0;                      // degrees added to every column's azimuth
+  int env_lights = 32;                          // lights of the environment's light set
   std::string out;
 };
 // Empty when the value parses, else the problem (CLI11 validators of `vkbtf render`).
@@ -140,5 +144,13 @@ struct GenerateMeshOptions {
   int around = 192, along = 96;
 };
 int run_generate_mesh(const GenerateMeshOptions& o);
+
+// vkbtf generate-env: the project's procedural environments (render/environment.hpp) as EXR.
+struct GenerateEnvOptions {
+  std::string out;
+  std::string kind = "sky";  // sky | studio
+  int width = 512;
+};
+int run_generate_env(const GenerateEnvOptions& o);
 
 }  // namespace vkbtf::cli

@@ -14,6 +14,7 @@
 #include "gpu/gpu_test_context.hpp"
 #include "io/mesh_builtin.hpp"
 #include "render/headless.hpp"
+#include "lambertian_material.hpp"
 #include "render_test_support.hpp"
 #include "support.hpp"
 
@@ -23,35 +24,8 @@ using namespace vkbtf::render;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kTexels = 8;
-const glm::dvec3 kAlbedo{0.7, 0.55, 0.4};
-
-// Every image of view v, light l is albedo · cos θ_l / π: mean + β_l · E with E = albedo and
-// β_l = (cos θ_l − mean cos) / π (rank 1, so C = 1 reconstructs it exactly).
-MaterialSource lambertian_source(const DirectionSet& dirs) {
-  MaterialSource src;
-  src.kind = MaterialKind::Compressed;
-  src.name = "Lambertian BTF";
-  src.width = src.height = kTexels;
-  src.views = dirs;
-  src.lights = dirs;
-  src.components = 1;
-  double mean_cos = 0;
-  for (const Direction& l : dirs) mean_cos += std::cos(l.theta_deg * kPi / 180.0);
-  mean_cos /= static_cast<double>(dirs.size());
-  for (std::size_t v = 0; v < dirs.size(); ++v)
-    for (const Direction& l : dirs)
-      src.weights.push_back(static_cast<float>((std::cos(l.theta_deg * kPi / 180.0) - mean_cos) / kPi));
-  src.read_view = [mean_cos](std::size_t, std::vector<float>& mean, std::vector<float>& eigen) {
-    mean.resize(kTexels * kTexels * 3);
-    eigen.resize(mean.size());
-    for (std::size_t i = 0; i < mean.size(); ++i) {
-      mean[i] = static_cast<float>(kAlbedo[i % 3] * mean_cos / kPi);
-      eigen[i] = static_cast<float>(kAlbedo[i % 3]);
-    }
-  };
-  return src;
-}
+using test::kAlbedo;
+using test::lambertian_source;
 
 // The analytic image of a shape: per pixel, the ray through the pixel centre meets the shape at a
 // point with a normal (or misses it); `radiance` gives the exact value there.
