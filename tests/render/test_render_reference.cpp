@@ -1,5 +1,6 @@
-// Renderer reference images (lavapipe): four small scenes of a generated compressed BTF and a
-// tile set synthesized from it on a torus, compared
+// Renderer reference images (lavapipe): small scenes of a generated compressed BTF and a
+// tile set synthesized from it on a torus, and the sphere under the procedural sky (the
+// environment's light set, render/environment_render.hpp), compared
 // with PNGs in assets_fixtures/render as 8-bit sRGB codes. Tolerance: mean |difference| ≤ 1.0 code
 // and at most 1 % of the values more than 8 codes apart (rasterisation and filtering differ
 // slightly between devices and drivers). On failure the actual image and a difference image
@@ -15,6 +16,8 @@
 #include "io/image_io.hpp"
 #include "io/mesh.hpp"
 #include "io/srgb.hpp"
+#include "render/environment.hpp"
+#include "render/environment_render.hpp"
 #include "render/headless.hpp"
 #include "render_test_support.hpp"
 #include "support.hpp"
@@ -31,6 +34,7 @@ struct Scene {
   std::string name, mesh;
   SceneParams params;
   bool tile_set = false;
+  std::vector<EnvironmentLight> environment;  // lights cut from an environment map, added to params.lights
 };
 
 SceneParams scene(std::uint32_t w, std::uint32_t h, CameraParams cam, std::vector<Light> lights, float uv_scale,
@@ -72,7 +76,8 @@ std::string compare(const Image& actual, const Image& reference, Image& diff) {
 
 }  // namespace
 
-TEST_CASE("render reference images: sphere, grazing light, minified plane, rotated torus, tile set", "[render][gpu]") {
+TEST_CASE("render reference images: sphere, grazing light, minified plane, rotated torus, tile set, sky",
+          "[render][gpu]") {
   gpu::Context& ctx = test::gpu_context();
   test::ScratchDir dir("render_ref");
   const auto path = test::make_compressed_material(dir / "m.exr", "knit", 32, test13(), 5, Storage::Half);
@@ -99,12 +104,15 @@ TEST_CASE("render reference images: sphere, grazing light, minified plane, rotat
                                                       {directional(60, 45), directional(200, 30, 0.5f)}, 1, 30)},
       {"torus_tile_set", "builtin:torus:60", scene(128, 96, {20, 40, 3.2, 40, false, 1}, {directional(60, 45)}, 2, 0),
        true},
+      {"sphere_sky", "builtin:sphere", scene(96, 96, {30, 35, 3.2, 40, false, 1}, {}, 2, 0), false,
+       environment_lights(generate_sky(128), EnvironmentLightOptions{32, 0.3, 0.0, false})},
   };
   const bool update = std::getenv("VKBTF_UPDATE_REFERENCES") && std::string(std::getenv("VKBTF_UPDATE_REFERENCES")) == "1";
   const fs::path refs = fs::path(VKBTF_FIXTURES_DIR) / "render";
   const fs::path out = fs::current_path() / "render-reference-output";
   for (const Scene& s : scenes) {
-    const Image actual = render_mesh_image(ctx, s.tile_set ? tile_material : material, load_mesh(s.mesh), s.params);
+    const Image actual =
+        render_mesh_image_lit(ctx, s.tile_set ? tile_material : material, load_mesh(s.mesh), s.params, s.environment);
     CHECK(test::mean_value(actual) > 1e-3);  // something is lit
     const fs::path ref = refs / (s.name + ".png");
     if (update) {
