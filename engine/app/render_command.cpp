@@ -5,6 +5,8 @@
 
 #include "app/arguments.hpp"
 #include "core/error.hpp"
+#include "render/environment.hpp"
+#include "render/environment_render.hpp"
 #include "render/physical_scale.hpp"
 
 namespace vkbtf::app {
@@ -40,21 +42,44 @@ void frame_scene(const RenderOptions& o, const render::SceneBounds& bounds, rend
 
 void check_render_lights(const RenderOptions& o) {
   if (o.texture_space)
-    VKBTF_CHECK(o.lights.size() == 1 && o.lights[0].find(':') == std::string::npos,
-                "render --texture-space: give exactly one --light THETA,PHI (local directions)");
+    VKBTF_CHECK((o.lights.size() == 1 || (o.lights.empty() && !o.env.empty())) &&
+                    (o.lights.empty() || o.lights[0].find(':') == std::string::npos),
+                "render --texture-space: give exactly one --light THETA,PHI (local directions), or --env with at most one");
   else
     for (const std::string& l : o.lights)
       VKBTF_CHECK(l.find(':') != std::string::npos, "render: light '" << l << "' must be dir:AZ,EL or point:X,Y,Z");
 }
 
+std::vector<render::EnvironmentLight> environment_lights_of(const RenderOptions& o) {
+  if (o.env.empty()) return {};
+  const render::EnvironmentMap env = render::load_environment(o.env);
+  render::EnvironmentLightOptions lo;
+  lo.count = o.env_lights;
+  lo.intensity = o.env_intensity;
+  lo.rotate_deg = o.env_rotate;
+  lo.upper_only = o.texture_space;
+  return render::environment_lights(env.image, lo);
+}
+
 RenderResult render_material(const gpu::Context& ctx, const MaterialFile& file, const render::MaterialGpu& material,
-                             const RenderOptions& o) {
+                             const RenderOptions& o, const std::vector<render::EnvironmentLight>& env_lights) {
   RenderResult r;
   if (o.texture_space) {
-    const std::vector<double> view = numbers_of(o.view), light = numbers_of(o.lights[0]);
-    r.image = render::render_texture_space_image(ctx, material, Direction{view[0], view[1]},
-                                                 Direction{light[0], light[1]}, 1.0f,
-                                                 render::parse_light_blend(o.light_blend));
+    const std::vector<double> view = numbers_of(o.view);
+    const render::LightBlend blend = render::parse_light_blend(o.light_blend);
+    if (o.env.empty()) {
+      const std::vector<double> light = numbers_of(o.lights[0]);
+      r.image = render::render_texture_space_image(ctx, material, Direction{view[0], view[1]},
+                                                   Direction{light[0], light[1]}, 1.0f, blend);
+      return r;
+    }
+    r.image = render::render_texture_space_lit(ctx, material, Direction{view[0], view[1]}, env_lights, blend);
+    if (!o.lights.empty()) {
+      const std::vector<double> light = numbers_of(o.lights[0]);
+      const Image punctual = render::render_texture_space_image(ctx, material, Direction{view[0], view[1]},
+                                                                Direction{light[0], light[1]}, 1.0f, blend);
+      for (std::size_t i = 0; i < r.image.rgb.size(); ++i) r.image.rgb[i] += punctual.rgb[i];
+    }
     return r;
   }
   r.mesh_rendered = true;
@@ -65,7 +90,7 @@ RenderResult render_material(const gpu::Context& ctx, const MaterialFile& file, 
   scene.height = static_cast<std::uint32_t>(std::stoul(o.size.substr(x + 1)));
   r.bounds = render::mesh_bounds(r.mesh);
   frame_scene(o, r.bounds, scene);
-  if (o.lights.empty()) scene.lights.push_back(render::default_light(scene.camera));
+  if (o.lights.empty() && o.env.empty()) scene.lights.push_back(render::default_light(scene.camera));
   for (const std::string& l : o.lights) scene.lights.push_back(light_from_spec(l));
   VKBTF_CHECK(scene.lights.size() <= 4, "render: at most 4 lights, got " << scene.lights.size());
   scene.uv_scale = static_cast<float>(o.uv_scale);
@@ -84,7 +109,8 @@ RenderResult render_material(const gpu::Context& ctx, const MaterialFile& file, 
   scene.light_blend = render::parse_light_blend(o.light_blend);
   scene.shading = o.shading == "forward" ? render::SceneParams::Shading::Forward : render::SceneParams::Shading::Deferred;
   scene.background = {0.0f, 0.0f, 0.0f, 0.0f};  // alpha 0: the coverage is the alpha channel
-  r.image = render::render_mesh_image(ctx, material, r.mesh, scene);
+  r.image = o.env.empty() ? render::render_mesh_image(ctx, material, r.mesh, scene)
+                          : render::render_mesh_image_lit(ctx, material, r.mesh, scene, env_lights);
   return r;
 }
 

@@ -10,6 +10,7 @@
 #include "core/image.hpp"
 #include "io/mesh.hpp"
 #include "render/framing.hpp"
+#include "render/environment_lights.hpp"
 #include "render/headless.hpp"
 
 namespace vkbtf::app {
@@ -34,11 +35,15 @@ struct RenderOptions {
   std::string light_blend = "cosine"; // cosine | paper (render::LightBlend)
   bool texture_space = false;
   std::string view = "0,0";           // THETA,PHI (texture space)
+  std::string env;                    // an environment map (.exr, .hdr); empty: none
+  double env_intensity = 1.0;
+  double env_rotate = 0.0;            // degrees added to every column's azimuth
+  int env_lights = 32;                // lights of the environment's light set
   std::string out;
 };
 
-// The lights' syntax for the mode: with texture_space exactly one THETA,PHI, else every light
-// dir:... or point:...; vkbtf::Error with the CLI's message otherwise.
+// The lights' syntax for the mode: with texture_space exactly one THETA,PHI (or none with an
+// environment), else every light dir:... or point:...; vkbtf::Error with the CLI's message otherwise.
 void check_render_lights(const RenderOptions& o);
 
 // What a render made: the linear image (alpha = coverage for a mesh, background 0) and, for a
@@ -52,9 +57,15 @@ struct RenderResult {
   std::string uv_scale_note;  // "uv scale S from the texel size T mm" when the file's size set it
 };
 
-// Renders `material` (opened and uploaded) as `o` says; the argument syntax is checked before
-// (check_render_lights, the CLI's validators).
+// The light set of o.env (docs/environment.md), read and checked (a bad map is refused before
+// anything is rendered or written); empty without an environment.
+[[nodiscard]] std::vector<render::EnvironmentLight> environment_lights_of(const RenderOptions& o);
+
+// Renders `material` (opened and uploaded) as `o` says, adding `env_lights` (environment_lights_of)
+// to the punctual lights; the argument syntax is checked before (check_render_lights, the CLI's
+// validators). With an environment and no light, no default light is added.
 [[nodiscard]] RenderResult render_material(const gpu::Context& ctx, const MaterialFile& file,
-                                           const render::MaterialGpu& material, const RenderOptions& o);
+                                           const render::MaterialGpu& material, const RenderOptions& o,
+                                           const std::vector<render::EnvironmentLight>& env_lights = {});
 
 }  // namespace vkbtf::app

@@ -1,5 +1,6 @@
 // vkbtf.compress, render, synthesize and tile: the CLI's commands with its options as keyword
 // arguments, through the application layer (engine/app), results as arrays and report dicts.
+#include <cmath>
 #include <memory>
 
 #include <pybind11/stl.h>
@@ -167,6 +168,19 @@ void bind_commands(py::module_& m) {
           else if (key == "shading") o.shading = value.cast<std::string>();
           else if (key == "light_blend") o.light_blend = value.cast<std::string>();
           else if (key == "texture_space") o.texture_space = value.cast<bool>();
+          else if (key == "env") o.env = path_of(py::reinterpret_borrow<py::object>(value));
+          else if (key == "env_intensity") {
+            o.env_intensity = value.cast<double>();
+            if (!(o.env_intensity >= 0.0) || !std::isfinite(o.env_intensity))
+              throw UsageError("env_intensity: a finite number >= 0, got " + std::to_string(o.env_intensity));
+          } else if (key == "env_rotate") {
+            o.env_rotate = value.cast<double>();
+            if (!std::isfinite(o.env_rotate)) throw UsageError("env_rotate: not a finite number");
+          } else if (key == "env_lights") {
+            o.env_lights = value.cast<int>();
+            if (o.env_lights < 1 || o.env_lights > 1024)
+              throw UsageError("env_lights: 1 … 1024, got " + std::to_string(o.env_lights));
+          }
           else throw py::type_error("render() got an unexpected keyword argument '" + key + "'");
         }
         if (o.shading != "deferred" && o.shading != "forward")
@@ -176,9 +190,10 @@ void bind_commands(py::module_& m) {
         app::check_render_lights(o);
         Image image = without_gil(progress, [&] {
           std::lock_guard lock(mat->mutex());
+          const std::vector<render::EnvironmentLight> env_lights = app::environment_lights_of(o);
           auto ctx = gpu::Context::create();
           const render::MaterialGpu gpu_material = app::upload_material(*ctx, mat->file());
-          return app::render_material(*ctx, mat->file(), gpu_material, o).image;
+          return app::render_material(*ctx, mat->file(), gpu_material, o, env_lights).image;
         });
         return image_array(std::move(image), alpha);
       },

@@ -144,13 +144,27 @@ def test_render_defaults_and_texture_space_equal_cli(materials, cli, tmp_path):
     np.testing.assert_array_equal(t, vkbtf.read_image(tmp_path / "t.exr"))
 
 
+def test_render_environment_equals_cli(materials, cli, tmp_path):
+    sky = tmp_path / "sky.exr"
+    cli("generate-env", "--kind", "sky", "--width", "64", "--out", sky)
+    cli("render", "--material", materials["compressed"], "--size", "24x16", "--env", sky, "--env-rotate", "30",
+        "--out", tmp_path / "e.exr")
+    image = vkbtf.render(materials["compressed"], size=(24, 16), env=sky, env_rotate=30)
+    np.testing.assert_array_equal(image, vkbtf.read_image(tmp_path / "e.exr"))
+    assert float(image.max()) > 0.0  # the environment alone lights it
+    cli("render", "--material", materials["compressed"], "--texture-space", "--view", "30,0", "--env", sky,
+        "--out", tmp_path / "te.exr")
+    t = vkbtf.render(materials["compressed"], texture_space=True, view=(30, 0), env=sky)
+    np.testing.assert_array_equal(t, vkbtf.read_image(tmp_path / "te.exr"))
+
+
 def test_render_argument_errors(materials):
     with pytest.raises(vkbtf.UsageError, match="size must be WxH"):
         vkbtf.render(materials["compressed"], size=(0, 4))
     with pytest.raises(vkbtf.UsageError, match="a light is dir:"):
         vkbtf.render(materials["compressed"], lights=["sun:1,2"])
-    with pytest.raises(vkbtf.UnsupportedError, match="not supported in this build"):
-        vkbtf.render(materials["compressed"], env="sky.hdr")
+    with pytest.raises(vkbtf.Error, match="sky.hdr"):
+        vkbtf.render(materials["compressed"], env="sky.hdr")  # no such file
     with pytest.raises(vkbtf.Error, match="not a vkbtf compressed BTF or tile set"):
         vkbtf.render(materials["folder"])
 

@@ -43,7 +43,8 @@ def compress(source, *, out: "str | os.PathLike", components: int = 5, storage: 
 
 
 def render(material, *, mesh: str = None, size: Tuple[int, int] = None, camera=None, target=None,
-           lights: Sequence = None, env=None, texture_space: bool = False, view=None, mapping: str = None,
+           lights: Sequence = None, env=None, env_intensity: float = None, env_rotate: float = None,
+           env_lights: int = None, texture_space: bool = False, view=None, mapping: str = None,
            uv_scale: float = None, uv_rotate: float = None, nearest_mip_level: bool = None,
            shading: str = None, light_blend: str = None, alpha: bool = False, progress: Progress = None):
     """Renders a compressed BTF or tile set (a Material or a path) as `vkbtf render` does.
@@ -51,17 +52,17 @@ def render(material, *, mesh: str = None, size: Tuple[int, int] = None, camera=N
     Returns float32 (h, w, 3): the colour channels of the command's EXR output (alpha=True: (h, w, 4)
     with the coverage). Keywords are the command's options (None: its default); lights are in its
     syntax ("dir:AZ,EL[,I]", "point:X,Y,Z[,I]"; with texture_space=True one (theta, phi)); camera is
-    "AZ,EL[,DIST|auto]" or a tuple.
+    "AZ,EL[,DIST|auto]" or a tuple; env is an environment map (.exr/.hdr, as --env), which alone
+    lights the scene when no light is given.
     """
-    if env is not None:
-        raise UnsupportedError("render: env= (environment lighting) is not supported in this build")
     if isinstance(lights, str):
         lights = [lights]
     if texture_space and lights is not None and len(lights) == 2 and not isinstance(lights[0], str):
         lights = [lights]  # one (theta, phi) pair
     options = dict(mesh=mesh, size=size, camera=camera, target=target, lights=lights, view=view, mapping=mapping,
                    uv_scale=uv_scale, uv_rotate=uv_rotate, nearest_mip_level=nearest_mip_level, shading=shading,
-                   light_blend=light_blend, texture_space=texture_space)
+                   light_blend=light_blend, texture_space=texture_space, env=env, env_intensity=env_intensity,
+                   env_rotate=env_rotate, env_lights=env_lights)
     if not isinstance(material, Material):
         material = os.fspath(material)
     return _vkbtf._render(material, options, alpha, progress)

@@ -47,6 +47,9 @@ void describe_render(const RenderOptions& o, const Mesh& mesh, const render::Sce
                       {"vector", {l.vector.x, l.vector.y, l.vector.z}},
                       {"intensity", {l.radiance.r, l.radiance.g, l.radiance.b}}});
   j["lights"] = lights;
+  if (!o.env.empty())
+    j["environment"] = {{"file", o.env}, {"intensity", o.env_intensity}, {"rotate_deg", o.env_rotate},
+                        {"lights", o.env_lights}};
   j["light_blend"] = render::light_blend_name(scene.light_blend);
   j["size"] = {scene.width, scene.height};
   j["coverage"] = covered;
@@ -66,9 +69,11 @@ int run_render(const RenderOptions& o) {
   if (!o.report.empty() && std::filesystem::path(o.report).extension() != ".json")
     throw file_error(o.report, "the report is JSON: give a .json path");
   const app::MaterialFile file = app::open_material_file(o.material);
+  // The environment is read and checked before anything is rendered (a bad map writes nothing).
+  const std::vector<render::EnvironmentLight> env_lights = app::environment_lights_of(o);
   auto ctx = gpu::Context::create();
   const render::MaterialGpu material = app::upload_material(*ctx, file);
-  const app::RenderResult result = app::render_material(*ctx, file, material, o);
+  const app::RenderResult result = app::render_material(*ctx, file, material, o, env_lights);
   if (!result.uv_scale_note.empty()) std::printf("%s\n", result.uv_scale_note.c_str());
   const Image& image = result.image;
   if (result.mesh_rendered) describe_render(o, result.mesh, result.bounds, result.scene, image);

@@ -120,4 +120,12 @@ struct GenerateMeshOptions {
 };
 int run_generate_mesh(const GenerateMeshOptions& o);
 
+// vkbtf generate-env: the project's procedural environments (render/environment.hpp) as EXR.
+struct GenerateEnvOptions {
+  std::string out;
+  std::string kind = "sky";  // sky | studio
+  int width = 512;
+};
+int run_generate_env(const GenerateEnvOptions& o);
+
 }  // namespace vkbtf::cli
