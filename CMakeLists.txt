@@ -47,6 +47,9 @@ find_package(Threads REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(draco 1.5 REQUIRED)
 find_package(meshoptimizer 0.18 REQUIRED)
+# OpenBLAS (Debian's, with its run-time CPU dispatch): the CPU PCA's Gram matrix (docs/design.md §4).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 find_program(GLSLC glslc REQUIRED)
 
 add_subdirectory(shaders)

@@ -9,7 +9,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/vkbtf_versio
 target_include_directories(vkbtf_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(vkbtf_engine
   PUBLIC Vulkan::Vulkan glm::glm Threads::Threads
-  PRIVATE vkbtf_shaders Eigen3::Eigen OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json)
+  PRIVATE vkbtf_shaders Eigen3::Eigen OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json PkgConfig::OPENBLAS)
 
 add_subdirectory(core)
 add_subdirectory(gpu)

@@ -12,6 +12,7 @@ add_executable(vkbtf
   vkbtf/cmd_bench.cpp
   vkbtf/cmd_compress.cpp
   vkbtf/cmd_compression_table.cpp
+  vkbtf/bench_compress.cpp
   vkbtf/bench_realism.cpp
   vkbtf/bench_synthesis.cpp
   vkbtf/cmd_synthesize.cpp

@@ -8,6 +8,7 @@ PACKAGES=(
   glslc glslang-tools spirv-tools
   libglfw3-dev libglm-dev libdraco-dev libmeshoptimizer-dev libopenexr-dev libeigen3-dev
   catch2 libstb-dev libcli11-dev nlohmann-json3-dev libqhull-dev libpng-dev zlib1g-dev
+  libopenblas-dev
   xvfb xauth
   clang libclang-rt-14-dev llvm
 )

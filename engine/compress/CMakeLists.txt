@@ -1,6 +1,7 @@
 # engine/compress: per-view PCA (CPU and GPU kernels), the compressed file (writer, reader,
 # decompression as a dataset) and the error report.
 target_sources(vkbtf_engine PRIVATE
+  backend_choice.cpp
   compress_btf.cpp
   compressed_file.cpp
   compressed_summary.cpp

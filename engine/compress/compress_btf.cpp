@@ -2,6 +2,7 @@
 // writes its part, and moves on; at the end the weights part and the report.
 #include <chrono>
 #include <future>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -10,6 +11,7 @@
 #include "compress/pca_kernels.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "gpu/context.hpp"
 #include "vkbtf_version.hpp"
 
 namespace vkbtf {
@@ -18,15 +20,26 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-std::string settings_json(const CompressOptions& o) {
+std::string settings_json(const CompressOptions& o, Backend ran) {
   nlohmann::json j;
   j["components"] = o.components;
   j["storage"] = to_string(o.storage);
-  j["backend"] = to_string(o.backend);
+  j["backend"] = to_string(ran);
   j["drop_ratio"] = o.drop_ratio;
   j["library_version"] = kVersion;
   return j.dump();
 }
+
+// The options with the backend resolved (Gpu or Cpu) and its device, owned here when opened here.
+struct ResolvedOptions {
+  explicit ResolvedOptions(const CompressOptions& options) : run(options) {
+    choice = pca_detail::resolve_backend(options, owned, run.gpu_context);
+    run.backend = choice.backend;
+  }
+  std::unique_ptr<gpu::Context> owned;
+  CompressOptions run;
+  BackendChoice choice;
+};
 
 }  // namespace
 
@@ -40,7 +53,10 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
                   h.info.height == info.height && h.info.views.size() == info.views.size() &&
                   h.info.lights.size() == info.lights.size(),
               writer.target().string() << ": the writer was opened for another BTF or other options");
-  auto kernels = pca_detail::make_kernels(options);
+  const ResolvedOptions resolved(options);
+  const CompressOptions& run = resolved.run;
+  const BackendChoice& choice = resolved.choice;
+  auto kernels = pca_detail::make_kernels(run);
 
   CompressReport report;
   report.components = options.components;
@@ -49,7 +65,8 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
   report.width = info.width;
   report.height = info.height;
   report.storage = to_string(options.storage);
-  report.backend = to_string(options.backend);
+  report.backend = to_string(choice.backend);
+  report.backend_reason = choice.reason;
   report.source = info.source;
 
   StageSeconds sec;
@@ -74,9 +91,10 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
     for (const Image& im : images)
       VKBTF_CHECK(im.width == info.width && im.height == info.height,
                   where << ": an image is " << im.width << "x" << im.height << ", expected " << info.width << "x" << info.height);
-    ViewPca pca = pca_detail::pca_view_with(*kernels, images, options, where, &sec);
+    ViewPca pca = pca_detail::pca_view_with(*kernels, images, run, where, &sec);
     t = Clock::now();
-    acc.add_view(images, pca);
+    if (options.verify) acc.add_view(images, pca);
+    else acc.add_view_derived(images, pca, v);
     sec.error += seconds_since(t);
     t = Clock::now();
     writer.write_view(v, pca);
@@ -98,6 +116,10 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
   report.seconds.project = sec.project;
   report.seconds.error = sec.error;
   report.seconds.write = sec.write;
+  report.seconds.gram_kernel = sec.gram_kernel;
+  report.gram_gflops = sec.gram_kernel > 0 ? static_cast<double>(report.views) * 2.0 * static_cast<double>(p) *
+                                                 static_cast<double>(report.lights * report.lights) / sec.gram_kernel / 1e9
+                                           : 0.0;
   report.seconds.total = seconds_since(start);
   return report;
 }
@@ -110,9 +132,12 @@ CompressReport compress_btf_to_file(BtfSource& source, const CompressOptions& op
   header.info = source.info();
   header.components = options.components;
   header.storage = options.storage;
-  header.settings = settings_json(options);
+  // The backend is resolved here for the file's settings; compress_btf runs on the same device.
+  const ResolvedOptions resolved(options);
+  header.settings = settings_json(options, resolved.choice.backend);
   CompressedWriter writer(out, header);
-  CompressReport report = compress_btf(source, options, writer, progress);
+  CompressReport report = compress_btf(source, resolved.run, writer, progress);
+  report.backend_reason = resolved.choice.reason;
   const auto t = Clock::now();
   report.file_bytes = writer.commit();
   report.seconds.write += seconds_since(t);

@@ -14,11 +14,12 @@
 #include "core/parallel_for.hpp"
 #include "compress/pca_kernels.hpp"
 #include "core/error.hpp"
+#include "gpu/context.hpp"
 
 namespace vkbtf {
 
 std::string to_string(Storage s) { return s == Storage::Half ? "half" : "float"; }
-std::string to_string(Backend b) { return b == Backend::Gpu ? "gpu" : "cpu"; }
+std::string to_string(Backend b) { return b == Backend::Gpu ? "gpu" : b == Backend::Cpu ? "cpu" : "auto"; }
 
 Storage storage_from_string(const std::string& name) {
   if (name == "half") return Storage::Half;
@@ -29,7 +30,8 @@ Storage storage_from_string(const std::string& name) {
 Backend backend_from_string(const std::string& name) {
   if (name == "gpu") return Backend::Gpu;
   if (name == "cpu") return Backend::Cpu;
-  throw Error("backend must be gpu or cpu, not '" + name + "'");
+  if (name == "auto") return Backend::Auto;
+  throw Error("backend must be auto, gpu or cpu, not '" + name + "'");
 }
 
 std::size_t storage_bytes(Storage s) { return s == Storage::Half ? 2 : 4; }
@@ -116,7 +118,10 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
   auto t = Clock::now();
   ViewMatrix x(p, lights);
   out.mean.resize(static_cast<std::size_t>(p));
-  for_row_blocks(p, [&](std::size_t, Eigen::Index r, Eigen::Index n) {
+  // Per part and light, in double: ‖x_l‖² of the originals and ‖x'_l‖² of the centred data.
+  Eigen::MatrixXd part_image_energy = Eigen::MatrixXd::Zero(lights, kParts);
+  Eigen::MatrixXd part_centred_energy = Eigen::MatrixXd::Zero(lights, kParts);
+  for_row_blocks(p, [&](std::size_t part, Eigen::Index r, Eigen::Index n) {
     double sum[kBlockRows];
     std::fill_n(sum, n, 0.0);
     for (Eigen::Index l = 0; l < lights; ++l) {
@@ -130,10 +135,19 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
       const float* src = images[static_cast<std::size_t>(l)].rgb.data() + r;
       float* dst = x.col(l).data() + r;
       for (Eigen::Index i = 0; i < n; ++i) dst[i] = src[i] - mean[i];
+      const auto block = x.col(l).segment(r, n).cast<double>();
+      part_centred_energy(l, static_cast<Eigen::Index>(part)) += block.squaredNorm();
+      part_image_energy(l, static_cast<Eigen::Index>(part)) +=
+          Eigen::Map<const Eigen::VectorXf>(src, n).cast<double>().squaredNorm();
     }
   });
+  // In part order: deterministic.
+  const Eigen::VectorXd image_energy = part_image_energy.rowwise().sum();
+  const Eigen::VectorXd centred_image_energy = part_centred_energy.rowwise().sum();
   kernels.load_view(x);
+  const auto kernel_start = Clock::now();
   const Eigen::MatrixXd g = kernels.gram();
+  sec.gram_kernel += seconds_since(kernel_start);
   sec.gram += seconds_since(t);
 
   // Eigen-decomposition, λ descending (Eigen returns ascending order); round-off negatives → 0.
@@ -159,17 +173,12 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
   std::vector<double> part_energy(kParts, 0.0);
   std::vector<Eigen::VectorXd> part_norm(kParts, Eigen::VectorXd::Zero(candidates));
   std::vector<Eigen::VectorXd> part_sum(kParts, Eigen::VectorXd::Zero(candidates));
+  const Eigen::MatrixXd u_candidates = u.leftCols(candidates);
   for_row_blocks(p, [&](std::size_t part, Eigen::Index r, Eigen::Index n) {
     auto e = e_exact.middleRows(r, n);
-    e.setZero();
-    double energy = 0;
-    Eigen::VectorXd column(n);
-    for (Eigen::Index l = 0; l < lights; ++l) {
-      column = x.col(l).segment(r, n).cast<double>();
-      energy += column.squaredNorm();
-      for (int k = 0; k < candidates; ++k) e.col(k) += u(l, k) * column;
-    }
-    part_energy[part] += energy;
+    const Eigen::MatrixXd block = x.middleRows(r, n).cast<double>();
+    e.noalias() = block * u_candidates;
+    part_energy[part] += block.squaredNorm();
     for (int k = 0; k < candidates; ++k) {
       part_norm[part](k) += e.col(k).squaredNorm();
       part_sum[part](k) += e.col(k).sum();
@@ -228,7 +237,18 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
     for (Eigen::Index l = 0; l < lights; ++l)
       for (int k = 0; k < kept; ++k)
         out.weights[static_cast<std::size_t>(l) * c + k] = static_cast<float>(beta(k, l));
+    // ‖x'_l − Ẽβ̃_l‖² = ‖x'_l‖² − 2β̃_lᵀb_l + β̃_lᵀSβ̃_l with the weights as stored (float).
+    out.image_squared_error.resize(static_cast<std::size_t>(lights));
+    for (Eigen::Index l = 0; l < lights; ++l) {
+      Eigen::VectorXd stored(kept);
+      for (int k = 0; k < kept; ++k) stored(k) = out.weights[static_cast<std::size_t>(l) * c + k];
+      const double sq = centred_image_energy(l) - 2.0 * stored.dot(b.col(l)) + stored.dot(s * stored);
+      out.image_squared_error[static_cast<std::size_t>(l)] = std::max(0.0, sq);
+    }
+  } else {
+    out.image_squared_error.assign(centred_image_energy.data(), centred_image_energy.data() + lights);
   }
+  out.image_energy.assign(image_energy.data(), image_energy.data() + lights);
   sec.project += seconds_since(t);
   return out;
 }
@@ -237,8 +257,11 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
 
 ViewPca pca_view(const std::vector<Image>& images, const CompressOptions& options, const std::string& where,
                  StageSeconds* seconds) {
-  auto kernels = pca_detail::make_kernels(options);
-  return pca_detail::pca_view_with(*kernels, images, options, where, seconds);
+  std::unique_ptr<gpu::Context> owned;
+  CompressOptions run = options;
+  run.backend = pca_detail::resolve_backend(options, owned, run.gpu_context).backend;
+  auto kernels = pca_detail::make_kernels(run);
+  return pca_detail::pca_view_with(*kernels, images, run, where, seconds);
 }
 
 }  // namespace vkbtf

@@ -19,10 +19,12 @@ class Context;
 }
 
 enum class Storage { Half, Float };
-enum class Backend { Gpu, Cpu };
+// Auto: the compute shaders on a hardware GPU, the CPU kernels where the device is a software
+// implementation (VkPhysicalDeviceType CPU, such as lavapipe) or no Vulkan device opens.
+enum class Backend { Gpu, Cpu, Auto };
 
 [[nodiscard]] std::string to_string(Storage s);  // "half" | "float"
-[[nodiscard]] std::string to_string(Backend b);  // "gpu" | "cpu"
+[[nodiscard]] std::string to_string(Backend b);  // "gpu" | "cpu" | "auto"
 // vkbtf::Error for any other name.
 [[nodiscard]] Storage storage_from_string(const std::string& name);
 [[nodiscard]] Backend backend_from_string(const std::string& name);
@@ -34,14 +36,34 @@ enum class Backend { Gpu, Cpu };
 struct CompressOptions {
   int components = 5;            // C, 1 ≤ C ≤ L − 1
   Storage storage = Storage::Half;
-  Backend backend = Backend::Gpu;
+  Backend backend = Backend::Auto;
   double drop_ratio = 1e-7;      // components with λ_k < drop_ratio · λ_1 are dropped
   gpu::Context* gpu_context = nullptr;  // the device of the GPU backend; null: one from the environment
   // Reads view v + 1 on a second thread while view v is compressed (two views' images in memory
   // instead of one) where the source allows it (BtfSource::concurrent_reads: its read_view is then
   // called from that thread, one call at a time). false: always read on the calling thread.
   bool read_ahead = true;
+  // false: the per-image error follows from the Gram matrix (‖x'‖² − 2β̃ᵀb + β̃ᵀSβ̃, exact for the
+  // stored basis and weights) and a sample of images is rebuilt at storage precision (sRGB PSNR,
+  // and the check of the derived error). true: every image is rebuilt from what is stored.
+  bool verify = false;
 };
+
+// The backend a compression runs on and why (the report carries both).
+struct BackendChoice {
+  Backend backend = Backend::Cpu;  // Gpu or Cpu, never Auto
+  std::string reason;
+};
+// The choice for `requested` on `device` (null: no Vulkan device could be opened; `device_error`
+// says why). Auto picks Gpu on any device that is not VK_PHYSICAL_DEVICE_TYPE_CPU. Gpu without a
+// device is a vkbtf::Error.
+[[nodiscard]] BackendChoice choose_backend(Backend requested, const gpu::Context* device,
+                                           const std::string& device_error = "");
+
+// GFLOPS (2·rows·cols² per product) of the CPU Gram kernel's symmetric rank-k update in double
+// precision on a rows × cols matrix, one call over all rows on every core: the peak the bench sets
+// the compressor's Gram against. The best of `repeats` calls.
+[[nodiscard]] double cpu_gram_peak_gflops(std::size_t rows, std::size_t cols, int repeats = 3);
 
 // Throws vkbtf::Error "components must be in 1..L-1 (L = n)" when C is out of range.
 void check_components(int components, std::size_t lights);
@@ -60,6 +82,10 @@ struct ViewPca {
   int dropped = 0;                 // components k ≤ C with λ_k < drop_ratio · λ_1 (stored as zeros)
   double energy = 0;               // ‖X_v‖_F² of the original images (filled by the error stage)
   double squared_error = 0;        // ‖X_v − X̂_v‖_F², X̂ rebuilt from what is stored (error stage)
+  // Per light l, in double: ‖x_l‖² of the original image, and ‖x_l − x̂_l‖² derived from the Gram
+  // diagonal and the projection (‖x'_l‖² − 2β̃_lᵀb_l + β̃_lᵀSβ̃_l with the stored β̃, b = Ẽᵀx'_l,
+  // S = ẼᵀẼ): exact for what is stored, up to the float arithmetic of the reconstruction.
+  std::vector<double> image_energy, image_squared_error;
 
   [[nodiscard]] std::size_t values() const { return mean.size(); }
   // x̂_l = m + Σ_k β(l, k) E_k, in float (the decompressor's arithmetic).
@@ -67,8 +93,10 @@ struct ViewPca {
 };
 
 // Seconds spent in each stage of the compressor (summed over views).
+// gram: the centring pass and the Gram kernel; gram_kernel: the kernel alone (its GFLOPS).
 struct StageSeconds {
   double read = 0, gram = 0, eigen = 0, project = 0, error = 0, write = 0;
+  double gram_kernel = 0;
 };
 
 // The PCA of one view (L images of equal size) on the chosen backend. `where` names the source

@@ -1,7 +1,14 @@
-// CPU kernels of the PCA (Eigen): the Gram matrix and the projection in double, block by block,
-// over fixed row ranges on the available cores.
+// CPU kernels of the PCA: the Gram matrix by OpenBLAS's double-precision symmetric rank-k update
+// (its kernels picked at run time for the CPU) on cache-sized blocks of rows cast to double (the
+// products of floats are exact in double, so G is as exact as plain double sums and the tail
+// eigenvalues stay at rounding level); the projection in double (Eigen); both over fixed row
+// ranges on the available cores, OpenBLAS itself single-threaded.
 #include <algorithm>
+#include <chrono>
+#include <random>
 #include <vector>
+
+#include <cblas.h>
 
 #include "core/parallel_for.hpp"
 #include "compress/pca_kernels.hpp"
@@ -29,7 +36,9 @@ class CpuKernels final : public PcaKernels {
       for (auto r = static_cast<Eigen::Index>(begin); r < static_cast<Eigen::Index>(end); r += kBlockRows) {
         const Eigen::Index n = std::min(kBlockRows, static_cast<Eigen::Index>(end) - r);
         block = x_->middleRows(r, n).cast<double>();
-        parts[part].selfadjointView<Eigen::Lower>().rankUpdate(block.transpose());
+        // parts[part] += blockᵀ block (lower triangle).
+        cblas_dsyrk(CblasColMajor, CblasLower, CblasTrans, static_cast<int>(l), static_cast<int>(n), 1.0, block.data(),
+                    static_cast<int>(n), 1.0, parts[part].data(), static_cast<int>(l));
       }
     });
     Eigen::MatrixXd g = Eigen::MatrixXd::Zero(l, l);
@@ -67,10 +76,40 @@ class CpuKernels final : public PcaKernels {
 
 }  // namespace
 
-std::unique_ptr<PcaKernels> make_cpu_kernels() { return std::make_unique<CpuKernels>(); }
+std::unique_ptr<PcaKernels> make_cpu_kernels() {
+  // The parts run on our threads, one OpenBLAS call each at a time: OpenBLAS itself single-threaded.
+  openblas_set_num_threads(1);
+  return std::make_unique<CpuKernels>();
+}
 
 std::unique_ptr<PcaKernels> make_kernels(const CompressOptions& options) {
+  VKBTF_CHECK(options.backend != Backend::Auto, "PCA kernels: the backend is to be resolved first (resolve_backend)");
   return options.backend == Backend::Cpu ? make_cpu_kernels() : make_gpu_kernels(options.gpu_context);
 }
 
 }  // namespace vkbtf::pca_detail
+
+namespace vkbtf {
+
+double cpu_gram_peak_gflops(std::size_t rows, std::size_t cols, int repeats) {
+  VKBTF_CHECK(rows > 0 && cols > 0 && repeats > 0, "gram peak: empty shape");
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+  std::mt19937 random(1);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = uniform(random);
+  Eigen::MatrixXd c(a.cols(), a.cols());
+  const int threads_before = openblas_get_num_threads();
+  openblas_set_num_threads(static_cast<int>(hardware_threads()));  // one call over every core
+  double best = 0;
+  for (int i = 0; i < repeats; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    cblas_dsyrk(CblasColMajor, CblasLower, CblasTrans, static_cast<int>(cols), static_cast<int>(rows), 1.0, a.data(),
+                static_cast<int>(rows), 0.0, c.data(), static_cast<int>(cols));
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::max(best, 2.0 * static_cast<double>(rows) * static_cast<double>(cols * cols) / s / 1e9);
+  }
+  openblas_set_num_threads(threads_before);
+  return best;
+}
+
+}  // namespace vkbtf

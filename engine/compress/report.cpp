@@ -13,6 +13,7 @@
 
 #include "core/parallel_for.hpp"
 #include "compress/pca.hpp"
+#include "core/error.hpp"
 
 namespace vkbtf {
 
@@ -121,19 +122,35 @@ ImageError image_error(const Image& original, const ViewPca& pca, int light, con
 
 }  // namespace
 
+namespace {
+
+// |RMSE derived − RMSE measured| / RMSE measured for one image (0 when both are 0).
+double derived_difference(double derived_sq, double measured_sq) {
+  const double measured = std::sqrt(measured_sq), derived = std::sqrt(derived_sq);
+  if (measured == 0) return derived == 0 ? 0.0 : 1.0;
+  return std::abs(derived - measured) / measured;
+}
+
+}  // namespace
+
 void ReportAccumulator::add_view(const std::vector<Image>& originals, ViewPca& pca) {
   static const SrgbTable srgb;
   std::vector<ImageError> errors(originals.size());
   parallel_for(originals.size(), hardware_threads(), [&](std::size_t l) {
     errors[l] = image_error(originals[l], pca, static_cast<int>(l), srgb);
   });
+  const bool derived = pca.image_squared_error.size() == originals.size();
   double view_data = 0, view_error = 0;
-  for (const ImageError& e : errors) {  // in light order: deterministic
+  for (std::size_t l = 0; l < errors.size(); ++l) {  // in light order: deterministic
+    const ImageError& e = errors[l];
     sum_rmse_ += e.rmse;
     max_rmse_ = std::max(max_rmse_, e.rmse);
     sum_psnr_ += e.psnr;
-    min_psnr_ = images_ == 0 ? e.psnr : std::min(min_psnr_, e.psnr);
+    min_psnr_ = psnr_images_ == 0 ? e.psnr : std::min(min_psnr_, e.psnr);
+    ++psnr_images_;
     ++images_;
+    ++rebuilt_;
+    if (derived) check_ = std::max(check_, derived_difference(pca.image_squared_error[l], e.sq));
     view_data += e.data;
     view_error += e.sq;
   }
@@ -150,15 +167,55 @@ void ReportAccumulator::add_view(const std::vector<Image>& originals, ViewPca& p
   pca.squared_error = view_error;
 }
 
+void ReportAccumulator::add_view_derived(const std::vector<Image>& originals, ViewPca& pca, std::size_t view) {
+  static const SrgbTable srgb;
+  VKBTF_CHECK(pca.image_squared_error.size() == originals.size() && pca.image_energy.size() == originals.size(),
+              "report: the view's PCA carries no per-image errors");
+  verified_ = false;
+  std::vector<std::size_t> sample;
+  for (std::size_t l = 0; l < originals.size(); ++l)
+    if ((l + view) % kSampleStride == 0) sample.push_back(l);
+  std::vector<ImageError> errors(sample.size());
+  parallel_for(sample.size(), hardware_threads(), [&](std::size_t i) {
+    errors[i] = image_error(originals[sample[i]], pca, static_cast<int>(sample[i]), srgb);
+  });
+  for (std::size_t i = 0; i < sample.size(); ++i) {
+    sum_psnr_ += errors[i].psnr;
+    min_psnr_ = psnr_images_ == 0 ? errors[i].psnr : std::min(min_psnr_, errors[i].psnr);
+    ++psnr_images_;
+    ++rebuilt_;
+    check_ = std::max(check_, derived_difference(pca.image_squared_error[sample[i]], errors[i].sq));
+  }
+  const double values = static_cast<double>(pca.values());
+  double view_data = 0, view_error = 0;
+  for (std::size_t l = 0; l < originals.size(); ++l) {  // in light order: deterministic
+    const double rmse = std::sqrt(pca.image_squared_error[l] / values);
+    sum_rmse_ += rmse;
+    max_rmse_ = std::max(max_rmse_, rmse);
+    ++images_;
+    view_data += pca.image_energy[l];
+    view_error += pca.image_squared_error[l];
+  }
+  sum_tail_ += pca.discarded;  // as in add_view
+  dropped_ += static_cast<std::size_t>(pca.dropped);
+  sum_sq_data_ += view_data;
+  sum_sq_error_ += view_error;
+  pca.energy = view_data;
+  pca.squared_error = view_error;
+}
+
 void ReportAccumulator::finish(CompressReport& r) const {
   const double n = static_cast<double>(std::max<std::size_t>(images_, 1));
   r.relative_error = sum_sq_data_ > 0 ? std::sqrt(sum_sq_error_ / sum_sq_data_) : 0.0;
   r.predicted_relative_error = sum_sq_data_ > 0 ? std::sqrt(sum_tail_ / sum_sq_data_) : 0.0;
   r.rmse_linear_mean = sum_rmse_ / n;
   r.rmse_linear_max = max_rmse_;
-  r.psnr_srgb_mean = sum_psnr_ / n;
+  r.psnr_srgb_mean = sum_psnr_ / static_cast<double>(std::max<std::size_t>(psnr_images_, 1));
   r.psnr_srgb_min = min_psnr_;
   r.dropped_components = dropped_;
+  r.verified = verified_;
+  r.rebuilt_images = rebuilt_;
+  r.derived_error_check = check_;
 }
 
 std::string CompressReport::to_json() const {
@@ -170,6 +227,7 @@ std::string CompressReport::to_json() const {
   j["height"] = height;
   j["storage"] = storage;
   j["backend"] = backend;
+  j["backend_reason"] = backend_reason;
   j["source"] = source;
   j["relative_error"] = relative_error;
   j["predicted_relative_error"] = predicted_relative_error;
@@ -178,6 +236,12 @@ std::string CompressReport::to_json() const {
   j["rmse_linear_max"] = rmse_linear_max;
   j["psnr_srgb_mean"] = psnr_srgb_mean;
   j["psnr_srgb_min"] = psnr_srgb_min;
+  j["verified"] = verified;
+  j["rebuilt_images"] = rebuilt_images;
+  j["derived_error_check"] = derived_error_check;
+  j["error_method"] = verified ? "every image rebuilt from what is stored"
+                               : "linear errors per image from the Gram matrix and the projection (exact for what is "
+                                 "stored); PSNR over the rebuilt sample";
   j["psnr_space"] = "sRGB after clamping to [0,1], peak 255, per image; exact images count as 200 dB";
   j["stored_bytes"] = stored_bytes;
   j["raw_bytes"] = raw_bytes;
@@ -189,7 +253,8 @@ std::string CompressReport::to_json() const {
   j["dropped_components"] = dropped_components;
   j["seconds"] = {{"read", seconds.read},       {"gram", seconds.gram},   {"eigen", seconds.eigen},
                   {"project", seconds.project}, {"error", seconds.error}, {"write", seconds.write},
-                  {"total", seconds.total}};
+                  {"total", seconds.total},     {"gram_kernel", seconds.gram_kernel}};
+  j["gram_gflops"] = gram_gflops;
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);  // a non-UTF-8 source: U+FFFD
 }
 
@@ -210,10 +275,16 @@ std::string CompressReport::to_table() const {
   row("size", std::to_string(width) + " x " + std::to_string(height) + ", " + std::to_string(views) + " views x " +
                   std::to_string(lights) + " lights");
   row("components / storage", std::to_string(components) + " / " + storage + " (backend " + backend + ")");
-  row("relative error", num("%.4f %%", 100 * relative_error) + " (linear, measured from the stored file)");
+  row("backend", backend + ": " + backend_reason);
+  row("relative error", num("%.4f %%", 100 * relative_error) +
+                            (verified ? " (linear, every image rebuilt from what is stored)"
+                                      : " (linear, per image from the Gram matrix, exact for what is stored)"));
   row("predicted relative error", num("%.4f %%", 100 * predicted_relative_error) + " (discarded eigenvalues)");
   row("RMSE per image", num("mean %.6g", rmse_linear_mean) + num(", max %.6g linear (peak 1)", rmse_linear_max));
-  row("PSNR per image", num("mean %.2f dB", psnr_srgb_mean) + num(", min %.2f dB sRGB, peak 255", psnr_srgb_min));
+  row("PSNR per image", num("mean %.2f dB", psnr_srgb_mean) + num(", min %.2f dB sRGB, peak 255", psnr_srgb_min) +
+                            (verified ? "" : " (over " + std::to_string(rebuilt_images) + " rebuilt images)"));
+  row("derived error check", num("%.2e", derived_error_check) + " (max relative RMSE difference, derived vs rebuilt, over " +
+                                 std::to_string(rebuilt_images) + " images)");
   row("stored / raw bytes", std::to_string(stored_bytes) + " / " + std::to_string(raw_bytes) + " (both at " + storage +
                                 " width; weights at float)");
   row("ratio", num("%.3f %%", 100 * ratio) + num(" (paper's C/L: %.3f %%)", 100 * paper_ratio));
@@ -222,6 +293,7 @@ std::string CompressReport::to_table() const {
   row("seconds", num("read %.3f", seconds.read) + num(", gram %.3f", seconds.gram) + num(", eigen %.3f", seconds.eigen) +
                      num(", project %.3f", seconds.project) + num(", error %.3f", seconds.error) +
                      num(", write %.3f", seconds.write) + num(", total %.3f", seconds.total));
+  if (gram_gflops > 0) row("gram kernel", num("%.3f s", seconds.gram_kernel) + num(", %.1f GFLOPS (2·P·L² per view)", gram_gflops));
   return out;
 }
 

@@ -45,6 +45,7 @@ nlohmann::json bench_realism(gpu::Context& ctx, bool quick, GeneratorLighting li
       for (int i = 0; i < 2; ++i) {
         CompressOptions opts;
         opts.components = components[i];
+        opts.verify = true;  // PSNR over every image, as the table states
         opts.gpu_context = &ctx;
         const CompressReport report = compress_btf_to_file(source, opts, scratch / "realism.exr");
         err[i] = report.relative_error;

@@ -63,7 +63,11 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->capture_default_str()->check(CLI::PositiveNumber);
   compress->add_option("--out", comp.out, "The compressed file, FILE.exr")->required();
   compress->add_option("--report", comp.report, "Write the error report as JSON");
-  compress->add_option("--backend", comp.backend, "gpu | cpu")->capture_default_str()->check(CLI::IsMember({"gpu", "cpu"}));
+  compress->add_option("--backend", comp.backend,
+                       "auto (compute shaders on a hardware GPU, CPU kernels on a software device) | gpu | cpu")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "gpu", "cpu"}));
+  compress->add_flag("--verify", comp.verify,
+                     "Rebuild every image from what is stored for the report (else: per-image errors from the Gram, PSNR on a sample)");
   compress->add_option("--storage", comp.storage, "half | float")->capture_default_str()->check(CLI::IsMember({"half", "float"}));
 
   DecompressOptions& dec = line.decompress;

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_compress.hpp"
 #include "bench_realism.hpp"
 #include "bench_synthesis.hpp"
 #include "btf/generator/generator.hpp"
@@ -48,14 +49,6 @@ std::string load_average() {
   return one + " " + five + " " + fifteen;
 }
 
-struct Row {
-  std::string stage, config;
-  double seconds = 0;
-  double rate = 0;
-  std::string unit;
-  std::size_t peak_bytes = 0;
-};
-
 // Generates `views` views of a material and returns the time; the images are dropped (or written when sink != null).
 Row bench_generate(const std::string& label, int size, std::size_t views_to_run, GeneratorBackend backend,
                    gpu::Context* ctx, const fs::path* folder,
@@ -90,6 +83,7 @@ Row bench_generate(const std::string& label, int size, std::size_t views_to_run,
 // timed ones; each frame one submission and wait); then the profile of the deferred tile-set
 // frame from resolve variants cut after each part.
 std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scratch, nlohmann::json& extra) {
+  reset_peak_resident();  // the render rows' peak: material, tile set, meshes and frames
   const int size = quick ? 32 : 128;
   const fs::path file = scratch / "render-material.exr";
   {
@@ -202,6 +196,7 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   std::printf("render: limited by %s: %.0f %% of the tile-set frame's CPU time\n", top->second, 100.0 * top->first / full);
   std::printf("render: load average %s before the render rows, %s after\n", load_before.c_str(), load_after.c_str());
   extra["render_limited_by"] = top->second;
+  extra["render_peak_resident_bytes"] = peak_resident_bytes();
   extra["render_load_average"] = {load_before, load_after};
   const auto ratios = [&](std::size_t a, std::size_t b, const std::string& key, const char* what) {
     extra["render_" + key + "_over_plain_frame_time"] = rows[b].rate / rows[a].rate;
@@ -219,32 +214,6 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
               static_cast<double>(tile_material.size().total_bytes()) / (1 << 20),
               static_cast<double>(render::material_gpu_size(1024, 1024, 81, 81, 5).total_bytes()) / (1 << 20));
   return rows;
-}
-
-// Compresses an image folder (read included) and returns the row; stage times go into `stages`.
-Row bench_compress(const fs::path& folder, const fs::path& out, Backend backend, gpu::Context* ctx,
-                   nlohmann::json& stages) {
-  reset_peak_resident();
-  ImageFolderSource source(folder);
-  CompressOptions opts;
-  opts.components = 5;
-  opts.backend = backend;
-  opts.gpu_context = ctx;
-  const double t0 = now_seconds();
-  const CompressReport report = compress_btf_to_file(source, opts, out);
-  const double t = now_seconds() - t0;
-  Row r;
-  r.stage = "compress";
-  r.config = std::to_string(source.info().width) + "², 81x81 PNG, C=5, " + to_string(backend);
-  r.seconds = t;
-  r.rate = static_cast<double>(source.info().image_count()) / t;
-  r.unit = "images/s";
-  r.peak_bytes = peak_resident_bytes();
-  stages[to_string(backend)] = {{"read", report.seconds.read},       {"gram", report.seconds.gram},
-                                {"eigen", report.seconds.eigen},     {"project", report.seconds.project},
-                                {"error", report.seconds.error},     {"write", report.seconds.write},
-                                {"relative_error", report.relative_error}};
-  return r;
 }
 
 // Loading and preparing a 1-million-triangle .glb (the vase at 1024 × 490 segments, written here
@@ -290,7 +259,7 @@ int run_bench(const BenchOptions& o) {
   const bool with_generate = everything || o.only == "generate";
   const bool with_gltf = everything || o.only == "gltf";
   std::fprintf(stderr, "bench: device %s\n", ctx->properties().deviceName);
-  double ratio = 0, compress_ratio = 0;
+  double ratio = 0;
   double measured_over_direct[2] = {0, 0}, pebbles_measured_over_direct[2] = {0, 0};  // time, gpu and cpu
   if (with_generate) {
     rows.push_back(bench_generate(std::to_string(small) + "², 81x81, gpu, in memory", small, all_views,
@@ -322,13 +291,24 @@ int run_bench(const BenchOptions& o) {
   nlohmann::json render_extra;
   if (with_render)
     for (Row& r : bench_render(*ctx, o.quick, scratch, render_extra)) rows.push_back(std::move(r));
-  nlohmann::json compress_stages, synthesis, realism;
+  nlohmann::json synthesis, realism;
+  nlohmann::json compress_figures;
   if (with_compress) {
     rows.push_back(bench_generate(std::to_string(large) + "², 81x81, gpu, PNG folder", large, all_views,
                                   GeneratorBackend::Gpu, ctx.get(), &folder));
-    rows.push_back(bench_compress(folder, scratch / "gpu.exr", Backend::Gpu, ctx.get(), compress_stages));
-    rows.push_back(bench_compress(folder, scratch / "cpu.exr", Backend::Cpu, nullptr, compress_stages));
-    compress_ratio = rows[rows.size() - 1].seconds / rows[rows.size() - 2].seconds;
+    compress_figures = bench_compress_folder(*ctx, folder, scratch, rows);
+    std::error_code removed;
+    fs::remove_all(folder, removed);
+    if (!o.quick) {  // the memory bound at 512²: its own folder, compressed on the default backend
+      const fs::path wide = scratch / "generated-512";
+      rows.push_back(bench_generate("512², 81x81, gpu, PNG folder", 512, all_views, GeneratorBackend::Gpu, ctx.get(), &wide));
+      nlohmann::json wide_stages;
+      rows.push_back(bench_compress_one(wide, scratch / "wide.exr", Backend::Auto, ctx.get(), wide_stages, "auto"));
+      compress_figures["compress_512_peak_resident_bytes"] = rows.back().peak_bytes;
+      compress_figures["compress_512_seconds"] = rows.back().seconds;
+      compress_figures["compress_512_stages_seconds"] = wide_stages;
+      fs::remove_all(wide, removed);
+    }
   }
   if (with_realism)
     realism = bench_realism(*ctx, o.quick, lighting_by_name(o.lighting), o.camera_blur, scratch);
@@ -361,13 +341,22 @@ int run_bench(const BenchOptions& o) {
   }
   if (with_compress) {
     std::printf("compress stages (s):");
-    for (const auto& [backend, st] : compress_stages.items())
-      std::printf("  %s: read %.2f gram %.2f eigen %.2f project %.2f error %.2f write %.2f;", backend.c_str(),
-                  st["read"].get<double>(), st["gram"].get<double>(), st["eigen"].get<double>(),
+    for (const auto& [key, st] : compress_figures["compress_stages_seconds"].items())
+      std::printf("  %s (%s): read %.2f gram %.2f (kernel %.2f) eigen %.2f project %.2f error %.2f write %.2f;",
+                  key.c_str(), st["backend"].get<std::string>().c_str(), st["read"].get<double>(),
+                  st["gram"].get<double>(), st["gram_kernel"].get<double>(), st["eigen"].get<double>(),
                   st["project"].get<double>(), st["error"].get<double>(), st["write"].get<double>());
-    std::printf("\ncompress CPU-time / GPU-time ratio at %d²: %.2f (same run)\n", large, compress_ratio);
+    std::printf("\ncompress_over_decode at %d²: %.2f; CPU Gram %.1f of a measured %.1f GFLOPS (%.0f %%); CPU / GPU "
+                "backend time %.2f (same run)\n",
+                large, compress_figures["compress_over_decode"].get<double>(),
+                compress_figures["compress_gram_gflops"].get<double>(),
+                compress_figures["compress_gram_peak_gflops"].get<double>(),
+                100.0 * compress_figures["compress_gram_fraction_of_peak"].get<double>(),
+                compress_figures["compress_cpu_seconds_over_gpu_seconds"].get<double>());
+    if (compress_figures.contains("compress_512_peak_resident_bytes"))
+      std::printf("compress at 512²: %.1f s, peak resident %.0f MiB\n", compress_figures["compress_512_seconds"].get<double>(),
+                  compress_figures["compress_512_peak_resident_bytes"].get<double>() / (1 << 20));
   }
-
   nlohmann::json j;
   j["vkbtf_version"] = kVersion;
   j["device"] = ctx->properties().deviceName;
@@ -384,10 +373,8 @@ int run_bench(const BenchOptions& o) {
   if (everything) {
     j["synthesis"] = synthesis;
   }
-  if (with_compress) {
-    j["compress_stages_seconds"] = compress_stages;
-    j["compress_cpu_seconds_over_gpu_seconds"] = compress_ratio;
-  }
+  if (with_compress)
+    for (const auto& [k, v] : compress_figures.items()) j[k] = v;
   if (with_realism) j["realism"] = realism;
   if (with_gltf) {
     j["gltf_load_1m_seconds"] = gltf_seconds;

@@ -75,18 +75,19 @@ void copy_views(BtfSource& source, BtfSink& sink, const std::string& label) {
 }
 
 CompressReport compress_to(BtfSource& source, const fs::path& input, const fs::path& out, int components,
-                           const std::string& backend, const std::string& storage) {
+                           const std::string& backend, const std::string& storage, bool verify = false) {
   CompressOptions opts;
   opts.components = components;
   opts.storage = storage_from_string(storage);
   opts.backend = backend_from_string(backend);
+  opts.verify = verify;
   try {
     check_components(components, source.info().lights.size());
   } catch (const Error& e) {
     throw file_error(input, e.what());
   }
   std::unique_ptr<gpu::Context> ctx;
-  if (opts.backend == Backend::Gpu) {
+  if (opts.backend == Backend::Gpu) {  // auto opens the device itself, and falls back to the CPU without one
     ctx = gpu::Context::create();
     opts.gpu_context = ctx.get();
   }
@@ -104,7 +105,7 @@ int run_compress(const CompressCliOptions& o) {
   if (!o.report.empty()) {
     AtomicOutput probe(o.report);  // an unwritable report path fails before the work
   }
-  const CompressReport report = compress_to(*source, o.input, o.out, o.components, o.backend, o.storage);
+  const CompressReport report = compress_to(*source, o.input, o.out, o.components, o.backend, o.storage, o.verify);
   std::fputs(report.to_table().c_str(), stdout);
   if (!o.report.empty()) {
     const std::string json = report.to_json();
@@ -155,7 +156,7 @@ int run_convert(const ConvertOptions& o) {
       return 0;
     }
     auto source = open_btf_input(o.input);
-    std::fputs(compress_to(*source, o.input, out, o.components, "gpu", "half").to_table().c_str(), stdout);
+    std::fputs(compress_to(*source, o.input, out, o.components, "auto", "half").to_table().c_str(), stdout);
     return 0;
   }
   if (ext == ".btf") {

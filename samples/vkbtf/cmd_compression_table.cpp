@@ -24,8 +24,8 @@ int run_compression_table(const BenchOptions& o) {
   std::string md;
   char line[512];
   std::snprintf(line, sizeof line,
-                "Generated materials, %d² texels, bonn81 (81 views × 81 lights), seed 1, half storage, GPU backend "
-                "(%s). Relative error = ‖X − X̂‖_F / ‖X‖_F over the whole BTF in linear radiance, measured from "
+                "Generated materials, %d² texels, bonn81 (81 views × 81 lights), seed 1, half storage, backend auto on "
+                "%s. Relative error = ‖X − X̂‖_F / ‖X‖_F over the whole BTF in linear radiance, measured from "
                 "the stored file; predicted = from the discarded eigenvalues; PSNR = mean over the 6561 images, "
                 "8-bit sRGB scale, peak 255. Ratio = stored bytes (mean + C eigen-textures per view at half, "
                 "weights at float) / raw bytes (all images at half); the paper's ratio is C/L.\n\n",
@@ -44,6 +44,7 @@ int run_compression_table(const BenchOptions& o) {
     for (int c = 1; c <= kMaxC; ++c) {
       CompressOptions opts;
       opts.components = c;
+      opts.verify = true;  // PSNR over every image, as the table states
       opts.gpu_context = ctx.get();
       reports[m].push_back(compress_btf_to_file(source, opts, scratch));
       progress.advance();

@@ -50,8 +50,9 @@ struct CompressCliOptions {
   int components = 5;
   std::string out;
   std::string report;
-  std::string backend = "gpu";
+  std::string backend = "auto";
   std::string storage = "half";
+  bool verify = false;
 };
 
 struct DecompressOptions {
