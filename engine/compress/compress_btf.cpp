@@ -93,7 +93,9 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
                   where << ": an image is " << im.width << "x" << im.height << ", expected " << info.width << "x" << info.height);
     ViewPca pca = pca_detail::pca_view_with(*kernels, images, run, where, &sec);
     t = Clock::now();
-    if (options.verify) acc.add_view(images, pca);
+    // The derived error needs the projection summed in double (the CPU kernels); the GPU's float
+    // sums are too coarse where the error is small, so there every image is rebuilt.
+    if (options.verify || run.backend == Backend::Gpu) acc.add_view(images, pca);
     else acc.add_view_derived(images, pca, v);
     sec.error += seconds_since(t);
     t = Clock::now();

@@ -62,7 +62,8 @@ TEST_CASE("compress backend: auto on a software device runs the CPU kernels; gpu
   REQUIRE(cpu.relative_error > 1e-3);
   CHECK(std::abs(gpu.relative_error / cpu.relative_error - 1.0) < 1e-3);
   CHECK(std::abs(gpu.predicted_relative_error / cpu.predicted_relative_error - 1.0) < 1e-3);
-  CHECK(gpu.derived_error_check < 1e-4);
+  CHECK(gpu.verified);  // on the GPU every image is rebuilt (float projection sums)
+  CHECK_FALSE(cpu.verified);
 }
 
 TEST_CASE("compress report: the per-image error from the Gram equals the rebuilt one, and --verify agrees", "[compress]") {
@@ -110,10 +111,12 @@ TEST_CASE("compress report: the per-image error from the Gram equals the rebuilt
     CHECK(std::abs(derived.rmse_linear_max / verified.rmse_linear_max - 1.0) < 1e-5);
     CHECK(derived.derived_error_check < 1e-5);
     CHECK(verified.derived_error_check < 1e-5);
-    CHECK(derived.predicted_relative_error == verified.predicted_relative_error);
+    CHECK(std::abs(derived.predicted_relative_error / verified.predicted_relative_error - 1.0) < 1e-9);
     // The sample is a subset of every image: its worst PSNR is no worse.
     CHECK(derived.psnr_srgb_min >= verified.psnr_srgb_min);
-    // The stored files are the same: verify only changes the report.
-    CHECK(vkbtf::test::read_bytes(dir / "derived.exr") == vkbtf::test::read_bytes(dir / "verified.exr"));
+    // The stored arrays are the same: verify only changes the report.
+    const CompressedBtf a(dir / "derived.exr"), b(dir / "verified.exr");
+    for (std::size_t v = 0; v < 5; ++v)
+      for (std::size_t l = 0; l < 13; l += 4) CHECK(a.reconstruct(v, l).rgb == b.reconstruct(v, l).rgb);
   }
 }

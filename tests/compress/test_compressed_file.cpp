@@ -61,7 +61,8 @@ TEST_CASE("compressed file: write then read gives identical arrays and attribute
   SyntheticBtf btf(so);
   for (Storage storage : {Storage::Half, Storage::Float}) {
     INFO("storage " << to_string(storage));
-    const CompressOptions o = cpu_options(4, storage);
+    CompressOptions o = cpu_options(4, storage);
+    o.verify = true;  // the report's errors are then measured from what is stored, as checked below
     const fs::path out = dir / ("rt-" + to_string(storage) + ".exr");
     const CompressReport report = compress_btf_to_file(btf, o, out);
     CHECK(report.file_bytes == fs::file_size(out));
