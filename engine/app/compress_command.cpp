@@ -11,18 +11,20 @@
 namespace vkbtf::app {
 
 CompressReport compress_source(BtfSource& source, const std::filesystem::path& input, const std::filesystem::path& out,
-                               int components, const std::string& backend, const std::string& storage) {
+                               int components, const std::string& backend, const std::string& storage,
+                               bool verify) {
   CompressOptions opts;
   opts.components = components;
   opts.storage = storage_from_string(storage);
   opts.backend = backend_from_string(backend);
+  opts.verify = verify;
   try {
     check_components(components, source.info().lights.size());
   } catch (const Error& e) {
     throw file_error(input, e.what());
   }
   std::unique_ptr<gpu::Context> ctx;
-  if (opts.backend == Backend::Gpu) {
+  if (opts.backend == Backend::Gpu) {  // auto opens the device itself, and falls back to the CPU without one
     ctx = gpu::Context::create();
     opts.gpu_context = ctx.get();
   }

@@ -102,7 +102,8 @@ void bind_commands(py::module_& m) {
   m.def(
       "_compress",
       [](const py::object& source, const std::string& out, int components, const std::string& storage,
-         const std::string& backend, const py::object& views, const py::object& lights, const py::object& progress) {
+         const std::string& backend, bool verify, const py::object& views, const py::object& lights,
+         const py::object& progress) {
         if (std::filesystem::path(out).extension() != ".exr")
           throw file_error(out, "the compressed file is OpenEXR: give a .exr path");
         std::unique_ptr<BtfSource> input;
@@ -117,11 +118,11 @@ void bind_commands(py::module_& m) {
           input = open_btf_input(name);
         }
         const CompressReport report = without_gil(
-            progress, [&] { return app::compress_source(*input, name, out, components, backend, storage); });
+            progress, [&] { return app::compress_source(*input, name, out, components, backend, storage, verify); });
         return json_dict(report.to_json());
       },
       py::arg("source"), py::arg("out"), py::arg("components"), py::arg("storage"), py::arg("backend"),
-      py::arg("views"), py::arg("lights"), py::arg("progress"));
+      py::arg("verify"), py::arg("views"), py::arg("lights"), py::arg("progress"));
 
   m.def(
       "_render",

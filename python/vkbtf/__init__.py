@@ -27,19 +27,22 @@ def open(path: "str | os.PathLike") -> Material:  # noqa: A001 (vkbtf.open, as t
 
 
 def compress(source, *, out: "str | os.PathLike", components: int = 5, storage: str = "half",
-             backend: str = "gpu", views=None, lights=None, progress: Progress = None) -> dict:
+             backend: str = "auto", verify: bool = False, views=None, lights=None,
+             progress: Progress = None) -> dict:
     """Per-view PCA of `source` into the compressed file `out` (`vkbtf compress SOURCE --out OUT`).
 
     source: a path, a Material, or a float32 numpy array (V, L, H, W, 3) with views= and lights=
     (V, 2) and (L, 2) arrays of (theta, phi) in degrees. Returns the report, with the keys of
-    `vkbtf compress --report`.
+    `vkbtf compress --report`. backend: auto (the GPU on a hardware device, else the CPU kernels)
+    | gpu | cpu; verify=True rebuilds every image from the stored file for the report (--verify).
     """
     if isinstance(source, (list, tuple)) or hasattr(source, "__array__"):
         import numpy as np
         source = np.asarray(source)
     elif not isinstance(source, Material):
         source = os.fspath(source)
-    return _vkbtf._compress(source, os.fspath(out), components, storage, backend, views, lights, progress)
+    return _vkbtf._compress(source, os.fspath(out), components, storage, backend, verify, views, lights,
+                            progress)
 
 
 def render(material, *, mesh: str = None, size: Tuple[int, int] = None, camera=None, target=None,

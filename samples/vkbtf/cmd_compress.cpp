@@ -58,7 +58,7 @@ int run_compress(const CompressCliOptions& o) {
   if (!o.report.empty()) {
     AtomicOutput probe(o.report);  // an unwritable report path fails before the work
   }
-  const CompressReport report = app::compress_source(*source, o.input, o.out, o.components, o.backend, o.storage);
+  const CompressReport report = app::compress_source(*source, o.input, o.out, o.components, o.backend, o.storage, o.verify);
   std::fputs(report.to_table().c_str(), stdout);
   if (!o.report.empty()) {
     const std::string json = report.to_json();
@@ -111,7 +111,7 @@ int run_convert(const ConvertOptions& o) {
       return 0;
     }
     auto source = open_btf_input(o.input);
-    std::fputs(app::compress_source(*source, o.input, out, o.components, "gpu", "half").to_table().c_str(), stdout);
+    std::fputs(app::compress_source(*source, o.input, out, o.components, "auto", "half").to_table().c_str(), stdout);
     return 0;
   }
   if (ext == ".btf") {
