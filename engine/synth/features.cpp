@@ -78,6 +78,26 @@ FeatureImage make_feature_image(int width, int height, int lights, std::span<con
   return f;
 }
 
+std::vector<double> feature_gradient(const FeatureImage& f, double& mean) {
+  std::vector<double> gradient(f.texels(), 0.0);
+  double sum = 0;
+  for (int y = 0; y + 1 < f.height; ++y)
+    for (int x = 0; x + 1 < f.width; ++x) {
+      const float *here = f.at(x, y), *right = f.at(x + 1, y), *below = f.at(x, y + 1);
+      double s = 0;
+      for (int d = 0; d < f.dims; ++d) {
+        const double gx = static_cast<double>(right[d]) - here[d], gy = static_cast<double>(below[d]) - here[d];
+        s += gx * gx + gy * gy;
+      }
+      const double m = std::sqrt(s);
+      gradient[static_cast<std::size_t>(y) * f.width + x] = m;
+      sum += m;
+    }
+  const double defined = static_cast<double>(f.width - 1) * (f.height - 1);
+  mean = defined > 0 ? sum / defined : 0.0;
+  return gradient;
+}
+
 void accumulate_distance(const float* a, const float* b, int dims, double& squared_difference, double& squared_norm) {
   // Eight independent float lanes let the compiler vectorise without reassociating one sum.
   constexpr int kLanes = 8;

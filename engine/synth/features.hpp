@@ -69,6 +69,12 @@ struct OverlapError {
 // Σ_d (a_d − b_d)² and Σ_d a_d² of two feature vectors (float lanes, summed in double).
 void accumulate_distance(const float* a, const float* b, int dims, double& squared_difference, double& squared_norm);
 
+// Feature gradient magnitude per texel (index y·width + x): sqrt(|F(x+1, y) − F(x, y)|² +
+// |F(x, y+1) − F(x, y)|²), the forward differences of the quality measure; 0 on the last column
+// and row, where it is undefined. `mean` is set to its mean over the (width − 1)·(height − 1)
+// texels where it is defined (0 for an image of one row or column).
+[[nodiscard]] std::vector<double> feature_gradient(const FeatureImage& features, double& mean);
+
 // The ε at which two independent texels of a stationary exemplar sit right at the threshold on
 // average: for texels a ≠ b drawn independently, E|F(a) − F(b)|² = 2·tr Σ and E|F(a)|² = |μ|² + tr Σ
 // (μ, Σ the mean and covariance of F over the exemplar), so E[d²] = ε²·E[reference RMS²] for

@@ -50,6 +50,7 @@ std::array<TileInterior, kTileCount> add_tile_interiors(const TileGeometry& g, c
                   features.height == g.exemplar_height(),
               "tile interiors: the atlas or the feature image does not match the tile geometry");
   if (map.interior.size() != map.texels()) map.interior.assign(map.texels(), 0);
+  const SeamGradient gradient(features, settings.gradient_weight);
   const int t = g.tile_size(), h = g.half();
   // The ring's local texels (the same in every quadrant).
   std::vector<LocalTexel> ring_texels;
@@ -104,9 +105,10 @@ std::array<TileInterior, kTileCount> add_tile_interiors(const TileGeometry& g, c
       std::vector<unsigned char> allowed(cost.size(), 0);
       for (const LocalTexel& l : ring_texels) {
         const Texel p = g.tile_texel(q, l);
-        const float* a = features.at(patch_texel(interior.centre, p));
-        const float* b = features.at(map.source[atlas_texel(map, cell, p)]);
-        double c = 0;
+        const std::uint32_t ta = patch_texel(interior.centre, p), tb = map.source[atlas_texel(map, cell, p)];
+        const float* a = features.at(ta);
+        const float* b = features.at(tb);
+        double c = gradient.penalty(ta, tb);
         for (int d = 0; d < features.dims; ++d) c += (static_cast<double>(a[d]) - b[d]) * (static_cast<double>(a[d]) - b[d]);
         const std::size_t i = static_cast<std::size_t>(l.b) * h + l.a;
         cost[i] = c;

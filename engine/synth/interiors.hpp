@@ -10,6 +10,7 @@
 
 #include "synth/atlas.hpp"
 #include "synth/features.hpp"
+#include "synth/seams.hpp"
 #include "synth/tile_geometry.hpp"
 
 namespace vkbtf::synth {
@@ -31,6 +32,7 @@ struct InteriorRing {
 struct InteriorSettings {
   int tries = 32;          // candidate centres per tile
   std::uint64_t seed = 1;
+  double gradient_weight = kDefaultSeamGradientWeight;  // the ring seam's gradient term (seams.hpp)
 };
 
 // The interior of one tile: its patch centre (a lattice point of the exemplar: tile texel (x, y)

@@ -72,30 +72,35 @@ TileColours colours_for(Quadrant q, int horizontal_colour, int vertical_colour) 
 
 }  // namespace
 
+SeamGradient::SeamGradient(const FeatureImage& features, double w) : weight(w) {
+  VKBTF_CHECK(w >= 0 && std::isfinite(w), "seam gradient weight " << w << " must be 0 or a positive number");
+  if (w > 0) gradient = feature_gradient(features, mean);
+}
+
 std::vector<double> seam_costs(const TileGeometry& g, const FeatureImage& f, const DiamondSet& diamonds, Quadrant q,
-                               int horizontal_colour, int vertical_colour) {
+                               int horizontal_colour, int vertical_colour, const SeamGradient& gradient) {
   const int h = g.half();
   const TileColours c = colours_for(q, horizontal_colour, vertical_colour);
   std::vector<double> costs(static_cast<std::size_t>(h) * h);
   for (int b = 0; b < h; ++b)
     for (int a = 0; a < h; ++a) {
       const Texel p = g.tile_texel(q, {a, b});
-      const float* fa = f.at(g.source_texel(diamonds, c, p, Side::horizontal));
-      const float* fb = f.at(g.source_texel(diamonds, c, p, Side::vertical));
+      const std::uint32_t ta = g.source_texel(diamonds, c, p, Side::horizontal);
+      const std::uint32_t tb = g.source_texel(diamonds, c, p, Side::vertical);
       double sum = 0, unused = 0;
-      accumulate_distance(fa, fb, f.dims, sum, unused);
-      costs[static_cast<std::size_t>(b) * h + a] = sum;
+      accumulate_distance(f.at(ta), f.at(tb), f.dims, sum, unused);
+      costs[static_cast<std::size_t>(b) * h + a] = sum + gradient.penalty(ta, tb);
     }
   return costs;
 }
 
 Seam compute_seam(const TileGeometry& g, const FeatureImage& f, const DiamondSet& diamonds, Quadrant q,
-                  int horizontal_colour, int vertical_colour) {
+                  int horizontal_colour, int vertical_colour, const SeamGradient& gradient) {
   VKBTF_CHECK(f.width == g.exemplar_width() && f.height == g.exemplar_height(),
               "seam: feature image " << f.width << "x" << f.height << " is not the " << g.exemplar_width() << "x"
                                      << g.exemplar_height() << " exemplar of the tile geometry");
   const int h = g.half();
-  const std::vector<double> costs = seam_costs(g, f, diamonds, q, horizontal_colour, vertical_colour);
+  const std::vector<double> costs = seam_costs(g, f, diamonds, q, horizontal_colour, vertical_colour, gradient);
   std::vector<unsigned char> band(costs.size(), 0);
   for (const LocalTexel& l : g.band()) band[static_cast<std::size_t>(l.b) * h + l.a] = 1;
   const int corner = (h - 1) * h + (h - 1);
@@ -154,11 +159,13 @@ Seam compute_seam(const TileGeometry& g, const FeatureImage& f, const DiamondSet
   return seam;
 }
 
-std::vector<Seam> compute_seams(const TileGeometry& g, const FeatureImage& f, const DiamondSet& diamonds) {
+std::vector<Seam> compute_seams(const TileGeometry& g, const FeatureImage& f, const DiamondSet& diamonds,
+                                double gradient_weight) {
+  const SeamGradient gradient(f, gradient_weight);
   std::vector<Seam> seams(kOverlapCount);
   for (Quadrant q : kQuadrants)
     for (int hc = 0; hc < 2; ++hc)
-      for (int vc = 0; vc < 2; ++vc) seams[overlap_index(q, hc, vc)] = compute_seam(g, f, diamonds, q, hc, vc);
+      for (int vc = 0; vc < 2; ++vc) seams[overlap_index(q, hc, vc)] = compute_seam(g, f, diamonds, q, hc, vc, gradient);
   return seams;
 }
 

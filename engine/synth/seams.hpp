@@ -35,10 +35,29 @@ struct Seam {
   [[nodiscard]] Side side(LocalTexel l, int half) const { return sides[static_cast<std::size_t>(l.b) * half + l.a]; }
 };
 
-// Per-texel seam costs |F_h(p) − F_v(p)|² over the quadrant, index b·T/2 + a.
+// The gradient term of the seam cost (docs/synthesis.md, "Seams that keep the contrast"): a
+// minimum-cost path of |F_a − F_b|² alone runs where both patches are smooth (smooth texels differ
+// little), so the texels around seams came out smoother than the rest. The cost of a texel whose
+// two candidates a, b have feature gradients g_a, g_b (feature_gradient) is then
+//   |F_a − F_b|² + weight · (½(g_a + g_b) − ḡ)²,   ḡ the exemplar's mean feature gradient,
+// which steers the path to texels of typical contrast. weight 0: the plain difference.
+inline constexpr double kDefaultSeamGradientWeight = 0.0;  // off: measured, no clear gain (docs)
+struct SeamGradient {
+  SeamGradient() = default;
+  SeamGradient(const FeatureImage& features, double weight);
+  [[nodiscard]] double penalty(std::size_t texel_a, std::size_t texel_b) const {
+    if (weight == 0) return 0.0;
+    const double g = 0.5 * (gradient[texel_a] + gradient[texel_b]) - mean;
+    return weight * g * g;
+  }
+  std::vector<double> gradient;
+  double mean = 0, weight = 0;
+};
+
+// Per-texel seam costs |F_h(p) − F_v(p)|² (+ the gradient term) over the quadrant, index b·T/2 + a.
 [[nodiscard]] std::vector<double> seam_costs(const TileGeometry& geometry, const FeatureImage& features,
                                              const DiamondSet& diamonds, Quadrant q, int horizontal_colour,
-                                             int vertical_colour);
+                                             int vertical_colour, const SeamGradient& gradient = {});
 
 // Dijkstra inside the band, then the sides: texels 4-connected (not crossing the path) to the
 // quadrant's horizontal boundary (a = 0 or b = T/2−1) copy the horizontal diamond, those connected
@@ -46,10 +65,11 @@ struct Seam {
 // Texels outside the band always keep their default side (nearest edge).
 [[nodiscard]] Seam compute_seam(const TileGeometry& geometry, const FeatureImage& features,
                                 const DiamondSet& diamonds, Quadrant q, int horizontal_colour,
-                                int vertical_colour);
+                                int vertical_colour, const SeamGradient& gradient = {});
 
 // All 16 seams, indexed by overlap_index(q, h, v).
 [[nodiscard]] std::vector<Seam> compute_seams(const TileGeometry& geometry, const FeatureImage& features,
-                                              const DiamondSet& diamonds);
+                                              const DiamondSet& diamonds,
+                                              double gradient_weight = kDefaultSeamGradientWeight);
 
 }  // namespace vkbtf::synth

@@ -40,10 +40,15 @@ struct Accumulator {
   [[nodiscard]] Statistic get() const {
     return n ? Statistic{sum / static_cast<double>(n), lo, hi, true} : Statistic{0, 0, 0, false};
   }
-  void add_ratio(const ImageView& image, std::span<const unsigned char> mask) {
+  // The ratio at one pair (NaN where it is undefined).
+  double add_ratio(const ImageView& image, std::span<const unsigned char> mask) {
     std::string why;
-    if (const std::optional<double> r = boundary_gradient_ratio_if_defined(image, mask, why)) add(*r);
-    else if (why_not.empty()) why_not = why;
+    if (const std::optional<double> r = boundary_gradient_ratio_if_defined(image, mask, why)) {
+      add(*r);
+      return *r;
+    }
+    if (why_not.empty()) why_not = why;
+    return std::numeric_limits<double>::quiet_NaN();
   }
 };
 
@@ -114,10 +119,11 @@ QualityReport measure_quality(const TileSet& tiles, const TileMap& map, const Co
     const Image source = exemplar.reconstruct(p.view, p.light);
     const ImageView tv{size, size, 3, tiling.rgb};
     const ImageView sv{source.width, source.height, 3, source.rgb};
-    seam.add_ratio(tv, seam_mask);
-    edge.add_ratio(tv, edge_mask);
-    corr.add(autocorrelation_at_lag(tv, t));
-    hist.add(histogram_distance(tv, sv));
+    PairFigures figures{p.view, p.light, seam.add_ratio(tv, seam_mask), edge.add_ratio(tv, edge_mask),
+                        autocorrelation_at_lag(tv, t), histogram_distance(tv, sv)};
+    corr.add(figures.autocorrelation);
+    hist.add(figures.histogram_distance);
+    r.per_pair.push_back(figures);
     if (i == 0) {
       const std::vector<double> ys = luminance(source), yt = luminance(tiling);
       const auto [slo, shi] = std::minmax_element(ys.begin(), ys.end());

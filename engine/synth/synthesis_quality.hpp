@@ -34,6 +34,12 @@ struct Statistic {
   bool measured = true;  // false: not defined on this tiling (QualityReport::notes says why)
 };
 
+// The figures at one view/light pair; a ratio that is undefined there is NaN (the notes say why).
+struct PairFigures {
+  std::size_t view = 0, light = 0;
+  double seam_gradient_ratio = 0, edge_gradient_ratio = 0, autocorrelation = 0, histogram_distance = 0;
+};
+
 struct QualityReport {
   int tiling_size = 0;
   std::uint64_t seed = 0;
@@ -47,6 +53,7 @@ struct QualityReport {
   // (the hashed tiling's own repetition; the autocorrelation is about f + (1 − f)·ρ, ρ the
   // exemplar's correlation between different diamonds; f ≈ ½ with two colours per edge).
   double same_source_fraction = 0;
+  std::vector<PairFigures> per_pair;  // the figures at each pair, in the order of quality_pairs
   // The figure behind histogram_distance at the first pair: 64-bin luminance histograms of the
   // exemplar and of the tiling over their common range [lo, hi].
   std::vector<double> exemplar_histogram, tiling_histogram;

@@ -1,6 +1,7 @@
 // The synthesis report as JSON and as a text table.
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -65,6 +66,14 @@ std::string SynthesisReport::to_json() const {
                     {"histogram_figure", {{"luminance_lo", q.histogram_lo}, {"luminance_hi", q.histogram_hi},
                                           {"exemplar", q.exemplar_histogram}, {"tiling", q.tiling_histogram}}},
                     {"notes", q.notes}};
+    const auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+    j["quality"]["per_pair"] = nlohmann::json::array();
+    for (const PairFigures& p : q.per_pair)
+      j["quality"]["per_pair"].push_back({{"view", p.view}, {"light", p.light},
+                                          {"seam_gradient_ratio", number(p.seam_gradient_ratio)},
+                                          {"edge_gradient_ratio", number(p.edge_gradient_ratio)},
+                                          {"autocorrelation_lag_T", p.autocorrelation},
+                                          {"histogram_distance", p.histogram_distance}});
   }
   j["scorer_gpu_seconds"] = scorer_gpu_seconds;
   j["seconds"] = {{"features", seconds.features}, {"search", seconds.search}, {"seams", seconds.seams},
@@ -113,6 +122,11 @@ std::string SynthesisReport::to_table() const {
     row("autocorrelation at lag T", q.autocorrelation);
     row("histogram distance to exemplar", q.histogram_distance);
     s += line("  %-32s %.4f\n", "same-source fraction at lag T", q.same_source_fraction);
+    s += line("  per view/light pair (indices): %10s %10s %10s %10s\n", "seam", "edge", "autocorr", "histogram");
+    for (const PairFigures& p : q.per_pair)
+      s += line("    view %3zu light %3zu %22.4f %10.4f %10.4f %10.4f%s\n", p.view, p.light, p.seam_gradient_ratio,
+                p.edge_gradient_ratio, p.autocorrelation, p.histogram_distance,
+                std::abs(p.seam_gradient_ratio - 1) > 0.1 || std::abs(p.edge_gradient_ratio - 1) > 0.1 ? "  (a ratio off by > 10 %)" : "");
     for (const std::string& n : q.notes) s += "  note: " + n + "\n";
   }
   s += line("pictures at view %zu (theta %g, phi %g), light %zu (theta %g, phi %g)\n", picture_pair.view, picture_pair.view_theta,

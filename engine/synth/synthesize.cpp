@@ -31,14 +31,15 @@ namespace {
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 std::string settings_json(const SynthesizeOptions& o, double epsilon) {
-  char b[640];
+  char b[800];
   std::snprintf(b, sizeof b,
                 "{\"tile_size\": %d, \"overlap\": %d, \"epsilon\": %.17g, \"epsilon_rule\": \"%s\", \"tries\": %d, "
                 "\"seed\": %llu, \"view_weights\": \"%s\", \"backend\": \"%s\", \"feather\": %d, \"interiors\": %s, "
-                "\"interior_tries\": %d, \"edge_strip_tolerance\": %.17g}",
+                "\"interior_tries\": %d, \"edge_strip_tolerance\": %.17g, \"edge_strip_direction_tolerance\": %.17g, \"seam_gradient_weight\": %.17g}",
                 o.tile_size, o.overlap, epsilon, o.epsilon ? "given" : "auto", o.tries, static_cast<unsigned long long>(o.seed),
                 to_string(o.view_weights).c_str(), to_string(o.backend).c_str(), o.feather,
-                o.interiors ? "true" : "false", o.interior_tries, o.edge_strip_tolerance);
+                o.interiors ? "true" : "false", o.interior_tries, o.edge_strip_tolerance, o.edge_strip_direction_tolerance,
+                o.seam_gradient_weight);
   return b;
 }
 
@@ -56,6 +57,10 @@ void check_synthesize_options(const SynthesizeOptions& o) {
   VKBTF_CHECK(o.interior_tries >= 1, "interior tries " << o.interior_tries << " must be at least 1");
   VKBTF_CHECK(o.edge_strip_tolerance >= 0 && std::isfinite(o.edge_strip_tolerance),
               "edge-strip tolerance " << o.edge_strip_tolerance << " must be 0 (off) or a positive number");
+  VKBTF_CHECK(o.edge_strip_direction_tolerance >= 0 && std::isfinite(o.edge_strip_direction_tolerance),
+              "edge-strip direction tolerance " << o.edge_strip_direction_tolerance << " must be 0 (off) or a positive number");
+  VKBTF_CHECK(o.seam_gradient_weight >= 0 && std::isfinite(o.seam_gradient_weight),
+              "seam gradient weight " << o.seam_gradient_weight << " must be 0 (off) or a positive number");
 }
 
 SynthesizeOptions resolve_synthesize_options(const SynthesizeOptions& options, int width, int height) {
@@ -143,7 +148,18 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
       scorer = std::make_unique<CpuOverlapScorer>(features, *geometry);
     }
     std::unique_ptr<EdgeStripFilter> filter;
-    if (o.edge_strip_tolerance > 0) filter = std::make_unique<EdgeStripFilter>(features, *geometry, o.edge_strip_tolerance);
+    if (o.edge_strip_tolerance > 0) {
+      filter = std::make_unique<EdgeStripFilter>(features, *geometry, o.edge_strip_tolerance);
+      if (o.edge_strip_direction_tolerance > 0) {
+        // The exemplar decompressed at the quality's view/light pairs (synthesis_quality.hpp).
+        std::vector<Image> images;
+        for (const DirectionPair& p : quality_pairs(info.views.size(), info.lights.size()))
+          images.push_back(file.reconstruct(p.view, p.light));
+        std::vector<ImageView> views;
+        for (const Image& image : images) views.push_back({image.width, image.height, 3, image.rgb});
+        filter->add_direction_images(views, o.edge_strip_direction_tolerance);
+      }
+    }
     search = search_diamonds(*geometry, *scorer, SearchSettings{o.epsilon, o.tries, o.seed}, filter.get());
     r.kept_strip_gradient = EdgeStripFilter(features, *geometry, 1.0).relative_strip_gradient(search.diamonds);
     if (gpu_scorer) r.scorer_gpu_seconds = gpu_scorer->gpu_seconds();
@@ -171,7 +187,7 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
                 d.vertical[0].x,   d.vertical[0].y,   d.vertical[1].x,   d.vertical[1].y};
 
   t = now();
-  const std::vector<Seam> seams = compute_seams(*geometry, features, d);
+  const std::vector<Seam> seams = compute_seams(*geometry, features, d, o.seam_gradient_weight);
   r.seconds.seams = now() - t;
   for (const Quadrant q : kQuadrants)
     for (int h = 0; h < 2; ++h)
@@ -187,7 +203,7 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
   r.seconds.atlas += now() - t;
   if (o.interiors && interiors_fit(*geometry)) {
     t = now();
-    const auto interiors = add_tile_interiors(*geometry, d, features, map, InteriorSettings{o.interior_tries, o.seed});
+    const auto interiors = add_tile_interiors(*geometry, d, features, map, InteriorSettings{o.interior_tries, o.seed, o.seam_gradient_weight});
     for (const TileInterior& i : interiors)
       r.interiors.push_back({i.centre.x, i.centre.y, i.ring_rms, i.cost, i.texels});
     r.seconds.interiors = now() - t;

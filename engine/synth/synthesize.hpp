@@ -12,6 +12,7 @@
 
 #include "compress/pca.hpp"
 #include "synth/compressed_features.hpp"
+#include "synth/seams.hpp"
 #include "synth/synthesis_quality.hpp"
 
 namespace vkbtf::gpu {
@@ -39,6 +40,11 @@ struct SynthesizeOptions {
   // Diamond sets are scored only when their four edge strips' mean feature gradient is within this
   // relative tolerance of the exemplar's (edge_strips.hpp); 0 turns the filter off.
   double edge_strip_tolerance = 0.03;
+  // ... and, at each of the quality's 16 view/light pairs, their decompressed image gradient within
+  // this tolerance of that image's mean gradient (0, the default: only the feature gradient is checked).
+  double edge_strip_direction_tolerance = 0.0;
+  // Weight of the seam cost's gradient term (seams.hpp), for the diagonal and the interior seams (0: off).
+  double seam_gradient_weight = kDefaultSeamGradientWeight;
   bool pictures = true;    // TILES.atlas.png, TILES.seams.png, TILES.preview.png
   bool quality = true;     // measure the quality figures
   gpu::Context* gpu_context = nullptr;  // for the GPU backend; null: one from the environment

@@ -151,6 +151,13 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   synthesize->add_option("--edge-strip-tolerance", ss.edge_strip_tolerance,
                          "Score only diamond sets whose edge strips' gradient is within this relative tolerance of the exemplar's (0: off)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+  synthesize->add_option("--edge-strip-direction-tolerance", ss.edge_strip_direction_tolerance,
+                         "... and at each of the 16 quality view/light pairs, the decompressed image's strip gradient within "
+                         "this relative tolerance of its mean (0: off)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  synthesize->add_option("--seam-gradient-weight", ss.seam_gradient_weight,
+                         "Weight of the seam cost's term that steers seams to texels of typical contrast (0: off)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   synthesize->add_option("--view-weights", syn.view_weights, "uniform (1/V) | solid-angle")->capture_default_str()
       ->check(CLI::IsMember({"uniform", "solid-angle"}));
   synthesize->add_option("--backend", syn.backend, "gpu (compute shaders) | cpu (reference) for the overlap errors")

@@ -81,3 +81,30 @@ TEST_CASE("synth edge strips: a filtered search scores only admitted sets", "[sy
   CHECK(plain.drawn == 12);
   CHECK(plain.diamonds == unfiltered.diamonds);
 }
+
+TEST_CASE("synth edge strips: direction images are held to their own mean gradient at every pair", "[synth]") {
+  const int size = 64, T = 16;
+  const FeatureImage a = ramp_noise(size, 3, 2), b = ramp_noise(size, 3, 9);
+  const TileGeometry g(T, 2, size, size);
+  // A 3-channel feature image read as an RGB image has the same gradient, so each image's own
+  // relative strip gradient is that of a filter built on it.
+  const EdgeStripFilter on_a(a, g, 1.0), on_b(b, g, 1.0);
+  EdgeStripFilter filter(a, g, 10.0);
+  // Scaling an image does not change its relative strip gradient.
+  std::vector<float> b_twice(b.values.size());
+  for (std::size_t i = 0; i < b_twice.size(); ++i) b_twice[i] = 2.0f * b.values[i];
+  filter.add_direction_images({ImageView{size, size, 3, a.values}, ImageView{size, size, 3, b_twice}}, 0.08);
+  int admitted = 0, refused = 0;
+  for (int i = 0; i < 40; ++i) {
+    const CandidateSet c = draw_candidate(g, 4, i);
+    const double worst = std::max(std::abs(on_a.relative_strip_gradient(c) - 1), std::abs(on_b.relative_strip_gradient(c) - 1));
+    CHECK(filter.worst_direction_deviation(c) == Approx(worst).epsilon(1e-6));
+    CHECK(filter.admits(c) == (worst <= 0.08));
+    (worst <= 0.08 ? admitted : refused) += 1;
+  }
+  CHECK(admitted > 0);
+  CHECK(refused > 0);
+  CHECK(EdgeStripFilter(a, g, 1.0).worst_direction_deviation(draw_candidate(g, 4, 0)) == 0);
+  CHECK_THROWS_WITH(filter.add_direction_images({ImageView{size / 2, size / 2, 3, std::span<const float>(a.values).first(size * size * 3 / 4)}}, 0.1),
+                    Catch::Contains("does not match"));
+}

@@ -52,6 +52,18 @@ bool on_path(const Seam& s, LocalTexel l) {
   return false;
 }
 
+// Uniform noise of two dimensions; `ramp`: its amplitude grows from 0 on the left to 1 on the right.
+FeatureImage noise_features(int size, unsigned seed, bool ramp) {
+  FeatureImage f{size, size, 2, std::vector<float>(static_cast<std::size_t>(size) * size * 2)};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> uni(0.0f, 1.0f);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x)
+      for (int d = 0; d < 2; ++d)
+        f.values[(static_cast<std::size_t>(y) * size + x) * 2 + d] = (ramp ? x / float(size) : 1.0f) * uni(rng);
+  return f;
+}
+
 }  // namespace
 
 TEST_CASE("synth seams: Dijkstra equals brute force over all simple paths", "[synth]") {
@@ -92,14 +104,11 @@ TEST_CASE("synth seams: Dijkstra equals brute force over all simple paths", "[sy
 
 TEST_CASE("synth seams: each half-diagonal seam is connected, in its band and splits at its path", "[synth]") {
   const int size = 24;
-  FeatureImage f{size, size, 2, {}};
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<float> uni(0.0f, 1.0f);
-  f.values.resize(f.texels() * 2);
-  for (auto& v : f.values) v = uni(rng);
+  const FeatureImage f = noise_features(size, 7, false);
   const TileGeometry g(16, 3, size, size);
   const DiamondSet diamonds{{Texel{8, 8}, Texel{15, 9}}, {Texel{9, 16}, Texel{12, 12}}};
   const std::vector<Seam> seams = compute_seams(g, f, diamonds);
+  const SeamGradient gradient(f, kDefaultSeamGradientWeight);  // compute_seams' default cost
   REQUIRE(seams.size() == 16);
   const int h = g.half();
   for (Quadrant q : kQuadrants)
@@ -110,7 +119,7 @@ TEST_CASE("synth seams: each half-diagonal seam is connected, in its band and sp
         REQUIRE(!s.path.empty());
         CHECK(s.path.front() == LocalTexel{0, 0});
         CHECK(s.path.back() == LocalTexel{h - 1, h - 1});
-        const auto costs = seam_costs(g, f, diamonds, q, hc, vc);
+        const auto costs = seam_costs(g, f, diamonds, q, hc, vc, gradient);
         double sum = 0;
         for (std::size_t i = 0; i < s.path.size(); ++i) {
           const LocalTexel l = s.path[i];
@@ -139,4 +148,43 @@ TEST_CASE("synth seams: each half-diagonal seam is connected, in its band and sp
   const DiamondSet same{{Texel{10, 10}, Texel{10, 10}}, {Texel{10, 10}, Texel{10, 10}}};
   FeatureImage flat{size, size, 1, std::vector<float>(size * size, 0.5f)};
   CHECK(compute_seam(g, flat, same, Quadrant::south_west, 1, 0).cost == 0);
+}
+
+TEST_CASE("synth seams: the gradient term adds weight times the squared distance of the mean gradient from the exemplar's", "[synth]") {
+  const int size = 24;
+  const FeatureImage f = noise_features(size, 3, true);
+  const TileGeometry g(16, 3, size, size);
+  const DiamondSet diamonds{{Texel{8, 8}, Texel{15, 9}}, {Texel{9, 16}, Texel{12, 12}}};
+  auto grad = [&](int x, int y) {
+    if (x + 1 >= size || y + 1 >= size) return 0.0;
+    double s = 0;
+    for (int d = 0; d < 2; ++d) {
+      const double gx = double(f.at(x + 1, y)[d]) - f.at(x, y)[d], gy = double(f.at(x, y + 1)[d]) - f.at(x, y)[d];
+      s += gx * gx + gy * gy;
+    }
+    return std::sqrt(s);
+  };
+  double mean = 0;
+  for (int y = 0; y + 1 < size; ++y)
+    for (int x = 0; x + 1 < size; ++x) mean += grad(x, y) / ((size - 1.0) * (size - 1.0));
+  const double weight = 2.5;
+  const SeamGradient gradient(f, weight);
+  CHECK(gradient.mean == Approx(mean).epsilon(1e-12));
+  const int h = g.half();
+  for (Quadrant q : kQuadrants) {
+    const auto plain = seam_costs(g, f, diamonds, q, 1, 0);
+    const auto with = seam_costs(g, f, diamonds, q, 1, 0, gradient);
+    TileColours c;  // horizontal colour 1, vertical colour 0
+    (horizontal_edge(q) == Edge::north ? c.north : c.south) = 1;
+    for (int b = 0; b < h; ++b)
+      for (int a = 0; a < h; ++a) {
+        const Texel p = g.tile_texel(q, {a, b});
+        const std::uint32_t ta = g.source_texel(diamonds, c, p, Side::horizontal), tb = g.source_texel(diamonds, c, p, Side::vertical);
+        const double m = 0.5 * (grad(int(ta % size), int(ta / size)) + grad(int(tb % size), int(tb / size))) - mean;
+        const std::size_t i = static_cast<std::size_t>(b) * h + a;
+        CHECK(with[i] - plain[i] == Approx(weight * m * m).margin(1e-12));
+      }
+  }
+  CHECK_THROWS_WITH(SeamGradient(f, -1.0), Catch::Contains("must be 0 or a positive number"));
+  CHECK(SeamGradient(f, 0.0).penalty(0, 5) == 0);
 }

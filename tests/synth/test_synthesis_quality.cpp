@@ -6,7 +6,9 @@
 // "Quality measures").
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "synth_files.hpp"
 
@@ -45,5 +47,21 @@ TEST_CASE("synth quality: leather and pebbles pass the gradient, autocorrelation
       CHECK(q.autocorrelation.mean < 0.5);
       // The tile interiors: well under the ½ of the four-diamond tiles alone.
       CHECK(q.same_source_fraction < 0.4);
+      // The per-pair figures are the pairs of quality_pairs, and the statistics are theirs.
+      REQUIRE(q.per_pair.size() == 16);
+      const std::vector<DirectionPair> pairs = quality_pairs(13, 13);
+      double seam_sum = 0, edge_lo = 1e300, edge_hi = -1e300, hist_sum = 0;
+      for (std::size_t i = 0; i < 16; ++i) {
+        const PairFigures& p = q.per_pair[i];
+        CHECK((p.view == pairs[i].view && p.light == pairs[i].light));
+        seam_sum += p.seam_gradient_ratio;
+        edge_lo = std::min(edge_lo, p.edge_gradient_ratio);
+        edge_hi = std::max(edge_hi, p.edge_gradient_ratio);
+        hist_sum += p.histogram_distance;
+      }
+      CHECK(seam_sum / 16 == Approx(q.seam_gradient_ratio.mean).epsilon(1e-12));
+      CHECK(edge_lo == q.edge_gradient_ratio.min);
+      CHECK(edge_hi == q.edge_gradient_ratio.max);
+      CHECK(hist_sum / 16 == Approx(q.histogram_distance.mean).epsilon(1e-12));
     }
 }
