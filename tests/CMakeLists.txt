@@ -23,8 +23,11 @@ set(VKBTF_TEST_ENV
   VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
   VKBTF_VALIDATION=1
   MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache)
+# -w NoTests: a CTest test whose name matches no case fails instead of passing with nothing run
+# (a ';' in a case's name splits it for CTest, so names use ',' instead).
 catch_discover_tests(vkbtf_tests
   TEST_PREFIX "vkbtf:"
+  EXTRA_ARGS -w NoTests
   PROPERTIES ENVIRONMENT "${VKBTF_TEST_ENV}" TIMEOUT 600
   DISCOVERY_TIMEOUT 60)
 

@@ -45,7 +45,7 @@ fs::path generated_folder(const test::ScratchDir& dir, const std::string& materi
 
 }  // namespace
 
-TEST_CASE("cli compress: C = L-1 in float storage reconstructs every image exactly; decompress --all writes them",
+TEST_CASE("cli compress: C = L-1 in float storage reconstructs every image exactly, decompress --all writes them",
           "[cli][compress]") {
   test::ScratchDir dir("cc-exact");
   const fs::path in = generated_folder(dir, "leather", 12);

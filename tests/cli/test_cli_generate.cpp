@@ -102,7 +102,7 @@ TEST_CASE("cli generate: EXR output reads back exactly the generated values", "[
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
 
-TEST_CASE("cli generate: ubo151 goes to a DFMF file with its sidecars; folders refuse it", "[cli][generator]") {
+TEST_CASE("cli generate: ubo151 goes to a DFMF file with its sidecars, folders refuse it", "[cli][generator]") {
   test::ScratchDir dir("gen-btf");
   const fs::path out = dir / "leather.btf";
   auto r = run_cli({"-q", "generate", "--material", "leather", "--size", "4", "--sampling", "ubo151", "--format", "btf",
@@ -133,7 +133,7 @@ TEST_CASE("cli generate: an unwritable output is an exit-1 error and leaves noth
   CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 0);
 }
 
-TEST_CASE("cli generate: --lighting direct gives the direct model; the sidecar reports near-black shares",
+TEST_CASE("cli generate: --lighting direct gives the direct model, the sidecar reports near-black shares",
           "[cli][generator]") {
   test::ScratchDir dir("gen-lighting");
   for (const std::string lighting : {"direct", "measured"}) {

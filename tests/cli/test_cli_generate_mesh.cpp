@@ -23,7 +23,7 @@ std::size_t covered(const Image& img) {
 }
 }  // namespace
 
-TEST_CASE("cli generate-mesh: a vase .glb that loads; bad output names are refused", "[cli]") {
+TEST_CASE("cli generate-mesh: a vase .glb that loads, bad output names are refused", "[cli]") {
   test::ScratchDir dir("cli-generate-mesh");
   const auto r = run_cli({"generate-mesh", "--out", (dir / "vase.glb").string(), "--around", "64", "--along", "32"});
   INFO(r.err);

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 using namespace vkbtf;
 using vkbtf::test::run_cli;
 
-TEST_CASE("cli generate-env: sky and studio maps; bad names refused", "[cli]") {
+TEST_CASE("cli generate-env: sky and studio maps, bad names refused", "[cli]") {
   test::ScratchDir dir("cli-generate-env");
   for (const std::string kind : {"sky", "studio"}) {
     const auto r = run_cli({"generate-env", "--kind", kind, "--width", "64", "--out", (dir / (kind + ".exr")).string()});
@@ -32,7 +32,7 @@ TEST_CASE("cli generate-env: sky and studio maps; bad names refused", "[cli]") {
   CHECK_THAT(png.err, Catch::Contains("sky.png"));
 }
 
-TEST_CASE("cli render --env: lit by the environment alone; a bad map writes nothing", "[cli][render][gpu]") {
+TEST_CASE("cli render --env: lit by the environment alone, a bad map writes nothing", "[cli][render][gpu]") {
   test::ScratchDir dir("cli-render-env");
   const auto mat = test::make_compressed_material(dir / "m.exr", "knit", 16, test13(), 4, Storage::Half);
   REQUIRE(run_cli({"generate-env", "--kind", "studio", "--width", "64", "--out", (dir / "studio.exr").string()})

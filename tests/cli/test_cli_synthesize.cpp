@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 using namespace vkbtf;
 using vkbtf::test::run_cli;
 
-TEST_CASE("cli synthesize: tile set, JSON report, pictures; tile writes a compressed BTF", "[cli][synth]") {
+TEST_CASE("cli synthesize: tile set, JSON report, pictures, tile writes a compressed BTF", "[cli][synth]") {
   const fs::path input = test::compressed_material("leather");
   test::ScratchDir dir("cli-synth");
   const fs::path tiles = dir / "tiles.exr", report = dir / "report.json";

@@ -30,7 +30,7 @@ TEST_CASE("compress backend: the choice without a device, and what is asked for"
   CHECK_THROWS_AS(backend_from_string("fast"), Error);
 }
 
-TEST_CASE("compress backend: auto on a software device runs the CPU kernels; gpu still runs and agrees", "[compress][gpu]") {
+TEST_CASE("compress backend: auto on a software device runs the CPU kernels, gpu still runs and agrees", "[compress][gpu]") {
   auto& ctx = vkbtf::test::gpu_context();
   const bool software = ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
   const BackendChoice choice = choose_backend(Backend::Auto, &ctx);

@@ -33,7 +33,7 @@ TEST_CASE("generator: material names and parameter validation", "[generator]") {
   CHECK_THROWS_AS(btf.read_view(13), Error);
 }
 
-TEST_CASE("generator: heights stay in [0, max_height] with relief; values are finite and non-negative",
+TEST_CASE("generator: heights stay in [0, max_height] with relief, values are finite and non-negative",
           "[generator]") {
   for (const auto& name : generator_material_names()) {
     INFO(name);

@@ -101,7 +101,7 @@ TEST_CASE("box mapping: a glTF cube without UVs gets six unmirrored unit-scale p
   CHECK(moved.positions != m.positions);
 }
 
-TEST_CASE("box mapping: triplanar replaces a file's UVs; a torus keeps one UV per face group", "[io]") {
+TEST_CASE("box mapping: triplanar replaces a file's UVs, a torus keeps one UV per face group", "[io]") {
   test::ScratchDir dir("box_force");
   const Mesh torus = make_builtin_mesh("torus", 24);
   write_glb(torus, dir / "torus.glb", GlbNode{{1, 2, 3}, {0, 0, 0, 1}, {2, 2, 2}, true});

@@ -153,7 +153,7 @@ TEST_CASE("glTF: strips and fans, indexed or not, give the right triangles", "[i
   for (const glm::vec3& n : m.normals) CHECK(n == glm::vec3(0, 0, 1));  // every triangle faces +Z
 }
 
-TEST_CASE("glTF: missing normals are angle-weighted; NaN and out-of-range values are refused", "[io]") {
+TEST_CASE("glTF: missing normals are angle-weighted, NaN and out-of-range values are refused", "[io]") {
   test::ScratchDir dir("gltf_normals");
   // Vertex 0 at the origin: one 90° triangle facing +Z and two 45° triangles facing +Y.
   GltfWriter g;

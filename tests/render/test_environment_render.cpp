@@ -131,7 +131,7 @@ TEST_CASE("environment: a Lambertian BTF under a uniform environment gives albed
   }
 }
 
-TEST_CASE("environment: fast path and brute force agree; a zenith cap and a 45 degree ring are exact",
+TEST_CASE("environment: fast path and brute force agree, a zenith cap and a 45 degree ring are exact",
           "[render][gpu][environment]") {
   gpu::Context& ctx = test::gpu_context();
   test::ScratchDir dir("environment_render");

@@ -127,7 +127,7 @@ TEST_CASE("synth atlas: neighbouring tiles agree across every edge, bit for bit"
   CHECK(seam_texels == expected);
 }
 
-TEST_CASE("synth atlas: any layer gathers through the map; bad layers are rejected", "[synth]") {
+TEST_CASE("synth atlas: any layer gathers through the map, bad layers are rejected", "[synth]") {
   const std::vector<float> layer{0, 1, 10, 11, 20, 21};  // 3 texels of 2 channels
   const std::vector<std::uint32_t> source{2, 0, 1, 2};
   CHECK(gather(source, layer, 2) == std::vector<float>{20, 21, 0, 1, 10, 11, 20, 21});

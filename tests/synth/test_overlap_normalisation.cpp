@@ -36,7 +36,7 @@ double population_epsilon() {
 
 }  // namespace
 
-TEST_CASE("synth overlap normalisation: a patch against itself has d = 0; a constant exemplar meets any epsilon", "[synth]") {
+TEST_CASE("synth overlap normalisation: a patch against itself has d = 0, a constant exemplar meets any epsilon", "[synth]") {
   const FeatureImage noise = iid_noise(48, 1);
   std::vector<TexelPair> same;
   for (std::uint32_t i = 0; i < 200; ++i) same.push_back({i * 7, i * 7});

@@ -170,7 +170,7 @@ TEST_CASE("synth search: the kept set is the accepted one with the smallest max 
   CHECK_THAT(none.warning, Catch::Contains("no diamond set of 40 tries") && Catch::Contains("max d/d_max = 2"));
 }
 
-TEST_CASE("synth search: a constant exemplar accepts the first set; bad settings are rejected", "[synth]") {
+TEST_CASE("synth search: a constant exemplar accepts the first set, bad settings are rejected", "[synth]") {
   FeatureImage flat{20, 20, 1, std::vector<float>(400, 0.3f)};
   const TileGeometry g(8, 1, 20, 20);
   CpuOverlapScorer cpu(flat, g);
