@@ -25,15 +25,17 @@ bool accepted_values_hold(const vkbtf::cli::CommandLine& line) {
     case Subcommand::Synthesize: {
       const vkbtf::synth::SynthesizeOptions& s = line.synthesize.settings;
       const int t = s.tile_size;  // 0 and −1: tile size and overlap not given (auto)
-      const bool tile_ok = t == vkbtf::synth::SynthesizeOptions::kAutoTileSize || (t >= 4 && t <= 8192 && (t & (t - 1)) == 0);
+      const bool tile_ok =
+          t == vkbtf::synth::SynthesizeOptions::kAutoTileSize || (t >= 4 && t <= 8192 && (t & (t - 1)) == 0);
       const bool overlap_ok = s.overlap == vkbtf::synth::SynthesizeOptions::kAutoOverlap || s.overlap >= 0;
       const bool epsilon_ok = !s.epsilon || (*s.epsilon > 0 && std::isfinite(*s.epsilon));
       return tile_ok && overlap_ok && epsilon_ok && s.tries >= 1 && s.feather >= 0 && s.feather <= 16;
     }
     case Subcommand::Render:
-      return vkbtf::cli::check_render_size(line.render.size).empty() && line.render.uv_scale >= 0 &&  // 0: from the file
-             std::isfinite(line.render.uv_scale) && std::isfinite(line.render.uv_rotate) && std::isfinite(line.render.exposure) &&
-             vkbtf::cli::check_render_numbers(line.render.camera, 3, 3).empty();
+      return vkbtf::cli::check_render_size(line.render.size).empty() &&
+             line.render.uv_scale >= 0 &&  // 0: from the file
+             std::isfinite(line.render.uv_scale) && std::isfinite(line.render.uv_rotate) &&
+             std::isfinite(line.render.exposure) && vkbtf::cli::check_render_numbers(line.render.camera, 3, 3).empty();
     default: return true;
   }
 }

@@ -18,7 +18,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (pca.mean.size() != info.texels() * 3) __builtin_trap();
     const vkbtf::Image img = file.reconstruct(info.views.size() - 1, info.lights.size() - 1);
     if (img.width != info.width || img.height != info.height) __builtin_trap();
-  } catch (const vkbtf::Error&) {
-  }
+  } catch (const vkbtf::Error&) {}
   return 0;
 }

@@ -15,7 +15,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       (void)source.read_view(0);
       (void)source.read_image(info.views.size() - 1, info.lights.size() - 1);
     }
-  } catch (const vkbtf::Error&) {
-  }
+  } catch (const vkbtf::Error&) {}
   return 0;
 }

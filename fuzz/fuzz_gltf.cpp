@@ -18,7 +18,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const vkbtf::Error&) {
       __builtin_trap();  // the loader returned a mesh that breaks its own contract
     }
-  } catch (const vkbtf::Error&) {
-  }
+  } catch (const vkbtf::Error&) {}
   return 0;
 }

@@ -12,7 +12,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const vkbtf::Image img = vkbtf::read_image_file(path);
     if (img.rgb.size() != static_cast<std::size_t>(img.width) * img.height * 3) __builtin_trap();
-  } catch (const vkbtf::Error&) {
-  }
+  } catch (const vkbtf::Error&) {}
   return 0;
 }

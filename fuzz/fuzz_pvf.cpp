@@ -19,7 +19,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           pca.weights.size() != reader.info().lights.size() * static_cast<std::size_t>(c))
         __builtin_trap();
     }
-  } catch (const vkbtf::Error&) {
-  }
+  } catch (const vkbtf::Error&) {}
   return 0;
 }

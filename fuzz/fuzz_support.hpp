@@ -15,7 +15,10 @@ inline const std::filesystem::path& temp_folder() {
     const char* base = std::getenv("TMPDIR");
     std::string pattern = std::string(base && *base ? base : "/tmp") + "/vkbtf-fuzz-XXXXXX";
     if (!mkdtemp(pattern.data())) std::abort();
-    std::atexit([] { std::error_code ec; std::filesystem::remove_all(temp_folder(), ec); });
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(temp_folder(), ec);
+    });
     return std::filesystem::path(pattern);
   }();
   return folder;

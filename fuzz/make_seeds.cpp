@@ -39,7 +39,8 @@ Image pattern(int w, int h, float scale) {
 void write_text(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 
 void write_bytes(const fs::path& p, const std::vector<std::uint8_t>& b) {
-  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  std::ofstream(p, std::ios::binary)
+      .write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
 }
 
 void dfmf_seed(const fs::path& file, int size, std::vector<Direction> views, std::vector<Direction> lights) {
@@ -85,7 +86,8 @@ void tileset_seed(const fs::path& out, std::size_t views, std::size_t lights, in
   h.source = "seed.exr";
   h.source_btf = "seed.btf";
   h.settings = "{}";
-  for (std::size_t i = 0; i < views * lights * std::size_t(components); ++i) h.weights.push_back(0.25f * float(i % 7) - 0.5f);
+  for (std::size_t i = 0; i < views * lights * std::size_t(components); ++i)
+    h.weights.push_back(0.25f * float(i % 7) - 0.5f);
   for (std::size_t v = 0; v < views; ++v) {
     for (std::size_t l = 0; l < lights; ++l) h.eigenvalues.push_back(double(lights - l) * 0.5);
     h.dropped.push_back(0);
@@ -95,7 +97,8 @@ void tileset_seed(const fs::path& out, std::size_t views, std::size_t lights, in
   for (std::size_t v = 0; v < views; ++v) {
     synth::AtlasLayers layers;
     for (std::size_t i = 0; i < p; ++i) layers.mean.push_back(0.5f + 0.01f * float((i + v) % 13));
-    for (std::size_t i = 0; i < p * std::size_t(components); ++i) layers.eigen.push_back(0.02f * float((i * 5) % 9) - 0.08f);
+    for (std::size_t i = 0; i < p * std::size_t(components); ++i)
+      layers.eigen.push_back(0.02f * float((i * 5) % 9) - 0.08f);
     writer.write_view(v, layers);
   }
   (void)writer.commit();
@@ -109,7 +112,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path out = argv[1];
-  for (const char* t : {"dfmf", "pvf", "compressed", "tileset", "gltf", "rgbe", "png", "jpeg", "exr", "folder_names", "cli"})
+  for (const char* t :
+       {"dfmf", "pvf", "compressed", "tileset", "gltf", "rgbe", "png", "jpeg", "exr", "folder_names", "cli"})
     fs::create_directories(out / t);
 
   dfmf_seed(out / "dfmf" / "one.btf", 2, {{0, 0}}, {{0, 0}});
@@ -147,7 +151,8 @@ int main(int argc, char** argv) {
   write_text(out / "folder_names" / "bonn.txt",
              ImageFolderWriter::image_file_name({30, 60}, {15, 0}, ImageFolderFormat::Png8) + "\n" +
                  ImageFolderWriter::image_file_name({0, 0}, {75, 330}, ImageFolderFormat::Exr32) + "\n");
-  write_text(out / "folder_names" / "utia.txt", "tv030_pv060_tl015_pl000.jpg\nTL1.PNG\nimage tl75 pl 330 tv0 pv0.hdr\n");
+  write_text(out / "folder_names" / "utia.txt",
+             "tv030_pv060_tl015_pl000.jpg\nTL1.PNG\nimage tl75 pl 330 tv0 pv0.hdr\n");
 
   const std::string nul(1, '\0');
   // Byte 0 selects the subcommand in fuzz_cli.cpp's order (generate info compress decompress convert
@@ -161,16 +166,20 @@ int main(int argc, char** argv) {
   cli_seed("info.bin", 1, {"--device", "folder"});
   cli_seed("compress.bin", 2, {"in.btf", "-c", "4", "--out", "c.exr", "--storage", "float", "--backend", "cpu"});
   cli_seed("decompress.bin", 3, {"c.exr", "--view", "30,90", "--light", "0,0", "--out", "i.exr"});
-  cli_seed("decompress_tiles.bin", 3, {"t.exr", "--all", "--size", "64x32", "--seed", "9", "--format", "png16", "--out", "d"});
+  cli_seed("decompress_tiles.bin", 3,
+           {"t.exr", "--all", "--size", "64x32", "--seed", "9", "--format", "png16", "--out", "d"});
   cli_seed("convert.bin", 4, {"c.exr", "p.btf", "--to", "pvf", "--format", "png"});
   cli_seed("bench.bin", 5, {"--quick", "--json=x.json", "--table-size", "16"});
-  cli_seed("synthesize.bin", 6, {"c.exr", "--out", "t.exr", "--tile-size", "16", "--overlap", "2", "--epsilon", "0.2",
-                                 "--tries", "8", "--feather", "1", "--view-weights", "solid-angle"});
+  cli_seed("synthesize.bin", 6,
+           {"c.exr", "--out", "t.exr", "--tile-size", "16", "--overlap", "2", "--epsilon", "0.2", "--tries", "8",
+            "--feather", "1", "--view-weights", "solid-angle"});
   cli_seed("tile.bin", 7, {"t.exr", "--size", "64x64", "--seed", "3", "--out", "o.exr"});
-  cli_seed("render.bin", 8, {"--material", "c.exr", "--mesh", "builtin:torus", "--size", "64x48", "--camera", "30,20,3",
-                             "--light", "dir:10,40,2", "--light", "point:1,2,3", "--tone-map", "reinhard", "--out", "r.png"});
-  cli_seed("render_texture.bin", 8, {"--material", "c.exr", "--texture-space", "--view", "30,0", "--light", "45,90",
-                                     "--uv-scale", "2", "--out", "r.exr"});
+  cli_seed("render.bin", 8,
+           {"--material", "c.exr", "--mesh", "builtin:torus", "--size", "64x48", "--camera", "30,20,3", "--light",
+            "dir:10,40,2", "--light", "point:1,2,3", "--tone-map", "reinhard", "--out", "r.png"});
+  cli_seed("render_texture.bin", 8,
+           {"--material", "c.exr", "--texture-space", "--view", "30,0", "--light", "45,90", "--uv-scale", "2", "--out",
+            "r.exr"});
   cli_seed("help.bin", 9, {"--help"});
   cli_seed("version.bin", 9, {"-q", "--version"});
   std::printf("seeds written to %s\n", out.c_str());

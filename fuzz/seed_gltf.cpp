@@ -48,14 +48,15 @@ struct Document {
     accessors += std::string(accessors.empty() ? "" : ",") + "{\"bufferView\":" + std::to_string(index) +
                  ",\"componentType\":" + std::to_string(component_type) + ",\"count\":" + std::to_string(count) +
                  ",\"type\":\"" + type + "\"" + (normalized ? ",\"normalized\":true" : "") + "}";
-    if (attribute) attributes += std::string(attributes.empty() ? "" : ",") + "\"" + attribute + "\":" + std::to_string(index);
+    if (attribute)
+      attributes += std::string(attributes.empty() ? "" : ",") + "\"" + attribute + "\":" + std::to_string(index);
     else indices = ",\"indices\":" + std::to_string(index);
   }
 
   [[nodiscard]] std::string json(const std::string& buffer_uri, const std::string& nodes, int mode) const {
     return "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[" + nodes +
-           "],\"meshes\":[{\"primitives\":[{\"attributes\":{" + attributes + "}" + indices + ",\"mode\":" +
-           std::to_string(mode) + "}]}],\"accessors\":[" + accessors + "],\"bufferViews\":[" + views +
+           "],\"meshes\":[{\"primitives\":[{\"attributes\":{" + attributes + "}" + indices +
+           ",\"mode\":" + std::to_string(mode) + "}]}],\"accessors\":[" + accessors + "],\"bufferViews\":[" + views +
            "],\"buffers\":[{\"byteLength\":" + std::to_string(bin.size()) + buffer_uri + "}]}";
   }
 };
@@ -120,7 +121,8 @@ void write_glb(const fs::path& p, const Document& d, const std::string& nodes) {
   u32(static_cast<std::uint32_t>(bin.size()));
   u32(0x004E4942u);  // BIN
   out.insert(out.end(), bin.begin(), bin.end());
-  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(out.data()), static_cast<std::streamsize>(out.size()));
+  std::ofstream(p, std::ios::binary)
+      .write(reinterpret_cast<const char*>(out.data()), static_cast<std::streamsize>(out.size()));
 }
 
 }  // namespace
@@ -129,9 +131,10 @@ void write_gltf_seeds(const fs::path& folder) {
   const Mesh plane = make_builtin_mesh("plane", 1);
   const Mesh plane2 = make_builtin_mesh("plane", 2);
   const std::string one_node = "{\"mesh\":0}";
-  const std::string tree = "{\"children\":[1],\"translation\":[1,0,0],\"scale\":[2,2,2]},"
-                           "{\"children\":[2],\"rotation\":[0,0.7071068,0,0.7071068]},"
-                           "{\"mesh\":0,\"matrix\":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,3,1]}";
+  const std::string tree =
+      "{\"children\":[1],\"translation\":[1,0,0],\"scale\":[2,2,2]},"
+      "{\"children\":[2],\"rotation\":[0,0.7071068,0,0.7071068]},"
+      "{\"mesh\":0,\"matrix\":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,3,1]}";
   const auto embedded = [](const Document& d) {
     return ",\"uri\":\"data:application/octet-stream;base64," + base64(d.bin) + "\"";
   };

@@ -10,7 +10,7 @@ PACKAGES=(
   catch2 libstb-dev libcli11-dev nlohmann-json3-dev libqhull-dev libpng-dev zlib1g-dev
   libopenblas-dev
   xvfb xauth
-  clang libclang-rt-14-dev llvm
+  clang libclang-rt-14-dev llvm clang-format
   python3-dev python3-venv python3-pip
 )
 

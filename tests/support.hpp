@@ -21,9 +21,9 @@ class ScratchDir {
 };
 
 struct CliResult {
-  int exit_code = -1;   // -1 if killed by a signal
-  int signal = 0;       // the signal, if any
-  std::string out, err; // stdout and stderr
+  int exit_code = -1;    // -1 if killed by a signal
+  int signal = 0;        // the signal, if any
+  std::string out, err;  // stdout and stderr
 };
 
 // Runs the built `vkbtf` program with the arguments (no shell); captures both streams. Checks (as a

@@ -52,8 +52,8 @@ render::Light light_from_spec(const std::string& spec) {
   const bool point = spec.rfind("point:", 0) == 0;
   const std::vector<double> v = numbers_of(spec.substr(spec.find(':') + 1));
   light.type = point ? render::LightType::Point : render::LightType::Directional;
-  light.vector = point ? glm::vec3(float(v[0]), float(v[1]), float(v[2]))
-                       : render::direction_from_azimuth_elevation(v[0], v[1]);
+  light.vector =
+      point ? glm::vec3(float(v[0]), float(v[1]), float(v[2])) : render::direction_from_azimuth_elevation(v[0], v[1]);
   const std::size_t n = point ? 3 : 2;
   light.radiance = glm::vec3(v.size() > n ? static_cast<float>(v[n]) : 1.0f);
   return light;
@@ -62,9 +62,9 @@ render::Light light_from_spec(const std::string& spec) {
 std::string check_render_size(const std::string& value) {
   const std::size_t x = value.find('x');
   std::vector<double> w, h;
-  if (x == std::string::npos || !parse_number_list(value.substr(0, x), w) || !parse_number_list(value.substr(x + 1), h) ||
-      w.size() != 1 || h.size() != 1 || w[0] != std::floor(w[0]) || h[0] != std::floor(h[0]) || w[0] < 1 ||
-      h[0] < 1 || w[0] > 16384 || h[0] > 16384)
+  if (x == std::string::npos || !parse_number_list(value.substr(0, x), w) ||
+      !parse_number_list(value.substr(x + 1), h) || w.size() != 1 || h.size() != 1 || w[0] != std::floor(w[0]) ||
+      h[0] != std::floor(h[0]) || w[0] < 1 || h[0] < 1 || w[0] > 16384 || h[0] > 16384)
     return "size must be WxH with whole numbers 1 .. 16384, got '" + value + "'";
   return {};
 }
@@ -72,8 +72,9 @@ std::string check_render_size(const std::string& value) {
 std::string check_render_numbers(const std::string& value, int min_count, int max_count) {
   std::vector<double> v;
   if (!parse_number_list(value, v) || static_cast<int>(v.size()) < min_count || static_cast<int>(v.size()) > max_count)
-    return "expected " + std::to_string(min_count) + (min_count == max_count ? "" : " to " + std::to_string(max_count)) +
-           " comma-separated numbers, got '" + value + "'";
+    return "expected " + std::to_string(min_count) +
+           (min_count == max_count ? "" : " to " + std::to_string(max_count)) + " comma-separated numbers, got '" +
+           value + "'";
   return {};
 }
 

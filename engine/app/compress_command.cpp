@@ -11,8 +11,7 @@
 namespace vkbtf::app {
 
 CompressReport compress_source(BtfSource& source, const std::filesystem::path& input, const std::filesystem::path& out,
-                               int components, const std::string& backend, const std::string& storage,
-                               bool verify) {
+                               int components, const std::string& backend, const std::string& storage, bool verify) {
   CompressOptions opts;
   opts.components = components;
   opts.storage = storage_from_string(storage);

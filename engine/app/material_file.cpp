@@ -58,7 +58,8 @@ Image decompress_image(const MaterialFile& material, const DecompressRequest& r)
     synth::check_tiling_size(r.out, r.width, r.height);
     const std::size_t v = match_direction(material.views(), r.view, material.path, "view");
     const std::size_t l = match_direction(material.lights(), r.light, material.path, "light");
-    return synth::evaluate_tiling(*material.tiles, r.width, r.height, r.seed_given ? r.seed : material.tiles->seed(), v, l);
+    return synth::evaluate_tiling(*material.tiles, r.width, r.height, r.seed_given ? r.seed : material.tiles->seed(), v,
+                                  l);
   }
   if (r.width != 0) throw file_error(material.path, "--size applies to tile sets only; this is not one");
   const std::size_t v = match_direction(material.views(), r.view, material.path, "view");

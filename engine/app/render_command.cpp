@@ -42,9 +42,10 @@ void frame_scene(const RenderOptions& o, const render::SceneBounds& bounds, rend
 
 void check_render_lights(const RenderOptions& o) {
   if (o.texture_space)
-    VKBTF_CHECK((o.lights.size() == 1 || (o.lights.empty() && !o.env.empty())) &&
-                    (o.lights.empty() || o.lights[0].find(':') == std::string::npos),
-                "render --texture-space: give exactly one --light THETA,PHI (local directions), or --env with at most one");
+    VKBTF_CHECK(
+        (o.lights.size() == 1 || (o.lights.empty() && !o.env.empty())) &&
+            (o.lights.empty() || o.lights[0].find(':') == std::string::npos),
+        "render --texture-space: give exactly one --light THETA,PHI (local directions), or --env with at most one");
   else
     for (const std::string& l : o.lights)
       VKBTF_CHECK(l.find(':') != std::string::npos, "render: light '" << l << "' must be dir:AZ,EL or point:X,Y,Z");
@@ -96,8 +97,8 @@ RenderResult render_material(const gpu::Context& ctx, const MaterialFile& file, 
   scene.uv_scale = static_cast<float>(o.uv_scale);
   if (o.uv_scale == 0.0) {
     const double texel_mm = file.texel_size_mm();
-    scene.uv_scale = texel_mm > 0 ? static_cast<float>(render::physical_uv_scale(r.mesh, texel_mm, material.size().width))
-                                  : 1.0f;
+    scene.uv_scale =
+        texel_mm > 0 ? static_cast<float>(render::physical_uv_scale(r.mesh, texel_mm, material.size().width)) : 1.0f;
     if (texel_mm > 0) {
       char note[128];
       std::snprintf(note, sizeof note, "uv scale %.6g from the texel size %.6g mm", double(scene.uv_scale), texel_mm);
@@ -107,7 +108,8 @@ RenderResult render_material(const gpu::Context& ctx, const MaterialFile& file, 
   scene.uv_rotate_deg = static_cast<float>(o.uv_rotate);
   scene.nearest_mip_level = o.nearest_mip_level;
   scene.light_blend = render::parse_light_blend(o.light_blend);
-  scene.shading = o.shading == "forward" ? render::SceneParams::Shading::Forward : render::SceneParams::Shading::Deferred;
+  scene.shading =
+      o.shading == "forward" ? render::SceneParams::Shading::Forward : render::SceneParams::Shading::Deferred;
   scene.background = {0.0f, 0.0f, 0.0f, 0.0f};  // alpha 0: the coverage is the alpha channel
   r.image = o.env.empty() ? render::render_mesh_image(ctx, material, r.mesh, scene)
                           : render::render_mesh_image_lit(ctx, material, r.mesh, scene, env_lights);

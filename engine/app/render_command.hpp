@@ -18,27 +18,27 @@ namespace vkbtf::app {
 struct RenderOptions {
   std::string material;
   std::string mesh = "builtin:sphere";
-  std::string mapping = "auto";       // auto | uv | triplanar (io/mesh.hpp MeshMapping)
-  std::string size = "128x128";       // WxH
-  std::string camera;                 // AZ,EL[,DIST|auto]; empty: framed (render/framing.hpp)
-  std::string target;                 // X,Y,Z; empty: the centre of the mesh's bounds
-  std::string background = "grey";    // PNG: grey | black | white | transparent | R,G,B
-  std::string report;                 // a .json file: bounds, camera, lights, coverage
-  bool quiet = false;                 // -q: no description line on stderr
-  std::vector<std::string> lights;    // dir:AZ,EL[,I] | point:X,Y,Z[,I]
-  double uv_scale = 0.0;              // 0: not given (physical size from the file, else 1)
+  std::string mapping = "auto";     // auto | uv | triplanar (io/mesh.hpp MeshMapping)
+  std::string size = "128x128";     // WxH
+  std::string camera;               // AZ,EL[,DIST|auto]; empty: framed (render/framing.hpp)
+  std::string target;               // X,Y,Z; empty: the centre of the mesh's bounds
+  std::string background = "grey";  // PNG: grey | black | white | transparent | R,G,B
+  std::string report;               // a .json file: bounds, camera, lights, coverage
+  bool quiet = false;               // -q: no description line on stderr
+  std::vector<std::string> lights;  // dir:AZ,EL[,I] | point:X,Y,Z[,I]
+  double uv_scale = 0.0;            // 0: not given (physical size from the file, else 1)
   double uv_rotate = 0.0;
-  double exposure = 0.0;              // stops, PNG only
-  std::string tone_map = "clamp";     // clamp | reinhard, PNG only
-  bool nearest_mip_level = false;     // RendererOptions::nearest_mip_level
-  std::string shading = "deferred";   // deferred | forward (SceneParams::Shading)
-  std::string light_blend = "cosine"; // cosine | paper (render::LightBlend)
+  double exposure = 0.0;               // stops, PNG only
+  std::string tone_map = "clamp";      // clamp | reinhard, PNG only
+  bool nearest_mip_level = false;      // RendererOptions::nearest_mip_level
+  std::string shading = "deferred";    // deferred | forward (SceneParams::Shading)
+  std::string light_blend = "cosine";  // cosine | paper (render::LightBlend)
   bool texture_space = false;
-  std::string view = "0,0";           // THETA,PHI (texture space)
-  std::string env;                    // an environment map (.exr, .hdr); empty: none
+  std::string view = "0,0";  // THETA,PHI (texture space)
+  std::string env;           // an environment map (.exr, .hdr); empty: none
   double env_intensity = 1.0;
-  double env_rotate = 0.0;            // degrees added to every column's azimuth
-  int env_lights = 32;                // lights of the environment's light set
+  double env_rotate = 0.0;  // degrees added to every column's azimuth
+  int env_lights = 32;      // lights of the environment's light set
   std::string out;
 };
 

@@ -15,7 +15,7 @@ struct BtfInfo {
   int height = 0;
   DirectionSet views;
   DirectionSet lights;
-  std::string source;  // what it was read from (a path, or "generated:knit seed 1")
+  std::string source;          // what it was read from (a path, or "generated:knit seed 1")
   double texel_size_mm = 0.0;  // physical size of one texel on the sample, in mm; 0: unknown
 
   [[nodiscard]] std::size_t image_count() const { return views.size() * lights.size(); }

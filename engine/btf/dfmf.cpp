@@ -22,12 +22,15 @@ namespace vkbtf {
 static_assert(std::endian::native == std::endian::little, "the DFMF reader assumes a little-endian host");
 
 std::optional<BonnSignature> match_bonn_signature(const std::uint8_t* data, std::size_t size) {
-  static const BonnSignature known[] = {
-      {"!DFMF08FCR", "DFMF", "a DFMF file"}, {"!DFMF08FC", "DFMF", "a DFMF file"},
-      {"!FMF12FCER", "FMF", "an FMF file"},  {"!FMF12FCE", "FMF", "an FMF file"},
-      {"!FMF06FCR", "FMF", "an FMF file"},   {"!FMF06FC", "FMF", "an FMF file"},
-      {"!PVF06FCR", "PVF", "a PVF file"},    {"!PVF06FC", "PVF", "a PVF file"},
-      {"!BDIF06R2!", "BDIF", "an uncompressed BDI file"}};
+  static const BonnSignature known[] = {{"!DFMF08FCR", "DFMF", "a DFMF file"},
+                                        {"!DFMF08FC", "DFMF", "a DFMF file"},
+                                        {"!FMF12FCER", "FMF", "an FMF file"},
+                                        {"!FMF12FCE", "FMF", "an FMF file"},
+                                        {"!FMF06FCR", "FMF", "an FMF file"},
+                                        {"!FMF06FC", "FMF", "an FMF file"},
+                                        {"!PVF06FCR", "PVF", "a PVF file"},
+                                        {"!PVF06FC", "PVF", "a PVF file"},
+                                        {"!BDIF06R2!", "BDIF", "an uncompressed BDI file"}};
   const BonnSignature* best = nullptr;
   for (const auto& s : known)
     if (size >= s.text.size() && std::memcmp(data, s.text.data(), s.text.size()) == 0 &&
@@ -68,7 +71,8 @@ class Cursor {
   }
   float get_finite(const char* what) {
     const float v = get<float>(what);
-    if (!std::isfinite(v)) throw file_error(path_, std::string(what) + " at byte " + std::to_string(pos_ - 4) + " is NaN/Inf");
+    if (!std::isfinite(v))
+      throw file_error(path_, std::string(what) + " at byte " + std::to_string(pos_ - 4) + " is NaN/Inf");
     return v;
   }
   std::string text(std::size_t n, const char* what) {
@@ -122,7 +126,8 @@ double degrees(float rad) { return std::round(static_cast<double>(rad) * 180.0 /
 // The leading printable characters (at most 10): what the file has where a signature belongs.
 std::string printable(const std::uint8_t* d, std::size_t n) {
   std::string s;
-  for (std::size_t i = 0; i < std::min<std::size_t>(n, 10) && d[i] >= 32 && d[i] < 127; ++i) s += static_cast<char>(d[i]);
+  for (std::size_t i = 0; i < std::min<std::size_t>(n, 10) && d[i] >= 32 && d[i] < 127; ++i)
+    s += static_cast<char>(d[i]);
   return s;
 }
 
@@ -147,7 +152,9 @@ struct DfmfSource::Impl {
 void DfmfSource::Impl::parse() {
   if (file.size() == 0) throw file_error(path, "is empty (not a DFMF file)");
   const auto sig = match_bonn_signature(file.data(), file.size());
-  if (!sig) throw file_error(path, "unknown signature '" + printable(file.data(), file.size()) + "' (not a Bonn DFMF .btf file)");
+  if (!sig)
+    throw file_error(path,
+                     "unknown signature '" + printable(file.data(), file.size()) + "' (not a Bonn DFMF .btf file)");
   if (sig->family != "DFMF") throw file_error(path, "is " + sig->what + " (" + sig->text + "), not DFMF");
   header.signature = sig->text;
   const bool rotations = sig->text.back() == 'R';
@@ -196,7 +203,8 @@ void DfmfSource::Impl::parse() {
     views.push_back({degrees(t), degrees(p)});
     const auto n_lights = c.get<std::uint32_t>("light count");
     if (n_lights == 0 || n_lights > 1000000 || std::size_t{n_lights} * 8 > c.remaining())
-      throw file_error(path, "light count " + std::to_string(n_lights) + " of view " + std::to_string(v) + " is absurd");
+      throw file_error(path,
+                       "light count " + std::to_string(n_lights) + " of view " + std::to_string(v) + " is absurd");
     std::vector<float> list(2 * std::size_t{n_lights});
     for (auto& a : list) a = c.get_finite("light direction");
     if (v == 0) {
@@ -251,18 +259,19 @@ void DfmfSource::Impl::parse() {
     Channel ch;
     const auto scalar = c.get<std::uint8_t>("scalar size");
     if (scalar != 2 && scalar != 4 && scalar != 8)
-      throw file_error(path, "channel " + std::to_string(i) + ": scalar size " + std::to_string(scalar) +
-                                 " is not 2, 4 or 8");
+      throw file_error(
+          path, "channel " + std::to_string(i) + ": scalar size " + std::to_string(scalar) + " is not 2, 4 or 8");
     ch.scalar = scalar;
     const auto k = c.get<std::uint32_t>("component count of a channel");
     const auto r = c.get<std::uint32_t>("row count");
     const auto cl = c.get<std::uint32_t>("column count");
     if (r == cols && cl == rows && rows != cols)
-      throw file_error(path, "channel " + std::to_string(i) + " stores its factors transposed (older layout, not supported)");
+      throw file_error(path,
+                       "channel " + std::to_string(i) + " stores its factors transposed (older layout, not supported)");
     if (r != rows || cl != cols)
-      throw file_error(path, "channel " + std::to_string(i) + " declares " + std::to_string(r) + " x " + std::to_string(cl) +
-                                 ", expected lights·views x width·height = " + std::to_string(rows) + " x " +
-                                 std::to_string(cols));
+      throw file_error(
+          path, "channel " + std::to_string(i) + " declares " + std::to_string(r) + " x " + std::to_string(cl) +
+                    ", expected lights·views x width·height = " + std::to_string(rows) + " x " + std::to_string(cols));
     if (k == 0) throw file_error(path, "channel " + std::to_string(i) + " has no components");
     ch.k = k;
     // In long double: k · (1 + rows + cols) · scalar cannot overflow there.
@@ -296,8 +305,8 @@ void DfmfSource::Impl::load_sxv(Channel& ch, std::size_t sxv_offset, std::size_t
     const double v = read_scalar(base + i * ch.scalar, ch.scalar);
     if (!std::isfinite(v)) {
       const std::size_t col = i / ch.k, y = info.height - 1 - col / info.width, x = col % info.width;
-      throw file_error(path, "channel " + std::to_string(index) + ": SxV contains NaN/Inf at texel (" + std::to_string(x) +
-                                 "," + std::to_string(y) + ")");
+      throw file_error(path, "channel " + std::to_string(index) + ": SxV contains NaN/Inf at texel (" +
+                                 std::to_string(x) + "," + std::to_string(y) + ")");
     }
     if (identity && v != ((i / ch.k == i % ch.k) ? 1.0 : 0.0)) identity = false;
   }
@@ -345,7 +354,8 @@ void DfmfSource::Impl::decode_channel(std::size_t ci, std::size_t first_row, std
     }
   }
   if (4 * nonzero >= count * ch.k) {
-    const Eigen::Map<const RowMatrix> sxv(ch.sxv.data(), static_cast<Eigen::Index>(cols), static_cast<Eigen::Index>(ch.k));
+    const Eigen::Map<const RowMatrix> sxv(ch.sxv.data(), static_cast<Eigen::Index>(cols),
+                                          static_cast<Eigen::Index>(ch.k));
     Eigen::Map<RowMatrix> out(plane.data(), static_cast<Eigen::Index>(count), static_cast<Eigen::Index>(cols));
     out.noalias() = u_rows * sxv.transpose();
     return;
@@ -354,7 +364,8 @@ void DfmfSource::Impl::decode_channel(std::size_t ci, std::size_t first_row, std
   for (std::size_t i = 0; i < count; ++i) {
     nz.clear();
     for (std::size_t k = 0; k < ch.k; ++k)
-      if (const float v = u_rows(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)); v != 0.0f) nz.emplace_back(k, v);
+      if (const float v = u_rows(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)); v != 0.0f)
+        nz.emplace_back(k, v);
     for (std::size_t col = 0; col < cols; ++col) {
       const float* sx = ch.sxv.data() + col * ch.k;
       double sum = 0.0;

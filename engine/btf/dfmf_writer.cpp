@@ -124,14 +124,14 @@ void DfmfWriter::write_view(std::size_t view, const std::vector<Image>& images) 
   Impl& m = *impl_;
   VKBTF_CHECK(!m.finished, m.path.string() << ": write_view after finish");
   VKBTF_CHECK(view < m.info.views.size(), m.path.string() << ": view " << view << " is out of range");
-  VKBTF_CHECK(images.size() == m.info.lights.size(),
-              m.path.string() << ": view " << view << " has " << images.size() << " images, expected " << m.info.lights.size());
+  VKBTF_CHECK(images.size() == m.info.lights.size(), m.path.string() << ": view " << view << " has " << images.size()
+                                                                     << " images, expected " << m.info.lights.size());
   const int w = m.info.width, h = m.info.height;
   for (std::size_t l = 0; l < images.size(); ++l) {
     const Image& img = images[l];
-    VKBTF_CHECK(img.width == w && img.height == h, m.path.string() << ": image " << l << " of view " << view << " is "
-                                                                   << img.width << "x" << img.height << ", expected "
-                                                                   << w << "x" << h);
+    VKBTF_CHECK(img.width == w && img.height == h, m.path.string()
+                                                       << ": image " << l << " of view " << view << " is " << img.width
+                                                       << "x" << img.height << ", expected " << w << "x" << h);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
         for (int c = 0; c < 3; ++c)
@@ -145,7 +145,8 @@ void DfmfWriter::write_view(std::size_t view, const std::vector<Image>& images) 
         for (int x = 0; x < w; ++x) {
           const std::size_t col = static_cast<std::size_t>(h - 1 - y) * w + x;  // rows stored bottom-up
           const float v = images[l].at(x, y)[c];
-          m.put_float(m.u_identity ? m.sxv_offset(c) + 4 * (col * m.k + row) : m.u_offset(c) + 4 * (row * m.k + col), v);
+          m.put_float(m.u_identity ? m.sxv_offset(c) + 4 * (col * m.k + row) : m.u_offset(c) + 4 * (row * m.k + col),
+                      v);
         }
     }
   m.written[view] = true;

@@ -101,13 +101,19 @@ DirectionSet make_ring_set(std::string name, const std::vector<Ring>& rings) {
   return DirectionSet(std::move(name), std::move(dirs));
 }
 
-DirectionSet bonn81() {
-  return make_ring_set("bonn81", {{0, 1}, {15, 6}, {30, 12}, {45, 18}, {60, 20}, {75, 24}});
-}
+DirectionSet bonn81() { return make_ring_set("bonn81", {{0, 1}, {15, 6}, {30, 12}, {45, 18}, {60, 20}, {75, 24}}); }
 
 DirectionSet ubo151() {
-  return make_ring_set("ubo151", {{0, 1}, {11, 6, 15}, {23.5, 12}, {30, 12, 15}, {37.5, 12}, {45, 18},
-                                  {52.5, 18, 7.5}, {60, 24}, {67.5, 24, 7.5}, {75, 24}});
+  return make_ring_set("ubo151", {{0, 1},
+                                  {11, 6, 15},
+                                  {23.5, 12},
+                                  {30, 12, 15},
+                                  {37.5, 12},
+                                  {45, 18},
+                                  {52.5, 18, 7.5},
+                                  {60, 24},
+                                  {67.5, 24, 7.5},
+                                  {75, 24}});
 }
 
 DirectionSet test13() { return make_ring_set("test13", {{0, 1}, {30, 6}, {60, 6}}); }

@@ -15,7 +15,7 @@ struct Direction {
   double theta_deg = 0;
   double phi_deg = 0;
 
-  [[nodiscard]] glm::dvec3 vec() const;                 // x = sinθ cosφ, y = sinθ sinφ, z = cosθ
+  [[nodiscard]] glm::dvec3 vec() const;                   // x = sinθ cosφ, y = sinθ sinφ, z = cosθ
   [[nodiscard]] static Direction from_vec(glm::dvec3 v);  // v need not be normalised; φ in [0, 360)
   // Normalises φ into [0, 360) (negative azimuths as stored by some files), and φ = 0 at the pole.
   [[nodiscard]] static Direction normalised(double theta_deg, double phi_deg);
@@ -57,9 +57,9 @@ struct Ring {
 };
 [[nodiscard]] DirectionSet make_ring_set(std::string name, const std::vector<Ring>& rings);
 
-[[nodiscard]] DirectionSet bonn81();   // θ = 0,15,…,75 with 1,6,12,18,20,24
-[[nodiscard]] DirectionSet ubo151();   // UBO2014 dome 1
-[[nodiscard]] DirectionSet test13();   // θ = 0, 30 ×6, 60 ×6
+[[nodiscard]] DirectionSet bonn81();  // θ = 0,15,…,75 with 1,6,12,18,20,24
+[[nodiscard]] DirectionSet ubo151();  // UBO2014 dome 1
+[[nodiscard]] DirectionSet test13();  // θ = 0, 30 ×6, 60 ×6
 // "bonn81" | "ubo151" | "test13"; vkbtf::Error for anything else.
 [[nodiscard]] DirectionSet sampling_by_name(const std::string& name);
 

@@ -171,7 +171,8 @@ std::string ImageFolderWriter::view_folder_name(const Direction& view) {
   return "tv" + angle3(view.theta_deg) + "_pv" + angle3(view.phi_deg);
 }
 
-std::string ImageFolderWriter::image_file_name(const Direction& view, const Direction& light, ImageFolderFormat format) {
+std::string ImageFolderWriter::image_file_name(const Direction& view, const Direction& light,
+                                               ImageFolderFormat format) {
   return "tl" + angle3(light.theta_deg) + "_pl" + angle3(light.phi_deg) + "_" + view_folder_name(view) +
          (format == ImageFolderFormat::Exr32 ? ".exr" : ".png");
 }
@@ -181,8 +182,9 @@ ImageFolderWriter::ImageFolderWriter(fs::path folder, BtfInfo info, ImageFolderF
   for (const DirectionSet* set : {&info_.views, &info_.lights}) {
     if (set->size() == 0) throw file_error(folder_, "direction set '" + set->name() + "' is empty");
     if (!set->integer_angles())
-      throw file_error(folder_, "direction set '" + set->name() +
-                                    "' has non-integer angles; image-folder names carry integer degrees (write a .btf instead)");
+      throw file_error(folder_,
+                       "direction set '" + set->name() +
+                           "' has non-integer angles; image-folder names carry integer degrees (write a .btf instead)");
   }
   if (info_.width <= 0 || info_.height <= 0) throw file_error(folder_, "BTF size is empty");
   VKBTF_CHECK(zlib_level_ >= 0 && zlib_level_ <= 9, folder_.string() << ": zlib level must be 0..9");
@@ -195,8 +197,8 @@ ImageFolderWriter::~ImageFolderWriter() = default;
 void ImageFolderWriter::write_view(std::size_t view, const std::vector<Image>& images) {
   VKBTF_CHECK(!finished_, folder_.string() << ": write_view after finish");
   VKBTF_CHECK(view < info_.views.size(), folder_.string() << ": view " << view << " is out of range");
-  VKBTF_CHECK(images.size() == info_.lights.size(),
-              folder_.string() << ": view " << view << " has " << images.size() << " images, expected " << info_.lights.size());
+  VKBTF_CHECK(images.size() == info_.lights.size(), folder_.string() << ": view " << view << " has " << images.size()
+                                                                     << " images, expected " << info_.lights.size());
   for (std::size_t l = 0; l < images.size(); ++l) {
     const Image& img = images[l];
     VKBTF_CHECK(img.width == info_.width && img.height == info_.height,
@@ -204,8 +206,9 @@ void ImageFolderWriter::write_view(std::size_t view, const std::vector<Image>& i
                                  << ", expected " << info_.width << "x" << info_.height);
     // The readers refuse NaN/Inf, so the writer does not produce it (PNG would hide it as 0).
     for (std::size_t i = 0; i < img.rgb.size(); ++i)
-      VKBTF_CHECK(std::isfinite(img.rgb[i]), folder_.string() << ": view " << view << " light " << l << " has NaN/Inf at ("
-                                                              << (i / 3) % img.width << "," << (i / 3) / img.width << ")");
+      VKBTF_CHECK(std::isfinite(img.rgb[i]), folder_.string()
+                                                 << ": view " << view << " light " << l << " has NaN/Inf at ("
+                                                 << (i / 3) % img.width << "," << (i / 3) / img.width << ")");
   }
   const Direction& v = info_.views[view];
   const fs::path dir = out_->temp_path() / view_folder_name(v);

@@ -66,7 +66,8 @@ class ImageFolderWriter : public BtfSink {
 
   // "tv030_pv060" and "tl000_pl000_tv030_pv060.png" (integer degrees, 3 digits).
   [[nodiscard]] static std::string view_folder_name(const Direction& view);
-  [[nodiscard]] static std::string image_file_name(const Direction& view, const Direction& light, ImageFolderFormat format);
+  [[nodiscard]] static std::string image_file_name(const Direction& view, const Direction& light,
+                                                   ImageFolderFormat format);
 
  private:
   std::filesystem::path folder_;

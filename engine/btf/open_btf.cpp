@@ -26,9 +26,10 @@ std::unique_ptr<BtfSource> open_btf(const fs::path& path) {
   const auto sig = match_bonn_signature(head.data(), head.size());
   if (!sig) {
     std::string shown;
-    for (std::size_t i = 0; i < head.size() && i < 10 && head[i] >= 32 && head[i] < 127; ++i) shown += static_cast<char>(head[i]);
-    throw file_error(path, "unknown signature '" + shown +
-                               "' (not a BTF: expected a Bonn .btf file or a folder of images)");
+    for (std::size_t i = 0; i < head.size() && i < 10 && head[i] >= 32 && head[i] < 127; ++i)
+      shown += static_cast<char>(head[i]);
+    throw file_error(path,
+                     "unknown signature '" + shown + "' (not a BTF: expected a Bonn .btf file or a folder of images)");
   }
   if (sig->family == "DFMF") return std::make_unique<DfmfSource>(path);
   throw file_error(path, "is " + sig->what + " (" + sig->text + "); reading it is not supported yet");

@@ -89,8 +89,9 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
     VKBTF_CHECK(images.size() == info.lights.size(),
                 where << ": " << images.size() << " images read, expected " << info.lights.size());
     for (const Image& im : images)
-      VKBTF_CHECK(im.width == info.width && im.height == info.height,
-                  where << ": an image is " << im.width << "x" << im.height << ", expected " << info.width << "x" << info.height);
+      VKBTF_CHECK(im.width == info.width && im.height == info.height, where << ": an image is " << im.width << "x"
+                                                                            << im.height << ", expected " << info.width
+                                                                            << "x" << info.height);
     ViewPca pca = pca_detail::pca_view_with(*kernels, images, run, where, &sec);
     t = Clock::now();
     // The derived error needs the projection summed in double (the CPU kernels); the GPU's float
@@ -119,9 +120,10 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
   report.seconds.error = sec.error;
   report.seconds.write = sec.write;
   report.seconds.gram_kernel = sec.gram_kernel;
-  report.gram_gflops = sec.gram_kernel > 0 ? static_cast<double>(report.views) * 2.0 * static_cast<double>(p) *
-                                                 static_cast<double>(report.lights * report.lights) / sec.gram_kernel / 1e9
-                                           : 0.0;
+  report.gram_gflops = sec.gram_kernel > 0
+                           ? static_cast<double>(report.views) * 2.0 * static_cast<double>(p) *
+                                 static_cast<double>(report.lights * report.lights) / sec.gram_kernel / 1e9
+                           : 0.0;
   report.seconds.total = seconds_since(start);
   return report;
 }

@@ -29,7 +29,8 @@ std::vector<Imf::Header> make_headers(const CompressedHeader& h) {
   std::vector<Imf::Header> headers;
   headers.reserve(views + 1);
   for (std::size_t v = 0; v < views; ++v) {
-    Imf::Header header = layer_part_header(h.info.width, h.info.height, layout::view_part_name(v), v, h.components, h.storage);
+    Imf::Header header =
+        layer_part_header(h.info.width, h.info.height, layout::view_part_name(v), v, h.components, h.storage);
     if (v == 0) {
       header.insert(layout::kAttrKind, Imf::StringAttribute(layout::kKind));
       header.insert(layout::kAttrVersion, Imf::IntAttribute(kCompressedFormatVersion));
@@ -64,8 +65,8 @@ struct CompressedWriter::State {
 CompressedWriter::CompressedWriter(const fs::path& target, CompressedHeader header) {
   const BtfInfo& info = header.info;
   VKBTF_CHECK(info.width > 0 && info.height > 0 && info.views.size() > 0,
-              target.string() << ": cannot write a compressed BTF of size " << info.width << "x" << info.height << " with "
-                              << info.views.size() << " views");
+              target.string() << ": cannot write a compressed BTF of size " << info.width << "x" << info.height
+                              << " with " << info.views.size() << " views");
   try {
     check_components(header.components, info.lights.size());
   } catch (const Error& e) {
@@ -94,16 +95,20 @@ void CompressedWriter::write_view(std::size_t view, const ViewPca& pca) {
   VKBTF_CHECK(pca.width == h.info.width && pca.height == h.info.height && pca.components == h.components &&
                   static_cast<std::size_t>(pca.lights) == lights && pca.mean.size() == p &&
                   pca.eigen.size() == p * static_cast<std::size_t>(h.components) &&
-                  pca.weights.size() == lights * static_cast<std::size_t>(h.components) && pca.eigenvalues.size() == lights,
+                  pca.weights.size() == lights * static_cast<std::size_t>(h.components) &&
+                  pca.eigenvalues.size() == lights,
               s.out.target().string() << ": view " << view << " does not match the file's sizes");
   try {
-    write_layer_part(*s.file, static_cast<int>(view), h.info.width, h.info.height, h.components, h.storage, pca.mean, pca.eigen);
+    write_layer_part(*s.file, static_cast<int>(view), h.info.width, h.info.height, h.components, h.storage, pca.mean,
+                     pca.eigen);
   } catch (const std::exception& e) {
     throw file_error(s.out.target(), "writing " + layout::view_part_name(view) + " failed: " + e.what());
   }
   const auto c = static_cast<std::size_t>(h.components);
-  std::copy(pca.weights.begin(), pca.weights.end(), s.weights.weights.begin() + static_cast<std::ptrdiff_t>(view * lights * c));
-  std::copy(pca.eigenvalues.begin(), pca.eigenvalues.end(), s.weights.eigenvalues.begin() + static_cast<std::ptrdiff_t>(view * lights));
+  std::copy(pca.weights.begin(), pca.weights.end(),
+            s.weights.weights.begin() + static_cast<std::ptrdiff_t>(view * lights * c));
+  std::copy(pca.eigenvalues.begin(), pca.eigenvalues.end(),
+            s.weights.eigenvalues.begin() + static_cast<std::ptrdiff_t>(view * lights));
   s.weights.dropped[view] = pca.dropped;
   s.weights.energy[view] = pca.energy;
   s.weights.squared_error[view] = pca.squared_error;

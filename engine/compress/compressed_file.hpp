@@ -17,8 +17,8 @@ namespace vkbtf {
 
 // What a compressed file's headers say (fixed when the file is opened for writing).
 struct CompressedHeader {
-  BtfInfo info;          // sizes, both direction sets (degrees), source
-  int components = 0;    // C
+  BtfInfo info;        // sizes, both direction sets (degrees), source
+  int components = 0;  // C
   Storage storage = Storage::Half;
   std::string settings;  // the compressor's settings, JSON text
 };

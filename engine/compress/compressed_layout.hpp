@@ -15,7 +15,7 @@ inline constexpr const char* kAttrLibraryVersion = "vkbtf.library_version";
 inline constexpr const char* kAttrWidth = "vkbtf.width";
 inline constexpr const char* kAttrHeight = "vkbtf.height";
 inline constexpr const char* kAttrSource = "vkbtf.source";
-inline constexpr const char* kAttrSettings = "vkbtf.settings"; // JSON text
+inline constexpr const char* kAttrSettings = "vkbtf.settings";        // JSON text
 inline constexpr const char* kAttrTexelSize = "vkbtf.texel_size_mm";  // optional double, > 0
 // The view parts' index attribute, the layer attributes (V, L, directions, C, storage), layer and
 // channel names: layer_parts.hpp; the weights part:

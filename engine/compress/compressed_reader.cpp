@@ -46,13 +46,15 @@ void CompressedBtf::State::open() {
     throw file_error(path, "not a compressed BTF (vkbtf.kind is '" + kind->value() + "')");
   version = int_attribute(path, h0, layout::kAttrVersion);
   if (version < 1 || version > kCompressedFormatVersion)
-    throw file_error(path, "compressed format version " + std::to_string(version) + " is not supported (this reader knows 1.." +
-                               std::to_string(kCompressedFormatVersion) + ")");
+    throw file_error(path, "compressed format version " + std::to_string(version) +
+                               " is not supported (this reader knows 1.." + std::to_string(kCompressedFormatVersion) +
+                               ")");
   BtfInfo& info = header.info;
   info.width = int_attribute(path, h0, layout::kAttrWidth);
   info.height = int_attribute(path, h0, layout::kAttrHeight);
   if (info.width < 1 || info.height < 1 || info.width > kMaxSide || info.height > kMaxSide)
-    throw file_error(path, "image size " + std::to_string(info.width) + "x" + std::to_string(info.height) + " is out of range");
+    throw file_error(
+        path, "image size " + std::to_string(info.width) + "x" + std::to_string(info.height) + " is out of range");
   LayerAttributes layers = read_layer_attributes(path, h0);
   info.views = std::move(layers.views);
   info.lights = std::move(layers.lights);
@@ -100,7 +102,8 @@ int CompressedBtf::format_version() const { return state_->version; }
 CompressedBtf::ViewBasis CompressedBtf::read_view(std::size_t view) const {
   State& s = *state_;
   const BtfInfo& info = s.header.info;
-  VKBTF_CHECK(view < info.views.size(), s.path.string() << ": view " << view << " is out of range (" << info.views.size() << " views)");
+  VKBTF_CHECK(view < info.views.size(),
+              s.path.string() << ": view " << view << " is out of range (" << info.views.size() << " views)");
   const std::string name = layout::view_part_name(view);
   ViewBasis basis;
   basis.mean = Image(info.width, info.height);
@@ -112,7 +115,8 @@ CompressedBtf::ViewBasis CompressedBtf::read_view(std::size_t view) const {
     for (int k = 0; k <= s.header.components; ++k) {
       Image& im = k == 0 ? basis.mean : basis.eigen[static_cast<std::size_t>(k - 1)];
       for (int c = 0; c < 3; ++c)
-        fb.insert(layer_name(k) + kChannelSuffix[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(im.rgb.data() + c), xs, ys));
+        fb.insert(layer_name(k) + kChannelSuffix[c],
+                  Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(im.rgb.data() + c), xs, ys));
     }
     in.setFrameBuffer(fb);
     in.readPixels(0, info.height - 1);
@@ -142,7 +146,8 @@ ViewPca CompressedBtf::read_view_pca(std::size_t view) const {
   pca.eigen.reserve(pca.mean.size() * c);
   for (const Image& e : basis.eigen) pca.eigen.insert(pca.eigen.end(), e.rgb.begin(), e.rgb.end());
   const std::vector<float>& all = s.weights.weights;
-  pca.weights.assign(all.begin() + static_cast<std::ptrdiff_t>(view * lights * c), all.begin() + static_cast<std::ptrdiff_t>((view + 1) * lights * c));
+  pca.weights.assign(all.begin() + static_cast<std::ptrdiff_t>(view * lights * c),
+                     all.begin() + static_cast<std::ptrdiff_t>((view + 1) * lights * c));
   pca.eigenvalues = eigenvalues(view);
   pca.dropped = s.weights.dropped[view];
   pca.energy = s.weights.energy[view];
@@ -154,7 +159,8 @@ float CompressedBtf::weight(std::size_t view, std::size_t light, int k) const {
   const std::size_t lights = info().lights.size();
   VKBTF_CHECK(view < info().views.size() && light < lights && k >= 0 && k < components(),
               path().string() << ": weight (" << view << ", " << light << ", " << k << ") is out of range");
-  return state_->weights.weights[(view * lights + light) * static_cast<std::size_t>(components()) + static_cast<std::size_t>(k)];
+  return state_->weights
+      .weights[(view * lights + light) * static_cast<std::size_t>(components()) + static_cast<std::size_t>(k)];
 }
 
 const std::vector<float>& CompressedBtf::weights() const { return state_->weights.weights; }
@@ -163,7 +169,8 @@ std::vector<double> CompressedBtf::eigenvalues(std::size_t view) const {
   const std::size_t lights = info().lights.size();
   VKBTF_CHECK(view < info().views.size(), path().string() << ": view " << view << " is out of range");
   const std::vector<double>& all = state_->weights.eigenvalues;
-  return {all.begin() + static_cast<std::ptrdiff_t>(view * lights), all.begin() + static_cast<std::ptrdiff_t>((view + 1) * lights)};
+  return {all.begin() + static_cast<std::ptrdiff_t>(view * lights),
+          all.begin() + static_cast<std::ptrdiff_t>((view + 1) * lights)};
 }
 
 int CompressedBtf::dropped(std::size_t view) const { return state_->weights.dropped.at(view); }

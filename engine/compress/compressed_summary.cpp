@@ -61,8 +61,9 @@ std::string CompressedBtf::summary_text() const {
   std::string s;
   std::snprintf(b, sizeof b, "%s: vkbtf compressed BTF, format version %d\n", path().c_str(), format_version());
   s += b;
-  std::snprintf(b, sizeof b, "  size        %d x %d texels, %zu views (%s) x %zu lights (%s)\n", info().width, info().height,
-                info().views.size(), info().views.name().c_str(), info().lights.size(), info().lights.name().c_str());
+  std::snprintf(b, sizeof b, "  size        %d x %d texels, %zu views (%s) x %zu lights (%s)\n", info().width,
+                info().height, info().views.size(), info().views.name().c_str(), info().lights.size(),
+                info().lights.name().c_str());
   s += b;
   std::snprintf(b, sizeof b, "  components  %d, storage %s, %zu dropped\n", components(), to_string(storage()).c_str(),
                 total_dropped(*this));
@@ -70,7 +71,8 @@ std::string CompressedBtf::summary_text() const {
   s += "  source      " + info().source + "\n";
   s += "  settings    " + header().settings + "\n";
   if (error_known(*this)) {
-    std::snprintf(b, sizeof b, "  error       %.4f %% relative (linear, ||X - X^||_F / ||X||_F)\n", 100 * relative_error());
+    std::snprintf(b, sizeof b, "  error       %.4f %% relative (linear, ||X - X^||_F / ||X||_F)\n",
+                  100 * relative_error());
     s += b;
   } else {
     s += "  error       unknown (not recorded in this file)\n";

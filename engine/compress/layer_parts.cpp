@@ -157,14 +157,19 @@ LayerAttributes read_layer_attributes(const fs::path& path, const Imf::Header& h
   const int views = int_attribute(path, h, kAttrViewCount);
   const int lights = int_attribute(path, h, kAttrLightCount);
   if (views < 1 || views > kMaxDirections || lights < 2 || lights > kMaxDirections)
-    throw file_error(path, "view or light count out of range (" + std::to_string(views) + " views, " + std::to_string(lights) + " lights)");
-  a.views = parse_directions(path, string_attribute(path, h, kAttrViews), views, string_attribute(path, h, kAttrViewSet), "view");
-  a.lights = parse_directions(path, string_attribute(path, h, kAttrLights), lights, string_attribute(path, h, kAttrLightSet), "light");
+    throw file_error(path, "view or light count out of range (" + std::to_string(views) + " views, " +
+                               std::to_string(lights) + " lights)");
+  a.views = parse_directions(path, string_attribute(path, h, kAttrViews), views,
+                             string_attribute(path, h, kAttrViewSet), "view");
+  a.lights = parse_directions(path, string_attribute(path, h, kAttrLights), lights,
+                              string_attribute(path, h, kAttrLightSet), "light");
   a.components = int_attribute(path, h, kAttrComponents);
   if (a.components < 1 || a.components > lights - 1)
-    throw file_error(path, "component count " + std::to_string(a.components) + " is not in 1..L-1 (L = " + std::to_string(lights) + ")");
+    throw file_error(path, "component count " + std::to_string(a.components) +
+                               " is not in 1..L-1 (L = " + std::to_string(lights) + ")");
   const std::string storage = string_attribute(path, h, kAttrStorage);
-  if (storage != "half" && storage != "float") throw file_error(path, "storage '" + storage + "' is neither half nor float");
+  if (storage != "half" && storage != "float")
+    throw file_error(path, "storage '" + storage + "' is neither half nor float");
   a.storage = storage_from_string(storage);
   return a;
 }
@@ -218,7 +223,8 @@ void check_layer_part(Imf::MultiPartInputFile& file, int part, const fs::path& p
                       int height, const std::string& window, int components, Storage storage) {
   const Imf::Header& h = file.header(part);
   const Imf::PixelType type = storage == Storage::Half ? Imf::HALF : Imf::FLOAT;
-  if (!h.hasName() || h.name() != name) throw file_error(path, "part " + std::to_string(part) + " is not named " + name);
+  if (!h.hasName() || h.name() != name)
+    throw file_error(path, "part " + std::to_string(part) + " is not named " + name);
   if (!h.hasType() || h.type() != Imf::SCANLINEIMAGE) throw file_error(path, name + ": not a scan-line part");
   const Imath::Box2i dw = h.dataWindow();
   if (dw.min.x != 0 || dw.min.y != 0 || dw.max.x != width - 1 || dw.max.y != height - 1)
@@ -233,7 +239,8 @@ void check_layer_part(Imf::MultiPartInputFile& file, int part, const fs::path& p
     found.insert(it.name());
   }
   if (found != expected)
-    throw file_error(path, name + ": channels are not mean.R/G/B and e01..e" + layer_name(components).substr(1) + ".R/G/B");
+    throw file_error(path,
+                     name + ": channels are not mean.R/G/B and e01..e" + layer_name(components).substr(1) + ".R/G/B");
   if (!file.partComplete(part)) throw file_error(path, name + ": part is incomplete (truncated file?)");
   // Reading the last scan line catches truncation: chunks are written in order, so a cut file
   // loses the end of the part it cuts into and every part after it.
@@ -242,7 +249,8 @@ void check_layer_part(Imf::MultiPartInputFile& file, int part, const fs::path& p
     std::vector<float> line(static_cast<std::size_t>(width));
     Imf::FrameBuffer fb;
     // y stride 0: every row lands in the one line buffer.
-    fb.insert(expected.begin()->c_str(), Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(line.data()), sizeof(float), 0));
+    fb.insert(expected.begin()->c_str(),
+              Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(line.data()), sizeof(float), 0));
     in.setFrameBuffer(fb);
     in.readPixels(height - 1);
   } catch (const std::exception& e) {
@@ -253,8 +261,9 @@ void check_layer_part(Imf::MultiPartInputFile& file, int part, const fs::path& p
 void write_layer_part(Imf::MultiPartOutputFile& file, int part, int width, int height, int components, Storage storage,
                       const std::vector<float>& mean, const std::vector<float>& eigen) {
   const std::size_t p = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
-  VKBTF_CHECK(mean.size() == p && eigen.size() == p * static_cast<std::size_t>(components),
-              "layer part " << part << ": layers do not hold " << components + 1 << " images of " << width << "x" << height);
+  VKBTF_CHECK(
+      mean.size() == p && eigen.size() == p * static_cast<std::size_t>(components),
+      "layer part " << part << ": layers do not hold " << components + 1 << " images of " << width << "x" << height);
   const bool half = storage == Storage::Half;
   // OpenEXR converts on read but not on write: half channels get half slices. The values are
   // already rounded to half, so this conversion is exact.

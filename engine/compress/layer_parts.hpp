@@ -76,14 +76,15 @@ void insert_layer_attributes(Imf::Header& header, const DirectionSet& views, con
 [[nodiscard]] Imf::Header scanline_part_header(int width, int height, const std::string& name);
 // A layer part's header: `name`, a width × height scan-line image, no compression, the channels
 // of the mean and `components` eigen-textures in `storage`, and vkbtf.view = view.
-[[nodiscard]] Imf::Header layer_part_header(int width, int height, const std::string& name, std::size_t view, int components,
-                                            Storage storage);
+[[nodiscard]] Imf::Header layer_part_header(int width, int height, const std::string& name, std::size_t view,
+                                            int components, Storage storage);
 
 // Validates part `part` of `file` as a layer part named `name`: its name, type, data window
 // (`window` says what it should be in the message "NAME: data window is not <window>"), the
 // exact channel set and type, completeness, and that its last scan line reads (truncation).
-void check_layer_part(Imf::MultiPartInputFile& file, int part, const std::filesystem::path& path, const std::string& name,
-                      int width, int height, const std::string& window, int components, Storage storage);
+void check_layer_part(Imf::MultiPartInputFile& file, int part, const std::filesystem::path& path,
+                      const std::string& name, int width, int height, const std::string& window, int components,
+                      Storage storage);
 
 // Writes `mean` (width·height·3 floats) and `eigen` (components times that) as part `part`,
 // converting to `storage`. OpenEXR's exceptions pass through.

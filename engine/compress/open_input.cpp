@@ -76,7 +76,8 @@ std::unique_ptr<BtfSource> open_btf_input(const fs::path& path) {
     case BtfFileKind::Pvf: return std::make_unique<PvfSource>(path);
     case BtfFileKind::Compressed: return std::make_unique<CompressedBtfSource>(path);
     case BtfFileKind::OtherExr:
-      throw file_error(path, "is an OpenEXR file but not a vkbtf compressed BTF (vkbtf.kind is missing or not 'compressed')");
+      throw file_error(path,
+                       "is an OpenEXR file but not a vkbtf compressed BTF (vkbtf.kind is missing or not 'compressed')");
     default: return open_btf(path);  // folders, DFMF, and the clear errors for everything else
   }
 }

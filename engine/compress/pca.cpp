@@ -36,9 +36,7 @@ Backend backend_from_string(const std::string& name) {
 
 std::size_t storage_bytes(Storage s) { return s == Storage::Half ? 2 : 4; }
 
-float round_to_storage(float v, Storage s) {
-  return s == Storage::Half ? static_cast<float>(Imath::half(v)) : v;
-}
+float round_to_storage(float v, Storage s) { return s == Storage::Half ? static_cast<float>(Imath::half(v)) : v; }
 
 void check_components(int components, std::size_t lights) {
   VKBTF_CHECK(lights >= 2, "a BTF needs at least 2 lights for PCA (L = " << lights << ")");
@@ -71,12 +69,14 @@ void check_images(const std::vector<Image>& images, const std::string& where) {
   VKBTF_CHECK(w > 0 && h > 0, where << ": image size is " << w << "x" << h);
   for (std::size_t l = 0; l < images.size(); ++l) {
     const Image& im = images[l];
-    VKBTF_CHECK(im.width == w && im.height == h && im.rgb.size() == im.texels() * 3,
-                where << ": image of light " << l << " is " << im.width << "x" << im.height << ", expected " << w << "x" << h);
+    VKBTF_CHECK(
+        im.width == w && im.height == h && im.rgb.size() == im.texels() * 3,
+        where << ": image of light " << l << " is " << im.width << "x" << im.height << ", expected " << w << "x" << h);
   }
   // In parallel over lights; parallel_for rethrows the failure of the lowest light.
   parallel_for(images.size(), hardware_threads(), [&](std::size_t l) {
-    for (float v : images[l].rgb) VKBTF_CHECK(std::isfinite(v), where << ": image of light " << l << " has a non-finite value");
+    for (float v : images[l].rgb)
+      VKBTF_CHECK(std::isfinite(v), where << ": image of light " << l << " has a non-finite value");
   });
 }
 
@@ -201,7 +201,8 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
   for (int k = 0; k < candidates; ++k) out.eigenvalues[static_cast<std::size_t>(k)] *= norm_sq(k);
   const double lambda1 = out.eigenvalues[0];
   int kept = 0;
-  while (kept < candidates && lambda1 > 0 && out.eigenvalues[static_cast<std::size_t>(kept)] >= options.drop_ratio * lambda1)
+  while (kept < candidates && lambda1 > 0 &&
+         out.eigenvalues[static_cast<std::size_t>(kept)] >= options.drop_ratio * lambda1)
     ++kept;
   out.dropped = c - kept;
   double captured = 0;
@@ -229,14 +230,13 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
   out.weights.assign(static_cast<std::size_t>(lights) * c, 0.0f);
   if (kept > 0) {
     const ViewMatrix e_kept = e_stored.leftCols(kept);
-    Eigen::MatrixXd s;                                          // kept × kept
-    const Eigen::MatrixXd b = kernels.project(e_kept, &s);      // kept × L
+    Eigen::MatrixXd s;                                      // kept × kept
+    const Eigen::MatrixXd b = kernels.project(e_kept, &s);  // kept × L
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(s);
     VKBTF_CHECK(ldlt.info() == Eigen::Success, where << ": the stored eigen-textures are degenerate");
     const Eigen::MatrixXd beta = ldlt.solve(b);
     for (Eigen::Index l = 0; l < lights; ++l)
-      for (int k = 0; k < kept; ++k)
-        out.weights[static_cast<std::size_t>(l) * c + k] = static_cast<float>(beta(k, l));
+      for (int k = 0; k < kept; ++k) out.weights[static_cast<std::size_t>(l) * c + k] = static_cast<float>(beta(k, l));
     // ‖x'_l − Ẽβ̃_l‖² = ‖x'_l‖² − 2β̃_lᵀb_l + β̃_lᵀSβ̃_l with the weights as stored (float).
     out.image_squared_error.resize(static_cast<std::size_t>(lights));
     for (Eigen::Index l = 0; l < lights; ++l) {

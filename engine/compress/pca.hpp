@@ -34,10 +34,10 @@ enum class Backend { Gpu, Cpu, Auto };
 [[nodiscard]] float round_to_storage(float v, Storage s);
 
 struct CompressOptions {
-  int components = 5;            // C, 1 ≤ C ≤ L − 1
+  int components = 5;  // C, 1 ≤ C ≤ L − 1
   Storage storage = Storage::Half;
   Backend backend = Backend::Auto;
-  double drop_ratio = 1e-7;      // components with λ_k < drop_ratio · λ_1 are dropped
+  double drop_ratio = 1e-7;             // components with λ_k < drop_ratio · λ_1 are dropped
   gpu::Context* gpu_context = nullptr;  // the device of the GPU backend; null: one from the environment
   // Reads view v + 1 on a second thread while view v is compressed (two views' images in memory
   // instead of one) where the source allows it (BtfSource::concurrent_reads: its read_view is then
@@ -71,17 +71,17 @@ void check_components(int components, std::size_t lights);
 // The PCA of one view, exactly as stored (mean and eigen-textures rounded to the storage precision).
 struct ViewPca {
   int width = 0, height = 0;
-  int lights = 0;                  // L
-  int components = 0;              // C (dropped components are stored as zeros)
-  std::vector<float> mean;         // P = W·H·3 values, interleaved RGB like Image::rgb
-  std::vector<float> eigen;        // C × P: eigen-texture k at eigen[k·P …]; orthonormal over P before rounding
-  std::vector<float> weights;      // L × C: β(l, k) at weights[l·C + k]
-  std::vector<double> eigenvalues; // all L eigenvalues of the Gram matrix, descending (λ_L ≈ 0); the
-                                   // kept ones refined in double as ‖X'u_k‖²
-  double discarded = 0;            // Σ of the eigenvalues not kept = ‖X'‖_F² − Σ_{k kept} λ_k (double)
-  int dropped = 0;                 // components k ≤ C with λ_k < drop_ratio · λ_1 (stored as zeros)
-  double energy = 0;               // ‖X_v‖_F² of the original images (filled by the error stage)
-  double squared_error = 0;        // ‖X_v − X̂_v‖_F², X̂ rebuilt from what is stored (error stage)
+  int lights = 0;                   // L
+  int components = 0;               // C (dropped components are stored as zeros)
+  std::vector<float> mean;          // P = W·H·3 values, interleaved RGB like Image::rgb
+  std::vector<float> eigen;         // C × P: eigen-texture k at eigen[k·P …]; orthonormal over P before rounding
+  std::vector<float> weights;       // L × C: β(l, k) at weights[l·C + k]
+  std::vector<double> eigenvalues;  // all L eigenvalues of the Gram matrix, descending (λ_L ≈ 0); the
+                                    // kept ones refined in double as ‖X'u_k‖²
+  double discarded = 0;             // Σ of the eigenvalues not kept = ‖X'‖_F² − Σ_{k kept} λ_k (double)
+  int dropped = 0;                  // components k ≤ C with λ_k < drop_ratio · λ_1 (stored as zeros)
+  double energy = 0;                // ‖X_v‖_F² of the original images (filled by the error stage)
+  double squared_error = 0;         // ‖X_v − X̂_v‖_F², X̂ rebuilt from what is stored (error stage)
   // Per light l, in double: ‖x_l‖² of the original image, and ‖x_l − x̂_l‖² derived from the Gram
   // diagonal and the projection (‖x'_l‖² − 2β̃_lᵀb_l + β̃_lᵀSβ̃_l with the stored β̃, b = Ẽᵀx'_l,
   // S = ẼᵀẼ): exact for what is stored, up to the float arithmetic of the reconstruction.
@@ -107,12 +107,12 @@ struct StageSeconds {
 // Compresses every view of `source` into `writer` (opened for source.info() and options), one view
 // in memory at a time, then writes the weights part. Does not commit the writer. Returns the report
 // (relative error measured from what is stored, predicted error, sizes, times).
-[[nodiscard]] CompressReport compress_btf(BtfSource& source, const CompressOptions& options,
-                                          CompressedWriter& writer, Progress* progress = nullptr);
+[[nodiscard]] CompressReport compress_btf(BtfSource& source, const CompressOptions& options, CompressedWriter& writer,
+                                          Progress* progress = nullptr);
 
 // Opens a writer on `out` (atomic: temporary then rename), compresses, commits. On any error
 // the target is untouched and no temporary is left.
-CompressReport compress_btf_to_file(BtfSource& source, const CompressOptions& options,
-                                    const std::filesystem::path& out, Progress* progress = nullptr);
+CompressReport compress_btf_to_file(BtfSource& source, const CompressOptions& options, const std::filesystem::path& out,
+                                    Progress* progress = nullptr);
 
 }  // namespace vkbtf

@@ -41,7 +41,6 @@ class PcaKernels {
 
 // The PCA of one view with the given kernels (pca_view() creates its own).
 [[nodiscard]] ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images,
-                                    const CompressOptions& options, const std::string& where,
-                                    StageSeconds* seconds);
+                                    const CompressOptions& options, const std::string& where, StageSeconds* seconds);
 
 }  // namespace vkbtf::pca_detail

@@ -46,8 +46,9 @@ class GpuKernels final : public PcaKernels {
     ctx_ = ctx;
     const auto& p11 = ctx_->properties11();
     const VkSubgroupFeatureFlags need = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
-    VKBTF_CHECK((p11.subgroupSupportedOperations & need) == need && (p11.subgroupSupportedStages & VK_SHADER_STAGE_COMPUTE_BIT),
-                ctx_->device_name() << ": the GPU compressor needs subgroup arithmetic in compute shaders; use --backend cpu");
+    VKBTF_CHECK(
+        (p11.subgroupSupportedOperations & need) == need && (p11.subgroupSupportedStages & VK_SHADER_STAGE_COMPUTE_BIT),
+        ctx_->device_name() << ": the GPU compressor needs subgroup arithmetic in compute shaders; use --backend cpu");
     pipeline_ = gpu::ComputePipeline(*ctx_, shaders::pca_inner_products_comp,
                                      {{0, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
                                       {1, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
@@ -95,7 +96,8 @@ class GpuKernels final : public PcaKernels {
     } else {
       dst.padded.assign(texels * 4, 0.0f);
       for (std::uint32_t c = 0; c < cols; ++c)
-        std::copy(m.col(c).data(), m.col(c).data() + rows, dst.padded.begin() + static_cast<std::ptrdiff_t>(std::uint64_t{c} * q * 4));
+        std::copy(m.col(c).data(), m.col(c).data() + rows,
+                  dst.padded.begin() + static_cast<std::ptrdiff_t>(std::uint64_t{c} * q * 4));
       gpu::upload_to_buffer(*ctx_, dst.buffer, dst.padded.data(), bytes, 0);
     }
     if (dst.columns != cols || dst.texels_per_column != q || dst.view.handle() == VK_NULL_HANDLE)
@@ -119,7 +121,8 @@ class GpuKernels final : public PcaKernels {
     const std::uint64_t groups = std::uint64_t{push.tiles_a} * push.tiles_b * push.chunks;
     const VkDeviceSize bytes = groups * kPairs * sizeof(float);
     if (partials_.handle() == VK_NULL_HANDLE || partials_.size() < bytes)
-      partials_ = gpu::Buffer(*ctx_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::Readback, "pca partial sums");
+      partials_ =
+          gpu::Buffer(*ctx_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::Readback, "pca partial sums");
     gpu::DescriptorSet set = pipeline_.make_descriptor_set(*ctx_);
     set.uniform_texel_buffer(0, a.view).uniform_texel_buffer(1, b.view).storage_buffer(2, partials_, 0, bytes);
     ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
@@ -132,7 +135,8 @@ class GpuKernels final : public PcaKernels {
     for (std::uint32_t ta = 0; ta < push.tiles_a; ++ta)
       for (std::uint32_t tb = symmetric ? ta : 0; tb < push.tiles_b; ++tb)
         for (std::uint32_t chunk = 0; chunk < push.chunks; ++chunk) {
-          const float* part = partials.data() + ((std::uint64_t{ta} * push.tiles_b + tb) * push.chunks + chunk) * kPairs;
+          const float* part =
+              partials.data() + ((std::uint64_t{ta} * push.tiles_b + tb) * push.chunks + chunk) * kPairs;
           for (std::uint32_t i = 0; i < kTile; ++i)
             for (std::uint32_t j = 0; j < kTile; ++j) {
               const std::uint32_t r = ta * kTile + i, c = tb * kTile + j;

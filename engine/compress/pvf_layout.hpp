@@ -6,7 +6,7 @@ namespace vkbtf::pvf_layout {
 
 inline constexpr char kSignature[] = "!PVF06FC";  // 8 bytes; "!PVF06FCR" adds rotation matrices
 inline constexpr std::uint32_t kLegacyMagic = 301074;
-inline constexpr std::uint32_t kMetaVersion = 4;  // the meta-block version vkbtf writes
+inline constexpr std::uint32_t kMetaVersion = 4;    // the meta-block version vkbtf writes
 inline constexpr std::uint32_t kMaxCount = 100000;  // views, lights
 
 }  // namespace vkbtf::pvf_layout

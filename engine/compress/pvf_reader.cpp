@@ -36,8 +36,8 @@ class FileReader {
 
   void read(void* out, std::uint64_t n, const char* what) {
     if (n > size_ - std::min(offset_, size_) || std::fread(out, 1, n, f_) != n)
-      throw file_error(path_, std::string("truncated: ") + what + " at byte " + std::to_string(offset_) + " runs past the end (" +
-                                  std::to_string(size_) + " bytes)");
+      throw file_error(path_, std::string("truncated: ") + what + " at byte " + std::to_string(offset_) +
+                                  " runs past the end (" + std::to_string(size_) + " bytes)");
     offset_ += n;
   }
   template <class T>
@@ -53,7 +53,8 @@ class FileReader {
   }
   void skip(std::uint64_t n, const char* what) {
     if (n > size_ - std::min(offset_, size_))
-      throw file_error(path_, std::string("truncated: ") + what + " at byte " + std::to_string(offset_) + " runs past the end");
+      throw file_error(
+          path_, std::string("truncated: ") + what + " at byte " + std::to_string(offset_) + " runs past the end");
     seek(offset_ + n);
   }
   [[nodiscard]] std::uint64_t offset() const { return offset_; }
@@ -75,7 +76,8 @@ Direction read_direction(FileReader& in, const char* what) {
   const auto theta = in.value<float>(what), phi = in.value<float>(what);
   if (!std::isfinite(theta) || !std::isfinite(phi) || theta < -1e-4f || theta > std::numbers::pi_v<float> / 2 + 1e-4f)
     throw file_error(in.path(), std::string(what) + " has an invalid angle (θ = " + std::to_string(theta) + " rad)");
-  return Direction::normalised(snap_degrees(theta * 180.0 / std::numbers::pi), snap_degrees(phi * 180.0 / std::numbers::pi));
+  return Direction::normalised(snap_degrees(theta * 180.0 / std::numbers::pi),
+                               snap_degrees(phi * 180.0 / std::numbers::pi));
 }
 
 std::vector<float> read_scalars(FileReader& in, int scalar_size, std::uint64_t n, const char* what) {
@@ -136,9 +138,11 @@ PvfReader::PvfReader(const fs::path& path) : state_(std::make_unique<State>()) {
   in.read(sig, 4, "signature");
   std::uint32_t magic;
   std::memcpy(&magic, sig, 4);
-  if (magic == pvf_layout::kLegacyMagic) throw file_error(path, "legacy PVF variant (magic number 301074) is not supported");
+  if (magic == pvf_layout::kLegacyMagic)
+    throw file_error(path, "legacy PVF variant (magic number 301074) is not supported");
   in.read(sig + 4, 4, "signature");
-  if (std::memcmp(sig, pvf_layout::kSignature, 8) != 0) throw file_error(path, "not a PVF file (no !PVF06FC signature)");
+  if (std::memcmp(sig, pvf_layout::kSignature, 8) != 0)
+    throw file_error(path, "not a PVF file (no !PVF06FC signature)");
   bool rotations = false;
   if (in.size() > 8) {
     const char next = in.value<char>("signature");
@@ -149,7 +153,8 @@ PvfReader::PvfReader(const fs::path& path) : state_(std::make_unique<State>()) {
   const std::uint64_t meta_start = in.offset();
   const auto meta_size = in.value<std::uint32_t>("meta block size");
   const auto version = in.value<std::uint32_t>("meta block version");
-  if (version < 1 || version > 16) throw file_error(path, "meta block version " + std::to_string(version) + " is not supported");
+  if (version < 1 || version > 16)
+    throw file_error(path, "meta block version " + std::to_string(version) + " is not supported");
   in.skip(3 * 80, "meta block texts");
   (void)in.value<float>("ppmm");
   for (float& v : s.rgb_scale) {
@@ -161,15 +166,19 @@ PvfReader::PvfReader(const fs::path& path) : state_(std::make_unique<State>()) {
   if (version > 2) in.skip(in.value<std::uint32_t>("XML length"), "XML");
   if (version > 3) {
     const auto channels = in.value<std::uint32_t>("channel count");
-    if (channels != 3) throw file_error(path, "has " + std::to_string(channels) + " colour channels; only RGB is supported");
-    for (std::uint32_t c = 0; c < channels; ++c) in.skip(in.value<std::uint32_t>("channel name length"), "channel name");
+    if (channels != 3)
+      throw file_error(path, "has " + std::to_string(channels) + " colour channels; only RGB is supported");
+    for (std::uint32_t c = 0; c < channels; ++c)
+      in.skip(in.value<std::uint32_t>("channel name length"), "channel name");
   }
   const std::uint64_t consumed = in.offset() - meta_start;
-  if (consumed > meta_size) throw file_error(path, "meta block is longer than its declared size " + std::to_string(meta_size));
+  if (consumed > meta_size)
+    throw file_error(path, "meta block is longer than its declared size " + std::to_string(meta_size));
   in.seek(meta_start + meta_size);
   // Directions: per view its direction and the (repeated) light list.
   const auto views = in.value<std::uint32_t>("view count");
-  if (views < 1 || views > kMaxCount) throw file_error(path, "view count " + std::to_string(views) + " is out of range");
+  if (views < 1 || views > kMaxCount)
+    throw file_error(path, "view count " + std::to_string(views) + " is out of range");
   std::vector<Direction> view_dirs, light_dirs;
   for (std::uint32_t v = 0; v < views; ++v) {
     view_dirs.push_back(read_direction(in, "view direction"));
@@ -188,13 +197,15 @@ PvfReader::PvfReader(const fs::path& path) : state_(std::make_unique<State>()) {
   s.info.width = static_cast<int>(in.value<std::uint32_t>("width"));
   s.info.height = static_cast<int>(in.value<std::uint32_t>("height"));
   if (s.info.width < 1 || s.info.height < 1 || s.info.width > 65536 || s.info.height > 65536)
-    throw file_error(path, "image size " + std::to_string(s.info.width) + "x" + std::to_string(s.info.height) + " is out of range");
+    throw file_error(
+        path, "image size " + std::to_string(s.info.width) + "x" + std::to_string(s.info.height) + " is out of range");
   if (rotations) in.skip(std::uint64_t{in.value<std::uint32_t>("rotation count")} * 36, "rotation matrices");
   s.info.source = path.string();
   // View records.
   const auto in_file = in.value<std::uint32_t>("component count");
   const auto slots = in.value<std::uint32_t>("view slot count");
-  if (slots != views) throw file_error(path, std::to_string(slots) + " view records for " + std::to_string(views) + " views");
+  if (slots != views)
+    throw file_error(path, std::to_string(slots) + " view records for " + std::to_string(views) + " views");
   const std::uint64_t lights = s.info.lights.size(), dim = s.info.texels() * 3;
   for (std::uint32_t v = 0; v < views; ++v) {
     State::Record r;
@@ -206,11 +217,14 @@ PvfReader::PvfReader(const fs::path& path) : state_(std::make_unique<State>()) {
     if (r.scalar_size != 2 && r.scalar_size != 4 && r.scalar_size != 8)
       throw file_error(path, where + "scalar size " + std::to_string(r.scalar_size) + " is not 2, 4 or 8");
     if (d == 3 * lights && weights == s.info.texels() && d != dim)
-      throw file_error(path, where + "per-texel light-field layout (dim = 3 · lights) is not supported, only eigen-textures");
+      throw file_error(path,
+                       where + "per-texel light-field layout (dim = 3 · lights) is not supported, only eigen-textures");
     if (d != dim || weights != lights)
       throw file_error(path, where + "dim " + std::to_string(d) + " and weight count " + std::to_string(weights) +
-                                 " do not match 3·W·H = " + std::to_string(dim) + " and " + std::to_string(lights) + " lights");
-    if (k > in_file || k > lights) throw file_error(path, where + "component count " + std::to_string(k) + " is out of range");
+                                 " do not match 3·W·H = " + std::to_string(dim) + " and " + std::to_string(lights) +
+                                 " lights");
+    if (k > in_file || k > lights)
+      throw file_error(path, where + "component count " + std::to_string(k) + " is out of range");
     r.k = static_cast<int>(k);
     r.data_offset = in.offset();
     in.skip(static_cast<std::uint64_t>(r.scalar_size) * (k + dim + dim * k + lights * k), "view record");
@@ -232,7 +246,8 @@ ViewPca PvfReader::read_view(std::size_t view, int components) const {
   const State& s = *state_;
   VKBTF_CHECK(view < s.records.size(), s.path.string() << ": view " << view << " is out of range");
   const State::Record& r = s.records[view];
-  VKBTF_CHECK(components >= r.k, s.path.string() << ": view " << view << " has " << r.k << " components, more than " << components);
+  VKBTF_CHECK(components >= r.k, s.path.string()
+                                     << ": view " << view << " has " << r.k << " components, more than " << components);
   FileReader in(s.path);
   in.seek(r.data_offset);
   const std::size_t lights = s.info.lights.size(), dim = s.info.texels() * 3, k = static_cast<std::size_t>(r.k);
@@ -269,7 +284,8 @@ ViewPca PvfReader::read_view(std::size_t view, int components) const {
       sum_sq += double(b) * b;
       zero = zero && b == 0.0f;
     }
-    if (lambda[j] >= 0 && std::abs(lambda[j] - sum_sq) <= 1e-3 * std::max(sum_sq, 1e-30)) pca.eigenvalues[j] = lambda[j];
+    if (lambda[j] >= 0 && std::abs(lambda[j] - sum_sq) <= 1e-3 * std::max(sum_sq, 1e-30))
+      pca.eigenvalues[j] = lambda[j];
     else pca.eigenvalues[j] = sum_sq;
     if (zero) ++pca.dropped;
   }

@@ -70,10 +70,10 @@ PvfWriter::PvfWriter(const fs::path& target, const BtfInfo& info, int components
   std::snprintf(text[1], 80, "%s", "per-view PCA");
   std::snprintf(text[2], 80, "%s", "");
   for (auto& t : text) s.buffer.insert(s.buffer.end(), t, t + 80);
-  s.put(0.0f);  // ppmm unknown
+  s.put(0.0f);                              // ppmm unknown
   for (int c = 0; c < 3; ++c) s.put(1.0f);  // rgb_scale
-  s.put(std::uint32_t{0});  // cosine_flag: the cosine is inside the data
-  s.put(std::uint32_t{0});  // no XML
+  s.put(std::uint32_t{0});                  // cosine_flag: the cosine is inside the data
+  s.put(std::uint32_t{0});                  // no XML
   s.put(std::uint32_t{3});
   for (char name : {'R', 'G', 'B'}) {
     s.put(std::uint32_t{1});
@@ -116,7 +116,7 @@ void PvfWriter::write_view(const ViewPca& pca) {
   for (float m : pca.mean) s.put_scalar(m);
   for (std::size_t d = 0; d < dim; ++d)
     for (std::size_t j = 0; j < k; ++j) s.put_scalar(pca.eigen[j * dim + d]);  // component index fastest
-  for (float w : pca.weights) s.put_scalar(w);  // [light][k]: component index fastest
+  for (float w : pca.weights) s.put_scalar(w);                                 // [light][k]: component index fastest
   s.flush();
   ++s.next_view;
 }
@@ -124,8 +124,9 @@ void PvfWriter::write_view(const ViewPca& pca) {
 void PvfWriter::commit() {
   State& s = *state_;
   VKBTF_CHECK(s.f, s.out.target().string() << ": the writer is closed");
-  VKBTF_CHECK(s.next_view == s.info.views.size(),
-              s.out.target().string() << ": only " << s.next_view << " of " << s.info.views.size() << " views were written");
+  VKBTF_CHECK(s.next_view == s.info.views.size(), s.out.target().string()
+                                                      << ": only " << s.next_view << " of " << s.info.views.size()
+                                                      << " views were written");
   const bool closed = std::fclose(s.f) == 0;
   s.f = nullptr;
   if (!closed) throw file_error(s.out.target(), "write failed (disk full?)");
@@ -145,7 +146,8 @@ void convert_pvf_to_compressed(const fs::path& in, const fs::path& out) {
   const std::size_t views = pvf.info().views.size();
   VKBTF_CHECK(c >= 1, in.string() << ": holds no components");
   VKBTF_CHECK(static_cast<std::size_t>(c) < pvf.info().lights.size(),
-              in.string() << ": has " << c << " components; a vkbtf file holds at most L - 1 = " << pvf.info().lights.size() - 1);
+              in.string() << ": has " << c
+                          << " components; a vkbtf file holds at most L - 1 = " << pvf.info().lights.size() - 1);
   // Half storage only when it loses nothing (a first pass over the views).
   bool half_exact = true;
   for (std::size_t v = 0; v < views && half_exact; ++v) {

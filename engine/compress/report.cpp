@@ -48,7 +48,8 @@ class SrgbTable {
   }
   [[nodiscard]] double operator()(float linear) const {
     if (linear >= 1.0f) return 255.0;
-    if (!(static_cast<double>(linear) > 0.0031308)) return linear > 0.0f ? 255.0 * (12.92 * static_cast<double>(linear)) : 0.0;
+    if (!(static_cast<double>(linear) > 0.0031308))
+      return linear > 0.0f ? 255.0 * (12.92 * static_cast<double>(linear)) : 0.0;
     const std::uint32_t bits = std::bit_cast<std::uint32_t>(linear);
     const Segment& s = segments_[(bits >> kFractionBits) - kFirstIndex];
     constexpr double kScale = 1.0 / (1u << kFractionBits);
@@ -59,9 +60,9 @@ class SrgbTable {
   struct Segment {
     double start, rise;
   };
-  static constexpr std::uint32_t kFractionBits = 13;                   // 23 mantissa bits − 10 index bits
-  static constexpr std::uint32_t kFirstIndex = (127u - 9u) << 10;      // exponent of 2^-9 < 0.0031308
-  static constexpr std::uint32_t kSegments = 9u << 10;                 // the octaves [2^-9, 1)
+  static constexpr std::uint32_t kFractionBits = 13;               // 23 mantissa bits − 10 index bits
+  static constexpr std::uint32_t kFirstIndex = (127u - 9u) << 10;  // exponent of 2^-9 < 0.0031308
+  static constexpr std::uint32_t kSegments = 9u << 10;             // the octaves [2^-9, 1)
   std::vector<Segment> segments_;
 };
 
@@ -136,9 +137,8 @@ double derived_difference(double derived_sq, double measured_sq) {
 void ReportAccumulator::add_view(const std::vector<Image>& originals, ViewPca& pca) {
   static const SrgbTable srgb;
   std::vector<ImageError> errors(originals.size());
-  parallel_for(originals.size(), hardware_threads(), [&](std::size_t l) {
-    errors[l] = image_error(originals[l], pca, static_cast<int>(l), srgb);
-  });
+  parallel_for(originals.size(), hardware_threads(),
+               [&](std::size_t l) { errors[l] = image_error(originals[l], pca, static_cast<int>(l), srgb); });
   const bool derived = pca.image_squared_error.size() == originals.size();
   double view_data = 0, view_error = 0;
   for (std::size_t l = 0; l < errors.size(); ++l) {  // in light order: deterministic
@@ -246,14 +246,16 @@ std::string CompressReport::to_json() const {
   j["stored_bytes"] = stored_bytes;
   j["raw_bytes"] = raw_bytes;
   j["ratio"] = ratio;
-  j["ratio_counts"] = "stored = mean + C eigen-textures per view at the storage width + weights at 4 bytes; "
-                      "raw = every image at the storage width";
+  j["ratio_counts"] =
+      "stored = mean + C eigen-textures per view at the storage width + weights at 4 bytes; "
+      "raw = every image at the storage width";
   j["paper_ratio"] = paper_ratio;
   j["file_bytes"] = file_bytes;
   j["dropped_components"] = dropped_components;
-  j["seconds"] = {{"read", seconds.read},       {"gram", seconds.gram},   {"eigen", seconds.eigen},
-                  {"project", seconds.project}, {"error", seconds.error}, {"write", seconds.write},
-                  {"total", seconds.total},     {"gram_kernel", seconds.gram_kernel}};
+  j["seconds"] = {{"read", seconds.read},   {"gram", seconds.gram},
+                  {"eigen", seconds.eigen}, {"project", seconds.project},
+                  {"error", seconds.error}, {"write", seconds.write},
+                  {"total", seconds.total}, {"gram_kernel", seconds.gram_kernel}};
   j["gram_gflops"] = gram_gflops;
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);  // a non-UTF-8 source: U+FFFD
 }
@@ -283,17 +285,20 @@ std::string CompressReport::to_table() const {
   row("RMSE per image", num("mean %.6g", rmse_linear_mean) + num(", max %.6g linear (peak 1)", rmse_linear_max));
   row("PSNR per image", num("mean %.2f dB", psnr_srgb_mean) + num(", min %.2f dB sRGB, peak 255", psnr_srgb_min) +
                             (verified ? "" : " (over " + std::to_string(rebuilt_images) + " rebuilt images)"));
-  row("derived error check", num("%.2e", derived_error_check) + " (max relative RMSE difference, derived vs rebuilt, over " +
+  row("derived error check", num("%.2e", derived_error_check) +
+                                 " (max relative RMSE difference, derived vs rebuilt, over " +
                                  std::to_string(rebuilt_images) + " images)");
   row("stored / raw bytes", std::to_string(stored_bytes) + " / " + std::to_string(raw_bytes) + " (both at " + storage +
                                 " width; weights at float)");
   row("ratio", num("%.3f %%", 100 * ratio) + num(" (paper's C/L: %.3f %%)", 100 * paper_ratio));
   if (file_bytes) row("file bytes", std::to_string(file_bytes));
   row("dropped components", std::to_string(dropped_components));
-  row("seconds", num("read %.3f", seconds.read) + num(", gram %.3f", seconds.gram) + num(", eigen %.3f", seconds.eigen) +
-                     num(", project %.3f", seconds.project) + num(", error %.3f", seconds.error) +
-                     num(", write %.3f", seconds.write) + num(", total %.3f", seconds.total));
-  if (gram_gflops > 0) row("gram kernel", num("%.3f s", seconds.gram_kernel) + num(", %.1f GFLOPS (2·P·L² per view)", gram_gflops));
+  row("seconds", num("read %.3f", seconds.read) + num(", gram %.3f", seconds.gram) +
+                     num(", eigen %.3f", seconds.eigen) + num(", project %.3f", seconds.project) +
+                     num(", error %.3f", seconds.error) + num(", write %.3f", seconds.write) +
+                     num(", total %.3f", seconds.total));
+  if (gram_gflops > 0)
+    row("gram kernel", num("%.3f s", seconds.gram_kernel) + num(", %.1f GFLOPS (2·P·L² per view)", gram_gflops));
   return out;
 }
 

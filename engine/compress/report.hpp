@@ -15,8 +15,8 @@ struct CompressReport {
   int components = 0;
   std::size_t views = 0, lights = 0;
   int width = 0, height = 0;
-  std::string storage;  // "half" | "float"
-  std::string backend;  // "gpu" | "cpu" (what ran)
+  std::string storage;         // "half" | "float"
+  std::string backend;         // "gpu" | "cpu" (what ran)
   std::string backend_reason;  // why: requested, or what auto found on the device
   std::string source;
 
@@ -43,8 +43,8 @@ struct CompressReport {
   // at 4 bytes. raw: V·L·W·H·3 values at the same storage width. ratio = stored / raw.
   std::size_t stored_bytes = 0, raw_bytes = 0;
   double ratio = 0;
-  double paper_ratio = 0;     // C / L, the paper's figure (eigen-textures only, per light)
-  std::size_t file_bytes = 0; // size of the written file (headers and eigenvalues included); 0 if unknown
+  double paper_ratio = 0;              // C / L, the paper's figure (eigen-textures only, per light)
+  std::size_t file_bytes = 0;          // size of the written file (headers and eigenvalues included); 0 if unknown
   std::size_t dropped_components = 0;  // over all views
 
   struct Seconds {

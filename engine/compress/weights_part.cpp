@@ -48,16 +48,19 @@ void write_weights_part(Imf::MultiPartOutputFile& file, int part, const WeightsP
   const int c = components;
   const auto cs = static_cast<std::size_t>(c);
   const bool full = record == ViewRecord::DroppedEnergyError;
-  VKBTF_CHECK(data.weights.size() == views * lights * cs && data.eigenvalues.size() == views * lights &&
-                  data.dropped.size() == views && (!full || (data.energy.size() == views && data.squared_error.size() == views)),
-              "weights part: the data do not match " << views << " views x " << lights << " lights x " << c << " components");
+  VKBTF_CHECK(
+      data.weights.size() == views * lights * cs && data.eigenvalues.size() == views * lights &&
+          data.dropped.size() == views &&
+          (!full || (data.energy.size() == views && data.squared_error.size() == views)),
+      "weights part: the data do not match " << views << " views x " << lights << " lights x " << c << " components");
   const std::size_t ww = weights_width(lights), wh = weights_height(views, c);
   std::vector<float> pixels(ww * wh, 0.0f);
   for (std::size_t v = 0; v < views; ++v) {
     for (int k = 0; k < c; ++k)
       for (std::size_t l = 0; l < lights; ++l)
         pixels[weights_row(v, c, k) * ww + l] = data.weights[(v * lights + l) * cs + static_cast<std::size_t>(k)];
-    for (std::size_t j = 0; j < lights; ++j) pixels[weights_row(v, c, c) * ww + j] = static_cast<float>(data.eigenvalues[v * lights + j]);
+    for (std::size_t j = 0; j < lights; ++j)
+      pixels[weights_row(v, c, c) * ww + j] = static_cast<float>(data.eigenvalues[v * lights + j]);
     float* extra = &pixels[weights_row(v, c, c + 1) * ww];
     extra[0] = static_cast<float>(data.dropped[v]);
     if (full) {
@@ -67,7 +70,8 @@ void write_weights_part(Imf::MultiPartOutputFile& file, int part, const WeightsP
   }
   Imf::OutputPart out(file, part);
   Imf::FrameBuffer fb;
-  fb.insert(kWeightsChannel, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(pixels.data()), sizeof(float), sizeof(float) * ww));
+  fb.insert(kWeightsChannel,
+            Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(pixels.data()), sizeof(float), sizeof(float) * ww));
   out.setFrameBuffer(fb);
   out.writePixels(static_cast<int>(wh));
 }
@@ -102,7 +106,8 @@ WeightsPart read_weights_part(Imf::MultiPartInputFile& file, int part, const fs:
   const Imath::Box2i dw = h.dataWindow();
   if (!h.hasType() || h.type() != Imf::SCANLINEIMAGE || dw.min.x != 0 || dw.min.y != 0 ||
       static_cast<std::size_t>(dw.max.x) + 1 != ww || static_cast<std::size_t>(dw.max.y) + 1 != wh)
-    throw file_error(path, "weights part is not a " + std::to_string(ww) + "x" + std::to_string(wh) + " scan-line image");
+    throw file_error(path,
+                     "weights part is not a " + std::to_string(ww) + "x" + std::to_string(wh) + " scan-line image");
   const Imf::Channel* ch = h.channels().findChannel(kWeightsChannel);
   int channels = 0;
   for (auto it = h.channels().begin(); it != h.channels().end(); ++it) ++channels;
@@ -113,7 +118,8 @@ WeightsPart read_weights_part(Imf::MultiPartInputFile& file, int part, const fs:
   try {
     Imf::InputPart in(file, part);
     Imf::FrameBuffer fb;
-    fb.insert(kWeightsChannel, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(pixels.data()), sizeof(float), sizeof(float) * ww));
+    fb.insert(kWeightsChannel,
+              Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(pixels.data()), sizeof(float), sizeof(float) * ww));
     in.setFrameBuffer(fb);
     in.readPixels(0, static_cast<int>(wh) - 1);
   } catch (const std::exception& e) {
@@ -125,7 +131,8 @@ WeightsPart read_weights_part(Imf::MultiPartInputFile& file, int part, const fs:
   for (std::size_t v = 0; v < views; ++v) {
     for (int k = 0; k < c; ++k)
       for (std::size_t l = 0; l < lights; ++l)
-        data.weights[(v * lights + l) * static_cast<std::size_t>(c) + static_cast<std::size_t>(k)] = pixels[weights_row(v, c, k) * ww + l];
+        data.weights[(v * lights + l) * static_cast<std::size_t>(c) + static_cast<std::size_t>(k)] =
+            pixels[weights_row(v, c, k) * ww + l];
     for (std::size_t j = 0; j < lights; ++j) {
       const float lambda = pixels[weights_row(v, c, c) * ww + j];
       // Not required to descend: files converted from PVF keep the writer's component order.

@@ -47,8 +47,8 @@ enum class ViewRecord { DroppedEnergyError, DroppedOnly };
 
 // The weights part's header: named `weights`, the given display window (shared by every part of
 // a multi-part file), its own data window, scan lines, no compression.
-[[nodiscard]] Imf::Header weights_part_header(int display_width, int display_height, std::size_t views, std::size_t lights,
-                                              int components);
+[[nodiscard]] Imf::Header weights_part_header(int display_width, int display_height, std::size_t views,
+                                              std::size_t lights, int components);
 
 // Writes `data` as part `part` of `file` (whose header came from weights_part_header). With
 // ViewRecord::DroppedOnly, energy and squared_error are not written (those cells are 0).

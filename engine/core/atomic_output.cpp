@@ -108,8 +108,10 @@ AtomicOutput::AtomicOutput(fs::path target, Kind kind) : target_(std::move(targe
   const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw file_error(target_, "cannot write: " + dir.string() + (fs::exists(dir, ec) ? " is not a folder" : " does not exist"));
-  if (::access(dir.c_str(), W_OK) != 0) throw file_error(target_, "cannot write: folder " + dir.string() + " is not writable");
+    throw file_error(target_,
+                     "cannot write: " + dir.string() + (fs::exists(dir, ec) ? " is not a folder" : " does not exist"));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw file_error(target_, "cannot write: folder " + dir.string() + " is not writable");
   if (kind_ == Kind::File && fs::is_directory(target_, ec)) throw file_error(target_, "cannot write: it is a folder");
   if (kind_ == Kind::Directory && fs::exists(target_, ec) && !fs::is_directory(target_, ec))
     throw file_error(target_, "cannot write a folder: a file of that name exists");

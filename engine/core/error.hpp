@@ -24,19 +24,19 @@ class Error : public std::runtime_error {
 
 // Recoverable: throws vkbtf::Error with the streamed message, e.g.
 //   VKBTF_CHECK(n > 0, path.string() << ": image count is zero");
-#define VKBTF_CHECK(cond, msg)                        \
-  do {                                                \
-    if (!(cond)) {                                    \
-      std::ostringstream vkbtf_check_stream_;         \
-      vkbtf_check_stream_ << msg;                     \
+#define VKBTF_CHECK(cond, msg)                         \
+  do {                                                 \
+    if (!(cond)) {                                     \
+      std::ostringstream vkbtf_check_stream_;          \
+      vkbtf_check_stream_ << msg;                      \
       throw ::vkbtf::Error(vkbtf_check_stream_.str()); \
-    }                                                 \
+    }                                                  \
   } while (0)
 
 // Fatal: an internal invariant is broken; prints file:line and the message, then aborts.
-#define VKBTF_FATAL(msg)                                  \
-  do {                                                    \
-    std::ostringstream vkbtf_fatal_stream_;               \
-    vkbtf_fatal_stream_ << msg;                           \
+#define VKBTF_FATAL(msg)                                           \
+  do {                                                             \
+    std::ostringstream vkbtf_fatal_stream_;                        \
+    vkbtf_fatal_stream_ << msg;                                    \
     ::vkbtf::fatal(__FILE__, __LINE__, vkbtf_fatal_stream_.str()); \
   } while (0)

@@ -9,7 +9,7 @@ namespace vkbtf {
 struct Image {
   int width = 0;
   int height = 0;
-  std::vector<float> rgb;  // width * height * 3, row-major from the top row
+  std::vector<float> rgb;    // width * height * 3, row-major from the top row
   std::vector<float> alpha;  // empty (opaque), or width * height coverage values in [0, 1]; rgb is not premultiplied
 
   Image() = default;
@@ -17,7 +17,9 @@ struct Image {
 
   [[nodiscard]] std::size_t texels() const { return static_cast<std::size_t>(width) * height; }
   [[nodiscard]] float* at(int x, int y) { return rgb.data() + (static_cast<std::size_t>(y) * width + x) * 3; }
-  [[nodiscard]] const float* at(int x, int y) const { return rgb.data() + (static_cast<std::size_t>(y) * width + x) * 3; }
+  [[nodiscard]] const float* at(int x, int y) const {
+    return rgb.data() + (static_cast<std::size_t>(y) * width + x) * 3;
+  }
 };
 
 }  // namespace vkbtf

@@ -50,9 +50,8 @@ void barrier_all(VkCommandBuffer cmd) {
                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
 }
 
-void image_barrier(VkCommandBuffer cmd, VkImage image, const VkImageSubresourceRange& range,
-                   VkImageLayout old_layout, VkImageLayout new_layout,
-                   VkPipelineStageFlags2 src_stages, VkAccessFlags2 src_access,
+void image_barrier(VkCommandBuffer cmd, VkImage image, const VkImageSubresourceRange& range, VkImageLayout old_layout,
+                   VkImageLayout new_layout, VkPipelineStageFlags2 src_stages, VkAccessFlags2 src_access,
                    VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access) {
   VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
   barrier.srcStageMask = src_stages;

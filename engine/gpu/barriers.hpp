@@ -22,9 +22,8 @@ void barrier_compute_to_host(VkCommandBuffer cmd);
 void barrier_all(VkCommandBuffer cmd);
 
 // A layout transition (and memory dependency) for the given subresources of an image.
-void image_barrier(VkCommandBuffer cmd, VkImage image, const VkImageSubresourceRange& range,
-                   VkImageLayout old_layout, VkImageLayout new_layout,
-                   VkPipelineStageFlags2 src_stages, VkAccessFlags2 src_access,
+void image_barrier(VkCommandBuffer cmd, VkImage image, const VkImageSubresourceRange& range, VkImageLayout old_layout,
+                   VkImageLayout new_layout, VkPipelineStageFlags2 src_stages, VkAccessFlags2 src_access,
                    VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access);
 
 }  // namespace vkbtf::gpu

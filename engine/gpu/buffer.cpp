@@ -12,7 +12,6 @@
 namespace vkbtf::gpu {
 namespace {
 
-
 std::string label(const std::string& name) { return name.empty() ? std::string("buffer") : "buffer '" + name + "'"; }
 
 void check_range(const Buffer& buffer, VkDeviceSize size, VkDeviceSize offset) {
@@ -25,16 +24,20 @@ void check_range(const Buffer& buffer, VkDeviceSize size, VkDeviceSize offset) {
 
 Buffer::Buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use,
                const std::string& debug_name)
-    : size_(size), usage_(usage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT), name_(debug_name) {
+    : size_(size),
+      usage_(usage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT),
+      name_(debug_name) {
   VKBTF_CHECK(size > 0, label(name_) << ": size is zero");
-  VKBTF_CHECK(size <= ctx.properties13().maxBufferSize,
-              label(name_) << ": " << size << " bytes exceed the device's maxBufferSize (" << ctx.properties13().maxBufferSize << ")");
+  VKBTF_CHECK(size <= ctx.properties13().maxBufferSize, label(name_) << ": " << size
+                                                                     << " bytes exceed the device's maxBufferSize ("
+                                                                     << ctx.properties13().maxBufferSize << ")");
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = size;
   info.usage = usage_;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   VkBuffer buffer = VK_NULL_HANDLE;
-  VKBTF_VK_CHECK(vkCreateBuffer(ctx.device(), &info, nullptr, &buffer), label(name_) << ": cannot create " << size << " bytes");
+  VKBTF_VK_CHECK(vkCreateBuffer(ctx.device(), &info, nullptr, &buffer), label(name_)
+                                                                            << ": cannot create " << size << " bytes");
   buffer_ = UniqueBuffer(ctx.device(), buffer);
   VkMemoryRequirements req{};
   vkGetBufferMemoryRequirements(ctx.device(), buffer, &req);
@@ -113,16 +116,33 @@ void readback_buffer(const Context& ctx, const Buffer& src, void* out, VkDeviceS
 
 std::uint32_t format_texel_size(VkFormat format) {
   switch (format) {
-    case VK_FORMAT_R8_UNORM: case VK_FORMAT_R8_UINT: case VK_FORMAT_R8_SINT: return 1;
-    case VK_FORMAT_R8G8_UNORM: case VK_FORMAT_R16_SFLOAT: case VK_FORMAT_R16_UINT: case VK_FORMAT_R16_UNORM: return 2;
-    case VK_FORMAT_R8G8B8A8_UNORM: case VK_FORMAT_R8G8B8A8_SRGB: case VK_FORMAT_R8G8B8A8_UINT:
-    case VK_FORMAT_B8G8R8A8_UNORM: case VK_FORMAT_B8G8R8A8_SRGB:
-    case VK_FORMAT_R16G16_SFLOAT: case VK_FORMAT_R16G16_UNORM: case VK_FORMAT_R32_SFLOAT:
-    case VK_FORMAT_R32_UINT: case VK_FORMAT_R32_SINT: case VK_FORMAT_D32_SFLOAT: return 4;
-    case VK_FORMAT_R16G16B16A16_SFLOAT: case VK_FORMAT_R16G16B16A16_UNORM: case VK_FORMAT_R16G16B16A16_UINT:
-    case VK_FORMAT_R32G32_SFLOAT: case VK_FORMAT_R32G32_UINT: return 8;
+    case VK_FORMAT_R8_UNORM:
+    case VK_FORMAT_R8_UINT:
+    case VK_FORMAT_R8_SINT: return 1;
+    case VK_FORMAT_R8G8_UNORM:
+    case VK_FORMAT_R16_SFLOAT:
+    case VK_FORMAT_R16_UINT:
+    case VK_FORMAT_R16_UNORM: return 2;
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_R8G8B8A8_SRGB:
+    case VK_FORMAT_R8G8B8A8_UINT:
+    case VK_FORMAT_B8G8R8A8_UNORM:
+    case VK_FORMAT_B8G8R8A8_SRGB:
+    case VK_FORMAT_R16G16_SFLOAT:
+    case VK_FORMAT_R16G16_UNORM:
+    case VK_FORMAT_R32_SFLOAT:
+    case VK_FORMAT_R32_UINT:
+    case VK_FORMAT_R32_SINT:
+    case VK_FORMAT_D32_SFLOAT: return 4;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+    case VK_FORMAT_R16G16B16A16_UNORM:
+    case VK_FORMAT_R16G16B16A16_UINT:
+    case VK_FORMAT_R32G32_SFLOAT:
+    case VK_FORMAT_R32G32_UINT: return 8;
     case VK_FORMAT_R32G32B32_SFLOAT: return 12;
-    case VK_FORMAT_R32G32B32A32_SFLOAT: case VK_FORMAT_R32G32B32A32_UINT: case VK_FORMAT_R32G32B32A32_SINT: return 16;
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+    case VK_FORMAT_R32G32B32A32_UINT:
+    case VK_FORMAT_R32G32B32A32_SINT: return 16;
     default: return 0;
   }
 }
@@ -149,10 +169,12 @@ BufferView::BufferView(const Context& ctx, const Buffer& buffer, VkFormat format
   VKBTF_CHECK(offset < buffer.size(), what << ": offset " << offset << " lies beyond the buffer");
   if (range == VK_WHOLE_SIZE) range = (buffer.size() - offset) / texel * texel;
   VKBTF_CHECK(range > 0 && range % texel == 0 && range <= buffer.size() - offset,
-              what << ": range " << range << " is not a positive whole number of " << texel << "-byte texels inside the buffer");
+              what << ": range " << range << " is not a positive whole number of " << texel
+                   << "-byte texels inside the buffer");
   elements_ = range / texel;
-  VKBTF_CHECK(elements_ <= ctx.limits().maxTexelBufferElements,
-              what << ": " << elements_ << " texels exceed maxTexelBufferElements (" << ctx.limits().maxTexelBufferElements << ")");
+  VKBTF_CHECK(elements_ <= ctx.limits().maxTexelBufferElements, what << ": " << elements_
+                                                                     << " texels exceed maxTexelBufferElements ("
+                                                                     << ctx.limits().maxTexelBufferElements << ")");
   VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
   info.buffer = buffer.handle();
   info.format = format;

@@ -37,7 +37,9 @@ class Buffer {
   void write(const void* data, VkDeviceSize size, VkDeviceSize offset = 0);
   void read(void* out, VkDeviceSize size, VkDeviceSize offset = 0) const;
   void flush(VkDeviceSize offset = 0, VkDeviceSize size = VK_WHOLE_SIZE) const { memory_.flush(offset, size); }
-  void invalidate(VkDeviceSize offset = 0, VkDeviceSize size = VK_WHOLE_SIZE) const { memory_.invalidate(offset, size); }
+  void invalidate(VkDeviceSize offset = 0, VkDeviceSize size = VK_WHOLE_SIZE) const {
+    memory_.invalidate(offset, size);
+  }
 
  private:
   UniqueBuffer buffer_;

@@ -50,8 +50,7 @@ bool layer_installed(const char* name) {
 
 VKAPI_ATTR VkBool32 VKAPI_CALL on_debug_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                 VkDebugUtilsMessageTypeFlagsEXT types,
-                                                const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                void* user) {
+                                                const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
   std::ostringstream text;
   text << ((severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning");
   if (types & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT) text << " [validation]";
@@ -130,9 +129,9 @@ Context::~Context() {
 void Context::create_instance(const ContextOptions& options) {
   std::uint32_t loader_version = 0;
   VKBTF_VK_CHECK(vkEnumerateInstanceVersion(&loader_version), "Vulkan: cannot query the loader version");
-  VKBTF_CHECK(loader_version >= VK_API_VERSION_1_3,
-              "Vulkan 1.3 is required, but the Vulkan loader offers only "
-                  << VK_API_VERSION_MAJOR(loader_version) << "." << VK_API_VERSION_MINOR(loader_version));
+  VKBTF_CHECK(loader_version >= VK_API_VERSION_1_3, "Vulkan 1.3 is required, but the Vulkan loader offers only "
+                                                        << VK_API_VERSION_MAJOR(loader_version) << "."
+                                                        << VK_API_VERSION_MINOR(loader_version));
 
   const auto available = instance_extensions(nullptr);
   std::vector<const char*> extensions;
@@ -141,8 +140,8 @@ void Context::create_instance(const ContextOptions& options) {
   bool validation_features = false;
   if (options.validation) {
     VKBTF_CHECK(layer_installed(kValidationLayer),
-                "Vulkan validation was requested (VKBTF_VALIDATION=1) but " << kValidationLayer
-                    << " is not installed (Debian package: vulkan-validationlayers)");
+                "Vulkan validation was requested (VKBTF_VALIDATION=1) but "
+                    << kValidationLayer << " is not installed (Debian package: vulkan-validationlayers)");
     layers.push_back(kValidationLayer);
     const auto layer_exts = instance_extensions(kValidationLayer);
     debug_utils = debug_utils || has_extension(layer_exts, VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
@@ -221,8 +220,8 @@ void Context::pick_physical_device(const ContextOptions& options) {
                           graphics_compute_family(instance_, pd, options.queue_family_filter) >= 0});
   }
   physical_device_ = devices[choose_device(candidates, options.device_override)];
-  queue_family_ = static_cast<std::uint32_t>(graphics_compute_family(instance_, physical_device_,
-                                                                    options.queue_family_filter));
+  queue_family_ =
+      static_cast<std::uint32_t>(graphics_compute_family(instance_, physical_device_, options.queue_family_filter));
 }
 
 void Context::query_device() {
@@ -336,7 +335,8 @@ void Context::create_submit_objects() {
   VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pool_info.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT | VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pool_info.queueFamilyIndex = queue_family_;
-  VKBTF_VK_CHECK(vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_), "Vulkan: cannot create a command pool");
+  VKBTF_VK_CHECK(vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_),
+                 "Vulkan: cannot create a command pool");
   VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   VKBTF_VK_CHECK(vkCreateFence(device_, &fence_info, nullptr, &fence_), "Vulkan: cannot create a fence");
   // One command buffer for every submission, reset each time: with a command buffer allocated and
@@ -346,7 +346,8 @@ void Context::create_submit_objects() {
   alloc.commandPool = command_pool_;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
-  VKBTF_VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &command_buffer_), "Vulkan: cannot allocate a command buffer");
+  VKBTF_VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &command_buffer_),
+                 "Vulkan: cannot allocate a command buffer");
   set_debug_name(queue_, VK_OBJECT_TYPE_QUEUE, "vkbtf queue");
   set_debug_name(command_pool_, VK_OBJECT_TYPE_COMMAND_POOL, "vkbtf one-shot pool");
   set_debug_name(command_buffer_, VK_OBJECT_TYPE_COMMAND_BUFFER, "vkbtf one-shot commands");

@@ -17,9 +17,9 @@
 namespace vkbtf::gpu {
 
 struct ContextOptions {
-  bool validation = false;       // VK_LAYER_KHRONOS_validation + synchronization validation
-  std::string device_override;   // a device index ("1") or a name substring ("llvmpipe"); empty: auto
-  bool echo_validation = true;   // also print each captured message to stderr
+  bool validation = false;      // VK_LAYER_KHRONOS_validation + synchronization validation
+  std::string device_override;  // a device index ("1") or a name substring ("llvmpipe"); empty: auto
+  bool echo_validation = true;  // also print each captured message to stderr
   // Extra instance and device extensions (e.g. a surface and VK_KHR_swapchain for a window);
   // creation fails with a vkbtf::Error naming any that is missing.
   std::vector<std::string> instance_extensions;
@@ -106,7 +106,7 @@ class Context {
   // Names an object for the validation layer and debuggers; a no-op without VK_EXT_debug_utils.
   void set_debug_name(std::uint64_t handle, VkObjectType type, const std::string& name) const;
   template <typename Handle>
-    requires std::is_pointer_v<Handle>
+  requires std::is_pointer_v<Handle>
   void set_debug_name(Handle handle, VkObjectType type, const std::string& name) const {
     set_debug_name(reinterpret_cast<std::uint64_t>(handle), type, name);
   }

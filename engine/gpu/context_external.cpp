@@ -7,8 +7,9 @@
 namespace vkbtf::gpu {
 
 std::unique_ptr<Context> Context::adopt(const ExternalDevice& host) {
-  VKBTF_CHECK(host.instance != VK_NULL_HANDLE && host.physical_device != VK_NULL_HANDLE && host.device != VK_NULL_HANDLE,
-              "Context::adopt: the host's instance, physical device and device must all be given");
+  VKBTF_CHECK(
+      host.instance != VK_NULL_HANDLE && host.physical_device != VK_NULL_HANDLE && host.device != VK_NULL_HANDLE,
+      "Context::adopt: the host's instance, physical device and device must all be given");
   std::unique_ptr<Context> ctx(new Context());
   ctx->owns_device_ = false;
   ctx->instance_ = host.instance;
@@ -30,8 +31,9 @@ std::unique_ptr<Context> Context::adopt(const ExternalDevice& host) {
               p.deviceName << ": queue " << host.queue_index << " of family " << host.queue_family_index
                            << " is not a graphics+compute queue");
   const VkPhysicalDeviceVulkan13Features& f13 = host.enabled_features13;
-  VKBTF_CHECK(f13.dynamicRendering && f13.synchronization2 && f13.maintenance4,
-              p.deviceName << ": the host must enable dynamicRendering, synchronization2 and maintenance4 (Vulkan 1.3)");
+  VKBTF_CHECK(
+      f13.dynamicRendering && f13.synchronization2 && f13.maintenance4,
+      p.deviceName << ": the host must enable dynamicRendering, synchronization2 and maintenance4 (Vulkan 1.3)");
 
   ctx->query_device();
   ctx->features10_ = host.enabled_features;

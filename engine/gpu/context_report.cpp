@@ -50,7 +50,8 @@ std::string Context::device_report() const {
   const VkPhysicalDeviceLimits& l = properties_.limits;
   std::ostringstream r;
   r << "device: " << properties_.deviceName << " (" << type_name(properties_.deviceType) << ")\n"
-    << "vendorID: 0x" << std::hex << properties_.vendorID << "  deviceID: 0x" << properties_.deviceID << std::dec << "\n"
+    << "vendorID: 0x" << std::hex << properties_.vendorID << "  deviceID: 0x" << properties_.deviceID << std::dec
+    << "\n"
     << "driver: " << driver_.driverName << " (" << driver_.driverInfo << ")\n"
     << "driverID: " << static_cast<int>(driver_.driverID) << " (" << driver_id_name(driver_.driverID) << ")\n"
     << "driverVersion: " << properties_.driverVersion << "\n"
@@ -66,8 +67,8 @@ std::string Context::device_report() const {
     << "  maxComputeWorkGroupCount: " << l.maxComputeWorkGroupCount[0] << " x " << l.maxComputeWorkGroupCount[1]
     << " x " << l.maxComputeWorkGroupCount[2] << "\n"
     << "  maxComputeWorkGroupInvocations: " << l.maxComputeWorkGroupInvocations << "\n"
-    << "  maxComputeWorkGroupSize: " << l.maxComputeWorkGroupSize[0] << " x " << l.maxComputeWorkGroupSize[1]
-    << " x " << l.maxComputeWorkGroupSize[2] << "\n"
+    << "  maxComputeWorkGroupSize: " << l.maxComputeWorkGroupSize[0] << " x " << l.maxComputeWorkGroupSize[1] << " x "
+    << l.maxComputeWorkGroupSize[2] << "\n"
     << "  maxPushConstantsSize: " << l.maxPushConstantsSize << "\n"
     << "  maxBoundDescriptorSets: " << l.maxBoundDescriptorSets << "\n"
     << "  subgroupSize: " << props11_.subgroupSize << " (min " << props13_.minSubgroupSize << ", max "
@@ -75,7 +76,8 @@ std::string Context::device_report() const {
     << "  timestampPeriod: " << l.timestampPeriod << " ns\n"
     << "  timestampValidBits: " << timestamp_valid_bits_ << "\n"
     << "  timestampComputeAndGraphics: " << (l.timestampComputeAndGraphics ? "yes" : "no") << "\n"
-    << "  maxMemoryAllocationSize: " << props11_.maxMemoryAllocationSize << " (" << mib(props11_.maxMemoryAllocationSize) << ")\n"
+    << "  maxMemoryAllocationSize: " << props11_.maxMemoryAllocationSize << " ("
+    << mib(props11_.maxMemoryAllocationSize) << ")\n"
     << "  maxBufferSize: " << props13_.maxBufferSize << "\n"
     << "  maxMemoryAllocationCount: " << l.maxMemoryAllocationCount << "\n"
     << "memory heaps:\n";

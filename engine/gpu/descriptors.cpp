@@ -49,7 +49,8 @@ DescriptorSetLayout::DescriptorSetLayout(const Context& ctx, std::vector<Descrip
   info.bindingCount = static_cast<std::uint32_t>(vk.size());
   info.pBindings = vk.data();
   VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-  VKBTF_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device(), &info, nullptr, &layout), "Vulkan: cannot create a descriptor set layout");
+  VKBTF_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device(), &info, nullptr, &layout),
+                 "Vulkan: cannot create a descriptor set layout");
   layout_ = UniqueDescriptorSetLayout(ctx.device(), layout);
 }
 
@@ -70,7 +71,8 @@ DescriptorSet::DescriptorSet(const Context& ctx, const DescriptorSetLayout& layo
   pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
   pool_info.pPoolSizes = sizes.data();
   VkDescriptorPool pool = VK_NULL_HANDLE;
-  VKBTF_VK_CHECK(vkCreateDescriptorPool(device_, &pool_info, nullptr, &pool), "Vulkan: cannot create a descriptor pool");
+  VKBTF_VK_CHECK(vkCreateDescriptorPool(device_, &pool_info, nullptr, &pool),
+                 "Vulkan: cannot create a descriptor pool");
   pool_ = UniqueDescriptorPool(device_, pool);
   const VkDescriptorSetLayout set_layout = layout.handle();
   VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -106,12 +108,13 @@ DescriptorSet& DescriptorSet::operator=(DescriptorSet&& other) noexcept {
 
 void DescriptorSet::check(std::uint32_t binding, VkDescriptorType type, std::uint32_t element) const {
   VKBTF_CHECK(set_ != VK_NULL_HANDLE, "descriptor set: written before it was created");
-  auto it = std::find_if(bindings_.begin(), bindings_.end(), [&](const DescriptorBinding& b) { return b.binding == binding; });
+  auto it = std::find_if(bindings_.begin(), bindings_.end(),
+                         [&](const DescriptorBinding& b) { return b.binding == binding; });
   VKBTF_CHECK(it != bindings_.end(), "descriptor set: no binding " << binding);
   VKBTF_CHECK(it->type == type, "descriptor set: binding " << binding << " is a " << type_name(it->type) << ", not a "
-                                                          << type_name(type));
+                                                           << type_name(type));
   VKBTF_CHECK(element < it->count, "descriptor set: binding " << binding << " has " << it->count
-                                                             << " elements, element " << element << " asked for");
+                                                              << " elements, element " << element << " asked for");
 }
 
 void DescriptorSet::write_buffer(std::uint32_t binding, VkDescriptorType type, const Buffer& buffer,
@@ -124,11 +127,11 @@ void DescriptorSet::write_buffer(std::uint32_t binding, VkDescriptorType type, c
               "descriptor set: binding " << binding << ": offset " << offset << " is not a multiple of " << align
                                          << " inside the " << buffer.size() << "-byte buffer");
   const VkDeviceSize bytes = range == VK_WHOLE_SIZE ? buffer.size() - offset : range;
-  VKBTF_CHECK(bytes <= buffer.size() - offset, "descriptor set: binding " << binding << ": range " << bytes
-                                                   << " runs past the end of the buffer");
+  VKBTF_CHECK(bytes <= buffer.size() - offset,
+              "descriptor set: binding " << binding << ": range " << bytes << " runs past the end of the buffer");
   VKBTF_CHECK(bytes <= limit, "descriptor set: binding " << binding << ": " << bytes << " bytes exceed the device's max"
-                                  << (storage ? "Storage" : "Uniform") << "BufferRange (" << limit
-                                  << "); bind it in pieces or use a texel buffer");
+                                                         << (storage ? "Storage" : "Uniform") << "BufferRange ("
+                                                         << limit << "); bind it in pieces or use a texel buffer");
   VkDescriptorBufferInfo info{buffer.handle(), offset, range};
   VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   w.dstSet = set_;
@@ -178,11 +181,13 @@ DescriptorSet& DescriptorSet::uniform_buffer(std::uint32_t binding, const Buffer
   write_buffer(binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, buffer, offset, range, element);
   return *this;
 }
-DescriptorSet& DescriptorSet::uniform_texel_buffer(std::uint32_t binding, const BufferView& view, std::uint32_t element) {
+DescriptorSet& DescriptorSet::uniform_texel_buffer(std::uint32_t binding, const BufferView& view,
+                                                   std::uint32_t element) {
   write_texel(binding, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, view, element);
   return *this;
 }
-DescriptorSet& DescriptorSet::storage_texel_buffer(std::uint32_t binding, const BufferView& view, std::uint32_t element) {
+DescriptorSet& DescriptorSet::storage_texel_buffer(std::uint32_t binding, const BufferView& view,
+                                                   std::uint32_t element) {
   write_texel(binding, VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, view, element);
   return *this;
 }

@@ -54,7 +54,8 @@ class DescriptorSet {
   DescriptorSet& uniform_texel_buffer(std::uint32_t binding, const BufferView& view, std::uint32_t element = 0);
   DescriptorSet& storage_texel_buffer(std::uint32_t binding, const BufferView& view, std::uint32_t element = 0);
   DescriptorSet& sampled_image(std::uint32_t binding, VkImageView view,
-                               VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, std::uint32_t element = 0);
+                               VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                               std::uint32_t element = 0);
   DescriptorSet& combined_image_sampler(std::uint32_t binding, VkImageView view, VkSampler sampler,
                                         VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                         std::uint32_t element = 0);

@@ -57,10 +57,12 @@ std::size_t choose_device(const std::vector<DeviceCandidate>& candidates, const 
   if (override_text.empty()) {
     std::size_t best = candidates.size();
     for (std::size_t i = 0; i < candidates.size(); ++i)
-      if (usable(candidates[i]) && (best == candidates.size() || type_rank(candidates[i].type) < type_rank(candidates[best].type)))
+      if (usable(candidates[i]) &&
+          (best == candidates.size() || type_rank(candidates[i].type) < type_rank(candidates[best].type)))
         best = i;
-    VKBTF_CHECK(best < candidates.size(), "Vulkan 1.3 is required, but no device offers it with a graphics+compute queue"
-                                              << " (devices: " << listing(candidates) << ")");
+    VKBTF_CHECK(best < candidates.size(),
+                "Vulkan 1.3 is required, but no device offers it with a graphics+compute queue"
+                    << " (devices: " << listing(candidates) << ")");
     return best;
   }
   std::size_t chosen = candidates.size();
@@ -75,11 +77,13 @@ std::size_t choose_device(const std::vector<DeviceCandidate>& candidates, const 
     const std::string want = lower(override_text);
     for (std::size_t i = 0; i < candidates.size() && chosen == candidates.size(); ++i)
       if (lower(candidates[i].name).find(want) != std::string::npos) chosen = i;
-    VKBTF_CHECK(chosen < candidates.size(), "VKBTF_DEVICE=" << override_text << ": no device name contains it (devices: "
-                                                            << listing(candidates) << ")");
+    VKBTF_CHECK(
+        chosen < candidates.size(),
+        "VKBTF_DEVICE=" << override_text << ": no device name contains it (devices: " << listing(candidates) << ")");
   }
   VKBTF_CHECK(usable(candidates[chosen]), "VKBTF_DEVICE=" << override_text << ": " << candidates[chosen].name
-                                                          << " cannot be used (devices: " << listing(candidates) << ")");
+                                                          << " cannot be used (devices: " << listing(candidates)
+                                                          << ")");
   return chosen;
 }
 

@@ -20,6 +20,7 @@ struct DeviceCandidate {
 // The index of the device to use. `override_text` empty: the best usable one by type (first of
 // equals); all digits: that index; otherwise the first whose name contains it, ignoring case.
 // Throws vkbtf::Error naming the override and listing every candidate when nothing fits.
-[[nodiscard]] std::size_t choose_device(const std::vector<DeviceCandidate>& candidates, const std::string& override_text);
+[[nodiscard]] std::size_t choose_device(const std::vector<DeviceCandidate>& candidates,
+                                        const std::string& override_text);
 
 }  // namespace vkbtf::gpu

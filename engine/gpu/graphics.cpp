@@ -54,8 +54,8 @@ GraphicsPipeline::GraphicsPipeline(const Context& ctx, const GraphicsPipelineDes
   depth.depthWriteEnable = has_depth && desc.depth_write;
   depth.depthCompareOp = desc.depth_compare;
   const bool has_stencil = has_depth && has_stencil_aspect(desc.depth_format);
-  VKBTF_CHECK(!desc.stencil_test || has_stencil, "graphics pipeline '" << desc.debug_name
-                                                                      << "': stencil test without a stencil format");
+  VKBTF_CHECK(!desc.stencil_test || has_stencil,
+              "graphics pipeline '" << desc.debug_name << "': stencil test without a stencil format");
   depth.stencilTestEnable = desc.stencil_test ? VK_TRUE : VK_FALSE;
   depth.front.compareOp = desc.stencil_compare;
   depth.front.passOp = desc.stencil_pass_op;

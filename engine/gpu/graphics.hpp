@@ -39,7 +39,7 @@ struct GraphicsPipelineDesc {
   VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
   VkCullModeFlags cull_mode = VK_CULL_MODE_NONE;
   VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-  bool depth_test = true;   // when there is a depth attachment
+  bool depth_test = true;  // when there is a depth attachment
   bool depth_write = true;
   VkCompareOp depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
   // Stencil test (depth_format with stencil): compare against the dynamic reference
@@ -47,9 +47,9 @@ struct GraphicsPipelineDesc {
   bool stencil_test = false;
   VkCompareOp stencil_compare = VK_COMPARE_OP_ALWAYS;
   VkStencilOp stencil_pass_op = VK_STENCIL_OP_KEEP;
-  bool alpha_blend = false;  // src_alpha, one_minus_src_alpha
+  bool alpha_blend = false;                                // src_alpha, one_minus_src_alpha
   std::vector<SpecializationConstant> fragment_constants;  // of the fragment stage
-  VkPipelineCache cache = VK_NULL_HANDLE;  // optional; the caller keeps it alive during creation
+  VkPipelineCache cache = VK_NULL_HANDLE;                  // optional; the caller keeps it alive during creation
   std::string debug_name;
 };
 

@@ -16,7 +16,9 @@
 namespace vkbtf::gpu {
 namespace {
 
-std::string label(const ImageDesc& d) { return d.debug_name.empty() ? std::string("image") : "image '" + d.debug_name + "'"; }
+std::string label(const ImageDesc& d) {
+  return d.debug_name.empty() ? std::string("image") : "image '" + d.debug_name + "'";
+}
 
 }  // namespace
 
@@ -27,26 +29,35 @@ std::uint32_t full_mip_count(std::uint32_t width, std::uint32_t height) {
 
 bool is_depth_format(VkFormat format) {
   switch (format) {
-    case VK_FORMAT_D16_UNORM: case VK_FORMAT_X8_D24_UNORM_PACK32: case VK_FORMAT_D32_SFLOAT:
-    case VK_FORMAT_D16_UNORM_S8_UINT: case VK_FORMAT_D24_UNORM_S8_UINT: case VK_FORMAT_D32_SFLOAT_S8_UINT:
-      return true;
-    default:
-      return false;
+    case VK_FORMAT_D16_UNORM:
+    case VK_FORMAT_X8_D24_UNORM_PACK32:
+    case VK_FORMAT_D32_SFLOAT:
+    case VK_FORMAT_D16_UNORM_S8_UINT:
+    case VK_FORMAT_D24_UNORM_S8_UINT:
+    case VK_FORMAT_D32_SFLOAT_S8_UINT: return true;
+    default: return false;
   }
 }
 
 std::uint32_t bc_block_bytes(VkFormat format) {
   switch (format) {
-    case VK_FORMAT_BC1_RGB_UNORM_BLOCK: case VK_FORMAT_BC1_RGB_SRGB_BLOCK: case VK_FORMAT_BC1_RGBA_UNORM_BLOCK:
-    case VK_FORMAT_BC1_RGBA_SRGB_BLOCK: case VK_FORMAT_BC4_UNORM_BLOCK: case VK_FORMAT_BC4_SNORM_BLOCK:
-      return 8;
-    case VK_FORMAT_BC2_UNORM_BLOCK: case VK_FORMAT_BC2_SRGB_BLOCK: case VK_FORMAT_BC3_UNORM_BLOCK:
-    case VK_FORMAT_BC3_SRGB_BLOCK: case VK_FORMAT_BC5_UNORM_BLOCK: case VK_FORMAT_BC5_SNORM_BLOCK:
-    case VK_FORMAT_BC6H_UFLOAT_BLOCK: case VK_FORMAT_BC6H_SFLOAT_BLOCK: case VK_FORMAT_BC7_UNORM_BLOCK:
-    case VK_FORMAT_BC7_SRGB_BLOCK:
-      return 16;
-    default:
-      return 0;
+    case VK_FORMAT_BC1_RGB_UNORM_BLOCK:
+    case VK_FORMAT_BC1_RGB_SRGB_BLOCK:
+    case VK_FORMAT_BC1_RGBA_UNORM_BLOCK:
+    case VK_FORMAT_BC1_RGBA_SRGB_BLOCK:
+    case VK_FORMAT_BC4_UNORM_BLOCK:
+    case VK_FORMAT_BC4_SNORM_BLOCK: return 8;
+    case VK_FORMAT_BC2_UNORM_BLOCK:
+    case VK_FORMAT_BC2_SRGB_BLOCK:
+    case VK_FORMAT_BC3_UNORM_BLOCK:
+    case VK_FORMAT_BC3_SRGB_BLOCK:
+    case VK_FORMAT_BC5_UNORM_BLOCK:
+    case VK_FORMAT_BC5_SNORM_BLOCK:
+    case VK_FORMAT_BC6H_UFLOAT_BLOCK:
+    case VK_FORMAT_BC6H_SFLOAT_BLOCK:
+    case VK_FORMAT_BC7_UNORM_BLOCK:
+    case VK_FORMAT_BC7_SRGB_BLOCK: return 16;
+    default: return 0;
   }
 }
 
@@ -68,11 +79,13 @@ Image2D::Image2D(const Context& ctx, const ImageDesc& desc) : desc_(desc) {
   VKBTF_CHECK(desc_.width <= limits.maxImageDimension2D && desc_.height <= limits.maxImageDimension2D,
               what << ": " << desc_.width << "x" << desc_.height << " exceeds maxImageDimension2D ("
                    << limits.maxImageDimension2D << ")");
-  VKBTF_CHECK(desc_.layers <= limits.maxImageArrayLayers,
-              what << ": " << desc_.layers << " layers exceed maxImageArrayLayers (" << limits.maxImageArrayLayers << ")");
+  VKBTF_CHECK(desc_.layers <= limits.maxImageArrayLayers, what << ": " << desc_.layers
+                                                               << " layers exceed maxImageArrayLayers ("
+                                                               << limits.maxImageArrayLayers << ")");
   const std::uint32_t full = full_mip_count(desc_.width, desc_.height);
   if (desc_.mip_levels == 0) desc_.mip_levels = full;
-  VKBTF_CHECK(desc_.mip_levels <= full, what << ": " << desc_.mip_levels << " mip levels, at most " << full << " possible");
+  VKBTF_CHECK(desc_.mip_levels <= full,
+              what << ": " << desc_.mip_levels << " mip levels, at most " << full << " possible");
   desc_.usage |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
 
   VkImageFormatProperties fp{};
@@ -80,8 +93,9 @@ Image2D::Image2D(const Context& ctx, const ImageDesc& desc) : desc_(desc) {
       ctx.physical_device(), desc_.format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_OPTIMAL, desc_.usage, 0, &fp);
   VKBTF_CHECK(supported == VK_SUCCESS, what << ": the device does not support format " << static_cast<int>(desc_.format)
                                             << " with usage 0x" << std::hex << desc_.usage);
-  VKBTF_CHECK(desc_.layers <= fp.maxArrayLayers && desc_.mip_levels <= fp.maxMipLevels,
-              what << ": the format allows at most " << fp.maxArrayLayers << " layers and " << fp.maxMipLevels << " levels");
+  VKBTF_CHECK(
+      desc_.layers <= fp.maxArrayLayers && desc_.mip_levels <= fp.maxMipLevels,
+      what << ": the format allows at most " << fp.maxArrayLayers << " layers and " << fp.maxMipLevels << " levels");
 
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
@@ -103,7 +117,8 @@ Image2D::Image2D(const Context& ctx, const ImageDesc& desc) : desc_(desc) {
   VKBTF_VK_CHECK(vkBindImageMemory(ctx.device(), image, memory_.memory(), 0), what << ": cannot bind memory");
   ctx.set_debug_name(image, VK_OBJECT_TYPE_IMAGE, desc_.debug_name);
   const bool array = desc_.array_view || desc_.layers > 1;
-  view_ = create_view(ctx, array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D, 0, desc_.mip_levels, 0, desc_.layers);
+  view_ = create_view(ctx, array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D, 0, desc_.mip_levels, 0,
+                      desc_.layers);
 }
 
 std::uint32_t Image2D::level_width(std::uint32_t level) const { return std::max(1u, desc_.width >> level); }
@@ -128,10 +143,11 @@ void Image2D::transition(VkCommandBuffer cmd, VkImageLayout new_layout, VkPipeli
 }
 
 UniqueImageView Image2D::create_view(const Context& ctx, VkImageViewType type, std::uint32_t base_level,
-                                     std::uint32_t level_count, std::uint32_t base_layer, std::uint32_t layer_count) const {
+                                     std::uint32_t level_count, std::uint32_t base_layer,
+                                     std::uint32_t layer_count) const {
   VKBTF_CHECK(base_level + level_count <= desc_.mip_levels && base_layer + layer_count <= desc_.layers,
-              label(desc_) << ": view of levels " << base_level << "+" << level_count << ", layers " << base_layer << "+"
-                           << layer_count << " lies outside the image");
+              label(desc_) << ": view of levels " << base_level << "+" << level_count << ", layers " << base_layer
+                           << "+" << layer_count << " lies outside the image");
   VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   info.image = handle();
   info.viewType = type;
@@ -147,9 +163,7 @@ std::vector<std::byte> encode_rgba(VkFormat format, std::span<const float> rgba)
   VKBTF_CHECK(rgba.size() % 4 == 0, "encode_rgba: " << rgba.size() << " floats are not whole RGBA texels");
   std::vector<std::byte> out(rgba.size() * format_texel_size(format) / 4);
   switch (format) {
-    case VK_FORMAT_R32G32B32A32_SFLOAT:
-      std::memcpy(out.data(), rgba.data(), rgba.size_bytes());
-      break;
+    case VK_FORMAT_R32G32B32A32_SFLOAT: std::memcpy(out.data(), rgba.data(), rgba.size_bytes()); break;
     case VK_FORMAT_R16G16B16A16_SFLOAT:
       for (std::size_t i = 0; i < rgba.size(); ++i) {
         const std::uint16_t h = glm::packHalf1x16(rgba[i]);
@@ -161,7 +175,8 @@ std::vector<std::byte> encode_rgba(VkFormat format, std::span<const float> rgba)
         out[i] = static_cast<std::byte>(std::lround(std::clamp(rgba[i], 0.0f, 1.0f) * 255.0f));
       break;
     default:
-      throw Error("encode_rgba: format " + std::to_string(static_cast<int>(format)) + " is not RGBA32F, RGBA16F or RGBA8");
+      throw Error("encode_rgba: format " + std::to_string(static_cast<int>(format)) +
+                  " is not RGBA32F, RGBA16F or RGBA8");
   }
   return out;
 }
@@ -171,9 +186,7 @@ std::vector<float> decode_rgba(VkFormat format, std::span<const std::byte> texel
   VKBTF_CHECK(texel > 0 && texels.size() % texel == 0, "decode_rgba: not a whole number of texels");
   std::vector<float> out(texels.size() / texel * 4);
   switch (format) {
-    case VK_FORMAT_R32G32B32A32_SFLOAT:
-      std::memcpy(out.data(), texels.data(), texels.size());
-      break;
+    case VK_FORMAT_R32G32B32A32_SFLOAT: std::memcpy(out.data(), texels.data(), texels.size()); break;
     case VK_FORMAT_R16G16B16A16_SFLOAT:
       for (std::size_t i = 0; i < out.size(); ++i) {
         std::uint16_t h = 0;
@@ -185,7 +198,8 @@ std::vector<float> decode_rgba(VkFormat format, std::span<const std::byte> texel
       for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(texels[i]) / 255.0f;
       break;
     default:
-      throw Error("decode_rgba: format " + std::to_string(static_cast<int>(format)) + " is not RGBA32F, RGBA16F or RGBA8");
+      throw Error("decode_rgba: format " + std::to_string(static_cast<int>(format)) +
+                  " is not RGBA32F, RGBA16F or RGBA8");
   }
   return out;
 }

@@ -24,7 +24,7 @@ struct ImageDesc {
   std::uint32_t mip_levels = 1;  // 0: the full chain down to 1x1
   VkFormat format = VK_FORMAT_R16G16B16A16_SFLOAT;
   VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;  // TRANSFER_SRC and TRANSFER_DST are always added
-  bool array_view = false;  // view() is a 2D_ARRAY view; always so when layers > 1
+  bool array_view = false;                               // view() is a 2D_ARRAY view; always so when layers > 1
   std::string debug_name;
 };
 
@@ -107,7 +107,7 @@ void generate_mipmaps(const Context& ctx, Image2D& image,
 
 struct SamplerDesc {
   VkFilter filter = VK_FILTER_LINEAR;
-  bool mipmaps = true;  // all levels; false: level 0 only
+  bool mipmaps = true;                                              // all levels; false: level 0 only
   VkSamplerMipmapMode mipmap_mode = VK_SAMPLER_MIPMAP_MODE_LINEAR;  // between levels (with mipmaps)
   VkSamplerAddressMode address = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   float max_anisotropy = 1.0f;  // > 1 enables anisotropy where the device has it (clamped to its limit)

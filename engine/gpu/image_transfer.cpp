@@ -31,10 +31,11 @@ void upload_image_level(const Context& ctx, Image2D& image, std::uint32_t level,
                         std::uint32_t first_layer, std::uint32_t layer_count, VkImageLayout final_layout) {
   VKBTF_CHECK(layer_count > 0 && first_layer + layer_count <= image.layers(),
               label(image) << ": layers " << first_layer << "+" << layer_count << " outside its " << image.layers());
-  VKBTF_CHECK(level < image.mip_levels(), label(image) << ": no mip level " << level << " (it has " << image.mip_levels() << ")");
+  VKBTF_CHECK(level < image.mip_levels(),
+              label(image) << ": no mip level " << level << " (it has " << image.mip_levels() << ")");
   const VkDeviceSize layer_size = level_bytes(image, level);
   VKBTF_CHECK(size == layer_size * layer_count, label(image) << ": upload of " << size << " bytes, " << layer_count
-                                                              << " layers need " << layer_size * layer_count);
+                                                             << " layers need " << layer_size * layer_count);
   const auto* bytes = static_cast<const std::byte*>(data);
   const VkDeviceSize chunk = staging_chunk_bytes();
   const std::uint32_t per_chunk =
@@ -58,19 +59,21 @@ void upload_image_level(const Context& ctx, Image2D& image, std::uint32_t level,
 }
 
 void generate_mipmaps(const Context& ctx, Image2D& image, VkImageLayout final_layout) {
-  VKBTF_CHECK(image.layout() != VK_IMAGE_LAYOUT_UNDEFINED, label(image) << ": mip generation before level 0 was written");
+  VKBTF_CHECK(image.layout() != VK_IMAGE_LAYOUT_UNDEFINED, label(image)
+                                                               << ": mip generation before level 0 was written");
   VkFormatProperties fp{};
   vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), image.format(), &fp);
-  const VkFormatFeatureFlags need =
-      VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
-  VKBTF_CHECK((fp.optimalTilingFeatures & need) == need,
-              label(image) << ": the device cannot blit format " << static_cast<int>(image.format()) << " with linear filtering");
+  const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
+                                    VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+  VKBTF_CHECK((fp.optimalTilingFeatures & need) == need, label(image) << ": the device cannot blit format "
+                                                                      << static_cast<int>(image.format())
+                                                                      << " with linear filtering");
   const std::uint32_t levels = image.mip_levels();
   const VkImageAspectFlags aspect = image.aspect();
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     image_barrier(cmd, image.handle(), {aspect, 0, 1, 0, image.layers()}, image.layout(),
-                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                  VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     if (levels > 1)  // the old contents of levels 1.. are replaced: no need to keep them
       image_barrier(cmd, image.handle(), {aspect, 1, levels - 1, 0, image.layers()}, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
@@ -98,8 +101,8 @@ void generate_mipmaps(const Context& ctx, Image2D& image, VkImageLayout final_la
     }
     image.set_layout(VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     image.transition(cmd, final_layout, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                     VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                     kAnyAccess);
+                     VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, kAnyAccess);
   });
 }
 

@@ -44,7 +44,8 @@ std::uint32_t find_memory_type(const VkPhysicalDeviceMemoryProperties& props, st
   int found = search(required | preferred, avoided);
   if (found < 0) found = search(required | preferred, 0);
   if (found < 0) found = search(required, 0);
-  VKBTF_CHECK(found >= 0, "Vulkan: no memory type with flags 0x" << std::hex << required << " among types 0x" << type_bits);
+  VKBTF_CHECK(found >= 0,
+              "Vulkan: no memory type with flags 0x" << std::hex << required << " among types 0x" << type_bits);
   return static_cast<std::uint32_t>(found);
 }
 
@@ -52,11 +53,14 @@ std::uint32_t select_memory_type(const Context& ctx, std::uint32_t type_bits, Me
   const auto& props = ctx.memory_properties();
   switch (use) {
     case MemoryUse::GpuOnly:
-      return find_memory_type(props, type_bits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+      return find_memory_type(props, type_bits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                              VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
     case MemoryUse::Upload:
-      return find_memory_type(props, type_bits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT, VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+      return find_memory_type(props, type_bits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT,
+                              VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     case MemoryUse::Readback:
-      return find_memory_type(props, type_bits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT, VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
+      return find_memory_type(props, type_bits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT,
+                              VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
   }
   return find_memory_type(props, type_bits, 0, 0);
 }
@@ -133,7 +137,8 @@ void Allocation::flush(VkDeviceSize offset, VkDeviceSize size) const {
 void Allocation::invalidate(VkDeviceSize offset, VkDeviceSize size) const {
   if (mapped_ == nullptr || host_coherent()) return;
   const VkMappedMemoryRange range = vk_range(offset, size);
-  VKBTF_VK_CHECK(vkInvalidateMappedMemoryRanges(memory_.device(), 1, &range), "Vulkan: invalidating mapped memory failed");
+  VKBTF_VK_CHECK(vkInvalidateMappedMemoryRanges(memory_.device(), 1, &range),
+                 "Vulkan: invalidating mapped memory failed");
 }
 
 }  // namespace vkbtf::gpu

@@ -9,7 +9,8 @@ namespace vkbtf::gpu {
 
 SpecializationData::SpecializationData(const std::vector<SpecializationConstant>& constants) {
   for (const SpecializationConstant& c : constants) {
-    entries_.push_back({c.id, static_cast<std::uint32_t>(values_.size() * sizeof(std::uint32_t)), sizeof(std::uint32_t)});
+    entries_.push_back(
+        {c.id, static_cast<std::uint32_t>(values_.size() * sizeof(std::uint32_t)), sizeof(std::uint32_t)});
     values_.push_back(c.value);
   }
   info_.mapEntryCount = static_cast<std::uint32_t>(entries_.size());
@@ -25,7 +26,8 @@ UniqueShaderModule create_shader_module(const Context& ctx, std::span<const std:
   info.codeSize = spirv.size_bytes();
   info.pCode = spirv.data();
   VkShaderModule module = VK_NULL_HANDLE;
-  VKBTF_VK_CHECK(vkCreateShaderModule(ctx.device(), &info, nullptr, &module), "shader '" << debug_name << "': cannot create");
+  VKBTF_VK_CHECK(vkCreateShaderModule(ctx.device(), &info, nullptr, &module),
+                 "shader '" << debug_name << "': cannot create");
   ctx.set_debug_name(module, VK_OBJECT_TYPE_SHADER_MODULE, debug_name);
   return UniqueShaderModule(ctx.device(), module);
 }
@@ -42,7 +44,8 @@ UniquePipelineLayout create_pipeline_layout(const Context& ctx, VkDescriptorSetL
   info.pushConstantRangeCount = push_size > 0 ? 1 : 0;
   info.pPushConstantRanges = &range;
   VkPipelineLayout layout = VK_NULL_HANDLE;
-  VKBTF_VK_CHECK(vkCreatePipelineLayout(ctx.device(), &info, nullptr, &layout), "Vulkan: cannot create a pipeline layout");
+  VKBTF_VK_CHECK(vkCreatePipelineLayout(ctx.device(), &info, nullptr, &layout),
+                 "Vulkan: cannot create a pipeline layout");
   return UniquePipelineLayout(ctx.device(), layout);
 }
 

@@ -41,7 +41,8 @@ std::string PipelineCache::header_problem(const Context& ctx, std::span<const st
   if (b.size() < kHeaderBytes) return "shorter than a pipeline-cache header";
   const std::uint32_t length = read_u32(b, 0), version = read_u32(b, 4);
   if (length < kHeaderBytes || length > b.size()) return "header length " + std::to_string(length) + " is invalid";
-  if (version != VK_PIPELINE_CACHE_HEADER_VERSION_ONE) return "header version " + std::to_string(version) + " is unknown";
+  if (version != VK_PIPELINE_CACHE_HEADER_VERSION_ONE)
+    return "header version " + std::to_string(version) + " is unknown";
   const VkPhysicalDeviceProperties& p = ctx.properties();
   if (read_u32(b, 8) != p.vendorID || read_u32(b, 12) != p.deviceID) return "written for another device";
   if (std::memcmp(b.data() + 16, p.pipelineCacheUUID, VK_UUID_SIZE) != 0)

@@ -27,18 +27,37 @@ namespace {
 
 // Bytes of the known fixed-layout attribute types as OpenEXR 3.1 reads them.
 const std::map<std::string, std::uint64_t>& fixed_sizes() {
-  static const std::map<std::string, std::uint64_t> sizes = {
-      {"box2i", 16},  {"box2f", 16}, {"chromaticities", 32}, {"compression", 1}, {"deepImageState", 1},
-      {"double", 8},  {"envmap", 1}, {"float", 4},           {"int", 4},         {"keycode", 28},
-      {"lineOrder", 1}, {"m33d", 72}, {"m33f", 36},          {"m44d", 128},      {"m44f", 64},
-      {"rational", 8}, {"tiledesc", 9}, {"timecode", 8},     {"v2d", 16},        {"v2f", 8},
-      {"v2i", 8},     {"v3d", 24},   {"v3f", 12},            {"v3i", 12}};
+  static const std::map<std::string, std::uint64_t> sizes = {{"box2i", 16},
+                                                             {"box2f", 16},
+                                                             {"chromaticities", 32},
+                                                             {"compression", 1},
+                                                             {"deepImageState", 1},
+                                                             {"double", 8},
+                                                             {"envmap", 1},
+                                                             {"float", 4},
+                                                             {"int", 4},
+                                                             {"keycode", 28},
+                                                             {"lineOrder", 1},
+                                                             {"m33d", 72},
+                                                             {"m33f", 36},
+                                                             {"m44d", 128},
+                                                             {"m44f", 64},
+                                                             {"rational", 8},
+                                                             {"tiledesc", 9},
+                                                             {"timecode", 8},
+                                                             {"v2d", 16},
+                                                             {"v2f", 8},
+                                                             {"v2i", 8},
+                                                             {"v3d", 24},
+                                                             {"v3f", 12},
+                                                             {"v3i", 12}};
   return sizes;
 }
 
 class HeaderWalk {
  public:
-  HeaderWalk(const fs::path& path, std::uintmax_t file_size) : path_(path), size_(file_size), f_(path, std::ios::binary) {}
+  HeaderWalk(const fs::path& path, std::uintmax_t file_size)
+      : path_(path), size_(file_size), f_(path, std::ios::binary) {}
 
   void run() {
     char head[8];
@@ -48,7 +67,8 @@ class HeaderWalk {
     std::memcpy(&magic, head, 4);
     std::memcpy(&flags, head + 4, 4);
     if (magic != 20000630u) throw file_error(path_, "not an OpenEXR file (no OpenEXR signature)");
-    if ((flags & 0xffu) != 2u) throw file_error(path_, "unsupported OpenEXR version " + std::to_string(flags & 0xffu) + " (2 expected)");
+    if ((flags & 0xffu) != 2u)
+      throw file_error(path_, "unsupported OpenEXR version " + std::to_string(flags & 0xffu) + " (2 expected)");
     const bool multipart = (flags & 0x1000u) != 0;
     bool header_has_attributes = false;
     for (;;) {
@@ -73,7 +93,9 @@ class HeaderWalk {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& problem) const { throw file_error(path_, "corrupt OpenEXR header (" + problem + ")"); }
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw file_error(path_, "corrupt OpenEXR header (" + problem + ")");
+  }
   [[nodiscard]] std::uint64_t remaining() const { return size_ - std::min<std::uint64_t>(offset_, size_); }
 
   void read(void* out, std::uint64_t n) {

@@ -26,7 +26,8 @@ namespace vkbtf {
 
 Image read_exr_file(const fs::path& path) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw file_error(path, fs::exists(path, ec) ? "is not a regular file" : "no such file");
+  if (!fs::is_regular_file(path, ec))
+    throw file_error(path, fs::exists(path, ec) ? "is not a regular file" : "no such file");
   Image img;
   bool xyz = false;
   try {
@@ -108,9 +109,11 @@ void write_exr_file(const fs::path& path, const Image& image, bool half) {
       for (std::size_t i = 0; i < halves.size(); ++i) halves[i] = Imath::half(image.rgb[i]);
     }
     const std::size_t elem = half ? sizeof(Imath::half) : sizeof(float);
-    char* base = half ? reinterpret_cast<char*>(halves.data()) : reinterpret_cast<char*>(const_cast<float*>(image.rgb.data()));
+    char* base =
+        half ? reinterpret_cast<char*>(halves.data()) : reinterpret_cast<char*>(const_cast<float*>(image.rgb.data()));
     for (int c = 0; c < 3; ++c)
-      fb.insert(names[c], Imf::Slice(type, base + c * elem, 3 * elem, 3 * elem * static_cast<std::size_t>(image.width)));
+      fb.insert(names[c],
+                Imf::Slice(type, base + c * elem, 3 * elem, 3 * elem * static_cast<std::size_t>(image.width)));
     if (!image.alpha.empty())
       fb.insert("A", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(image.alpha.data())),
                                 sizeof(float), sizeof(float) * static_cast<std::size_t>(image.width)));

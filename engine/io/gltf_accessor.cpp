@@ -25,7 +25,8 @@ void convert(const uint8_t* src, std::size_t count, std::size_t stride, int comp
       return;
     }
   }
-  const double scale = normalized && std::is_integral_v<T> ? 1.0 / static_cast<double>(std::numeric_limits<T>::max()) : 1.0;
+  const double scale =
+      normalized && std::is_integral_v<T> ? 1.0 / static_cast<double>(std::numeric_limits<T>::max()) : 1.0;
   for (std::size_t i = 0; i < count; ++i) {
     const uint8_t* p = src + i * stride;
     for (std::size_t c = 0; c < n; ++c) {
@@ -101,7 +102,8 @@ std::vector<uint8_t> packed_elements(Document& d, const AccessorInfo& a) {
   const json* sparse = field(d, acc, a.where, "sparse", Kind::Object);
   if (!sparse) return out;
   const std::string sw = a.where + ".sparse";
-  const auto n = static_cast<std::size_t>(int_field(d, *sparse, sw, "count", 0, 1, static_cast<int64_t>(a.count), true));
+  const auto n =
+      static_cast<std::size_t>(int_field(d, *sparse, sw, "count", 0, 1, static_cast<int64_t>(a.count), true));
   const json* idx = field(d, *sparse, sw, "indices", Kind::Object, true);
   const json* val = field(d, *sparse, sw, "values", Kind::Object, true);
   const std::string iw = sw + ".indices", vw = sw + ".values";
@@ -109,18 +111,22 @@ std::vector<uint8_t> packed_elements(Document& d, const AccessorInfo& a) {
   if (itype != kUnsignedByte && itype != kUnsignedShort && itype != kUnsignedInt)
     d.fail(iw + ".componentType: " + std::to_string(itype) + " is not an unsigned integer type");
   std::size_t istride = 0, vstride = 0;
-  const uint8_t* ip = checked_range(d, index_field(d, *idx, iw, "bufferView", "bufferViews", true),
-                                    static_cast<std::size_t>(int_field(d, *idx, iw, "byteOffset", 0, 0, int64_t{1} << 40)),
-                                    n, component_size(itype), iw, &istride);
+  const uint8_t* ip =
+      checked_range(d, index_field(d, *idx, iw, "bufferView", "bufferViews", true),
+                    static_cast<std::size_t>(int_field(d, *idx, iw, "byteOffset", 0, 0, int64_t{1} << 40)), n,
+                    component_size(itype), iw, &istride);
   istride = component_size(itype);  // sparse index and value data are tightly packed
-  const uint8_t* vp = checked_range(d, index_field(d, *val, vw, "bufferView", "bufferViews", true),
-                                    static_cast<std::size_t>(int_field(d, *val, vw, "byteOffset", 0, 0, int64_t{1} << 40)),
-                                    n, elem, vw, &vstride);
+  const uint8_t* vp = checked_range(
+      d, index_field(d, *val, vw, "bufferView", "bufferViews", true),
+      static_cast<std::size_t>(int_field(d, *val, vw, "byteOffset", 0, 0, int64_t{1} << 40)), n, elem, vw, &vstride);
   for (std::size_t k = 0; k < n; ++k) {
     uint32_t i = 0;
     if (itype == kUnsignedByte) i = ip[k];
-    else if (itype == kUnsignedShort) { uint16_t s; std::memcpy(&s, ip + 2 * k, 2); i = s; }
-    else std::memcpy(&i, ip + 4 * k, 4);
+    else if (itype == kUnsignedShort) {
+      uint16_t s;
+      std::memcpy(&s, ip + 2 * k, 2);
+      i = s;
+    } else std::memcpy(&i, ip + 4 * k, 4);
     if (i >= a.count)
       d.fail(iw + ": sparse index " + std::to_string(i) + " at position " + std::to_string(k) + " is out of range (" +
              std::to_string(a.count) + " elements)");
@@ -179,7 +185,8 @@ ViewBytes view_bytes(Document& d, int view, const std::string& where) {
            "], a meshopt fallback buffer that holds no data");
   if (offset > data.size() || length > data.size() - offset)
     d.fail(where + ": " + vw + " (" + std::to_string(length) + " bytes at " + std::to_string(offset) +
-           ") runs past the end of buffers[" + std::to_string(buffer) + "] (" + std::to_string(data.size()) + " bytes)");
+           ") runs past the end of buffers[" + std::to_string(buffer) + "] (" + std::to_string(data.size()) +
+           " bytes)");
   out.bytes = std::span<const uint8_t>(data.data() + offset, length);
   return out;
 }
@@ -225,14 +232,18 @@ std::vector<float> read_floats(Document& d, const AccessorInfo& a, const std::st
 }
 
 std::vector<uint32_t> read_uints(Document& d, const AccessorInfo& a, const std::string& what) {
-  if (a.components != 1 || (a.component_type != kUnsignedByte && a.component_type != kUnsignedShort &&
-                            a.component_type != kUnsignedInt))
+  if (a.components != 1 ||
+      (a.component_type != kUnsignedByte && a.component_type != kUnsignedShort && a.component_type != kUnsignedInt))
     d.fail(what + " (" + a.where + ") is not a scalar of unsigned integers");
   const std::vector<uint8_t> packed = packed_elements(d, a);
   std::vector<uint32_t> out(a.count);
   if (a.component_type == kUnsignedInt) std::memcpy(out.data(), packed.data(), packed.size());
   else if (a.component_type == kUnsignedShort)
-    for (std::size_t i = 0; i < a.count; ++i) { uint16_t s; std::memcpy(&s, packed.data() + 2 * i, 2); out[i] = s; }
+    for (std::size_t i = 0; i < a.count; ++i) {
+      uint16_t s;
+      std::memcpy(&s, packed.data() + 2 * i, 2);
+      out[i] = s;
+    }
   else
     for (std::size_t i = 0; i < a.count; ++i) out[i] = packed[i];
   return out;

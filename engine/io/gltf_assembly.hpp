@@ -27,8 +27,8 @@ struct MorphWeights {
 struct Assembly {
   Mesh mesh;
   std::vector<char> keep_tangent;  // per vertex: tangent xyz from the file
-  std::size_t skipped = 0;          // point and line primitives
-  std::size_t box_mapped = 0;       // triangles given the box mapping
+  std::size_t skipped = 0;         // point and line primitives
+  std::size_t box_mapped = 0;      // triangles given the box mapping
 };
 
 void add_primitive(Document& d, const json& primitive, const std::string& where, const Placement& placement,

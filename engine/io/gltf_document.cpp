@@ -57,7 +57,9 @@ std::vector<uint8_t> read_file(const std::filesystem::path& path, const std::str
   return bytes;
 }
 
-uint32_t le32(const uint8_t* p) { return uint32_t{p[0]} | uint32_t{p[1]} << 8 | uint32_t{p[2]} << 16 | uint32_t{p[3]} << 24; }
+uint32_t le32(const uint8_t* p) {
+  return uint32_t{p[0]} | uint32_t{p[1]} << 8 | uint32_t{p[2]} << 16 | uint32_t{p[3]} << 24;
+}
 
 int base64_value(char c) {
   if (c >= 'A' && c <= 'Z') return c - 'A';
@@ -160,12 +162,14 @@ const json& Document::array(const char* key) const {
 const json& Document::element(const char* key, std::size_t i) const {
   const json& a = array(key);
   if (i >= a.size())
-    fail(std::string(key) + "[" + std::to_string(i) + "] does not exist (" + std::to_string(a.size()) + " " + key + ")");
+    fail(std::string(key) + "[" + std::to_string(i) + "] does not exist (" + std::to_string(a.size()) + " " + key +
+         ")");
   if (!a[i].is_object()) fail(std::string(key) + "[" + std::to_string(i) + "]: expected an object");
   return a[i];
 }
 
-const json* field(const Document& d, const json& obj, const std::string& where, const char* key, Kind kind, bool required) {
+const json* field(const Document& d, const json& obj, const std::string& where, const char* key, Kind kind,
+                  bool required) {
   const auto it = obj.find(key);
   if (it == obj.end()) {
     if (required) d.fail(join(where, key) + " is missing");
@@ -181,7 +185,8 @@ int64_t int_field(const Document& d, const json& obj, const std::string& where, 
   if (!v) return fallback;
   const double x = v->get<double>();
   if (x < static_cast<double>(lo) || x > static_cast<double>(hi))
-    d.fail(join(where, key) + ": " + v->dump() + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    d.fail(join(where, key) + ": " + v->dump() + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
+           "]");
   return static_cast<int64_t>(x);
 }
 
@@ -192,7 +197,8 @@ int index_field(const Document& d, const json& obj, const std::string& where, co
   const double x = v->get<double>();
   const std::size_t n = d.array(target).size();
   if (x < 0 || x >= static_cast<double>(n))
-    d.fail(join(where, key) + ": " + target + "[" + v->dump() + "] does not exist (" + std::to_string(n) + " " + target + ")");
+    d.fail(join(where, key) + ": " + target + "[" + v->dump() + "] does not exist (" + std::to_string(n) + " " +
+           target + ")");
   return static_cast<int>(x);
 }
 

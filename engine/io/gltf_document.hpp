@@ -23,7 +23,7 @@ inline constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsigne
 struct Document {
   std::filesystem::path path;
   json root;
-  std::vector<std::vector<uint8_t>> buffers;         // each buffer's bytes (empty: a meshopt fallback)
+  std::vector<std::vector<uint8_t>> buffers;                       // each buffer's bytes (empty: a meshopt fallback)
   std::vector<std::optional<std::vector<uint8_t>>> decoded_views;  // meshopt-decoded buffer views
 
   [[noreturn]] void fail(const std::string& problem) const;
@@ -42,14 +42,15 @@ struct Document {
 // optional fields give the default; present fields of the wrong type or range are errors naming
 // "where.key".
 enum class Kind { Object, Array, String, Number, Integer, Boolean };
-[[nodiscard]] const json* field(const Document& d, const json& obj, const std::string& where, const char* key, Kind kind,
-                                bool required = false);
+[[nodiscard]] const json* field(const Document& d, const json& obj, const std::string& where, const char* key,
+                                Kind kind, bool required = false);
 [[nodiscard]] int64_t int_field(const Document& d, const json& obj, const std::string& where, const char* key,
                                 int64_t fallback, int64_t lo, int64_t hi, bool required = false);
 // An index into the top-level array `target` (-1 when absent and optional).
 [[nodiscard]] int index_field(const Document& d, const json& obj, const std::string& where, const char* key,
                               const char* target, bool required = false);
-[[nodiscard]] bool bool_field(const Document& d, const json& obj, const std::string& where, const char* key, bool fallback);
+[[nodiscard]] bool bool_field(const Document& d, const json& obj, const std::string& where, const char* key,
+                              bool fallback);
 // `count` finite numbers (any count when 0); empty when absent.
 [[nodiscard]] std::vector<double> numbers_field(const Document& d, const json& obj, const std::string& where,
                                                 const char* key, std::size_t count);

@@ -16,7 +16,7 @@ struct DracoAttribute {
 
 struct DracoPrimitive {
   std::size_t vertices = 0;
-  std::vector<uint32_t> indices;  // triangle list
+  std::vector<uint32_t> indices;                     // triangle list
   std::map<std::string, DracoAttribute> attributes;  // by glTF semantic
 };
 

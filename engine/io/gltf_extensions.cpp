@@ -37,7 +37,8 @@ void check_required_extensions(const Document& d, const MeshLoadOptions& options
   if (!required) return;
   for (std::size_t i = 0; i < required->size(); ++i) {
     const json& e = (*required)[i];
-    if (!e.is_string()) d.fail("extensionsRequired[" + std::to_string(i) + "]: expected a string, found " + e.type_name());
+    if (!e.is_string())
+      d.fail("extensionsRequired[" + std::to_string(i) + "]: expected a string, found " + e.type_name());
     const std::string name = e.get<std::string>();
     if (name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression" || name == "KHR_mesh_quantization")
       continue;
@@ -49,8 +50,9 @@ void check_required_extensions(const Document& d, const MeshLoadOptions& options
       continue;
     }
     if (name == "KHR_meshopt_compression")
-      d.fail("the file requires KHR_meshopt_compression, which this build's meshoptimizer (0.18) predates; "
-             "EXT_meshopt_compression is supported");
+      d.fail(
+          "the file requires KHR_meshopt_compression, which this build's meshoptimizer (0.18) predates; "
+          "EXT_meshopt_compression is supported");
     d.fail("the file requires the extension " + name +
            ", which vkbtf does not support (supported: KHR_draco_mesh_compression, EXT_meshopt_compression, "
            "KHR_mesh_quantization, and texture- or material-only extensions, which are ignored)");

@@ -36,7 +36,8 @@ class SceneReader {
         const auto ci = static_cast<std::size_t>(child.get<int64_t>());
         if (ci == i) d.fail(cw + ": the node is its own child (the node hierarchy has a cycle)");
         if (parent_[ci] >= 0)
-          d.fail(cw + ": nodes[" + std::to_string(ci) + "] is already a child of nodes[" + std::to_string(parent_[ci]) + "]");
+          d.fail(cw + ": nodes[" + std::to_string(ci) + "] is already a child of nodes[" + std::to_string(parent_[ci]) +
+                 "]");
         parent_[ci] = static_cast<int>(i);
       }
     }
@@ -68,7 +69,8 @@ class SceneReader {
     Mesh& mesh = out_.mesh;
     mesh.name = d_.path.stem().string();
     if (mesh.indices.empty())
-      d_.fail("no triangles in the default scene (" + std::to_string(out_.skipped) + " point or line primitives skipped)");
+      d_.fail("no triangles in the default scene (" + std::to_string(out_.skipped) +
+              " point or line primitives skipped)");
     generate_tangents(mesh, &out_.keep_tangent);
     validate_mesh(mesh, d_.path.string());
     return std::move(mesh);
@@ -91,8 +93,9 @@ class SceneReader {
       if (!(len > 1e-6)) d_.fail(w + ".rotation: the quaternion has zero length");
       m = m * glm::mat4_cast(q / len);
     }
-    if (!s.empty()) m = m * glm::dmat4(glm::dvec4(s[0], 0, 0, 0), glm::dvec4(0, s[1], 0, 0), glm::dvec4(0, 0, s[2], 0),
-                                       glm::dvec4(0, 0, 0, 1));
+    if (!s.empty())
+      m = m * glm::dmat4(glm::dvec4(s[0], 0, 0, 0), glm::dvec4(0, s[1], 0, 0), glm::dvec4(0, 0, s[2], 0),
+                         glm::dvec4(0, 0, 0, 1));
     return m;
   }
 
@@ -169,7 +172,8 @@ class SceneReader {
     }
     for (std::size_t j = 0; j < joints->size(); ++j) {
       const json& node = (*joints)[j];
-      if (!node.is_number_integer() || node.get<int64_t>() < 0 || node.get<int64_t>() >= static_cast<int64_t>(parent_.size()))
+      if (!node.is_number_integer() || node.get<int64_t>() < 0 ||
+          node.get<int64_t>() >= static_cast<int64_t>(parent_.size()))
         d_.fail(w + ".joints[" + std::to_string(j) + "]: " + node.dump() + " is not a node index");
       glm::dmat4 ib(1.0);
       if (!inverse_bind.empty()) ib = glm::dmat4(glm::make_mat4(inverse_bind.data() + 16 * j));

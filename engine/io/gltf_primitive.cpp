@@ -59,9 +59,11 @@ class PrimitiveReader {
                 std::to_string(draco_->vertices) + " vertices");
       values.resize(draco_->vertices * static_cast<std::size_t>(comps));
       const std::size_t elem = component_size(da->component_type) * static_cast<std::size_t>(comps);
-      convert_components(da->bytes.data(), draco_->vertices, elem, da->component_type, comps, a.normalized, values.data());
+      convert_components(da->bytes.data(), draco_->vertices, elem, da->component_type, comps, a.normalized,
+                         values.data());
       for (std::size_t i = 0; i < values.size(); ++i)
-        if (!std::isfinite(values[i])) d_.fail(what + ": decoded element " + std::to_string(i / comps) + " is NaN or infinite");
+        if (!std::isfinite(values[i]))
+          d_.fail(what + ": decoded element " + std::to_string(i / comps) + " is NaN or infinite");
     } else {
       values = read_floats(d_, a, what);
     }
@@ -120,8 +122,9 @@ std::vector<uint32_t> triangulate(const Document& d, std::vector<uint32_t> raw, 
   return out;
 }
 
-glm::dmat4 skin_matrix(const Document& d, const std::vector<glm::dmat4>& joints, const std::vector<std::vector<float>>& j,
-                       const std::vector<std::vector<float>>& w, std::size_t v, const std::string& where) {
+glm::dmat4 skin_matrix(const Document& d, const std::vector<glm::dmat4>& joints,
+                       const std::vector<std::vector<float>>& j, const std::vector<std::vector<float>>& w,
+                       std::size_t v, const std::string& where) {
   glm::dmat4 m(0.0);
   double total = 0;
   for (std::size_t s = 0; s < j.size(); ++s)
@@ -140,7 +143,8 @@ glm::dmat4 skin_matrix(const Document& d, const std::vector<glm::dmat4>& joints,
 
 }  // namespace
 
-std::vector<glm::vec3> angle_weighted_normals(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices) {
+std::vector<glm::vec3> angle_weighted_normals(const std::vector<glm::vec3>& positions,
+                                              const std::vector<uint32_t>& indices) {
   std::vector<glm::dvec3> acc(positions.size(), glm::dvec3(0));
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     const uint32_t i[3] = {indices[t], indices[t + 1], indices[t + 2]};
@@ -210,7 +214,8 @@ void add_primitive(Document& d, const json& prim, const std::string& where, cons
       auto j = r.attribute("JOINTS_" + std::to_string(s), 4, kJointFormats, n);
       auto w = r.attribute("WEIGHTS_" + std::to_string(s), 4, kWeightFormats, n);
       if (!j && !w) break;
-      if (!j || !w) d.fail(where + ": JOINTS_" + std::to_string(s) + " and WEIGHTS_" + std::to_string(s) + " come in pairs");
+      if (!j || !w)
+        d.fail(where + ": JOINTS_" + std::to_string(s) + " and WEIGHTS_" + std::to_string(s) + " come in pairs");
       joints.push_back(std::move(*j));
       weights.push_back(std::move(*w));
     }

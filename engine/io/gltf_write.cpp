@@ -53,7 +53,8 @@ void write_glb(const Mesh& mesh, const std::filesystem::path& path, const GlbNod
                     {"buffers", {{{"byteLength", bin.size()}}}}};
   std::string text = doc.dump();
   while (text.size() % 4) text += ' ';
-  VKBTF_CHECK(12 + 8 + text.size() + 8 + bin.size() < (uint64_t{1} << 32), path.string() << ": the mesh is too large for a .glb");
+  VKBTF_CHECK(12 + 8 + text.size() + 8 + bin.size() < (uint64_t{1} << 32), path.string()
+                                                                               << ": the mesh is too large for a .glb");
   std::vector<uint8_t> out;
   out.reserve(28 + text.size() + bin.size());
   auto u32 = [&](std::size_t v) {

@@ -24,7 +24,8 @@ void check_plausible_size(const fs::path& path, const char* format, long long wi
   const long double raw = static_cast<long double>(width) * height * 3;
   if (raw > static_cast<long double>(file_bytes) * max_ratio + 65536.0L)
     throw file_error(path, std::string("truncated or corrupt (") + format + " of " + std::to_string(file_bytes) +
-                               " bytes cannot hold " + std::to_string(width) + "x" + std::to_string(height) + " texels)");
+                               " bytes cannot hold " + std::to_string(width) + "x" + std::to_string(height) +
+                               " texels)");
 }
 
 std::vector<std::uint8_t> read_whole_file(const fs::path& path) {

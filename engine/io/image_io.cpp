@@ -53,7 +53,8 @@ void check_jpeg_huffman_tables(const fs::path& path, const std::vector<std::uint
       for (std::size_t t = i + 4; left > 0 && t + 1 < b.size();) {
         std::size_t codes = 0;
         for (std::size_t k = 1; k <= 16 && t + k < b.size(); ++k) codes += b[t + k];
-        if (codes > 256) throw file_error(path, "corrupt JPEG (a Huffman table declares " + std::to_string(codes) + " codes)");
+        if (codes > 256)
+          throw file_error(path, "corrupt JPEG (a Huffman table declares " + std::to_string(codes) + " codes)");
         t += 17 + codes;
         left -= static_cast<long>(17 + codes);
       }

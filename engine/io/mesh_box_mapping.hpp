@@ -21,9 +21,9 @@ namespace vkbtf {
 [[nodiscard]] glm::vec2 box_uv(glm::vec3 position, int face);
 
 struct BoxMapping {
-  std::vector<uint32_t> source;  // new vertex -> the input vertex it copies
-  std::vector<glm::vec2> uvs;    // per new vertex
-  std::vector<uint32_t> indices;  // the triangles over the new vertices, same order and winding
+  std::vector<uint32_t> source;                 // new vertex -> the input vertex it copies
+  std::vector<glm::vec2> uvs;                   // per new vertex
+  std::vector<uint32_t> indices;                // the triangles over the new vertices, same order and winding
   std::array<std::size_t, 6> face_triangles{};  // triangles per box face
 };
 

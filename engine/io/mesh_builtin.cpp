@@ -76,13 +76,12 @@ glm::dvec3 numeric_normal(const Surface& p, double s, double t) {
 }
 
 Mesh plane(int n) {
-  return grid_mesh("builtin:plane", n, n, 1, 1, [](double s, double t) { return glm::dvec3(2 * s - 1, 0, 2 * t - 1); },
-                   [](double, double) { return glm::dvec3(0, 1, 0); });
+  return grid_mesh(
+      "builtin:plane", n, n, 1, 1, [](double s, double t) { return glm::dvec3(2 * s - 1, 0, 2 * t - 1); },
+      [](double, double) { return glm::dvec3(0, 1, 0); });
 }
 
-Mesh sphere(int n) {
-  return grid_mesh("builtin:sphere", n, std::max(2, n / 2), 2, 1, sphere_dir, sphere_dir);
-}
+Mesh sphere(int n) { return grid_mesh("builtin:sphere", n, std::max(2, n / 2), 2, 1, sphere_dir, sphere_dir); }
 
 Mesh torus(int n) {
   constexpr double R = 1.0, r = 1.0 / 3.0;
@@ -132,13 +131,13 @@ Mesh bunny(int n) {
     return Blob{c, a, amp, wa, wb};
   };
   const Blob blobs[] = {
-      blob({0.8, 0.5, 0.0}, {0, 1, 0}, 0.45, 0.40, 0.40),      // head
+      blob({0.8, 0.5, 0.0}, {0, 1, 0}, 0.45, 0.40, 0.40),     // head
       blob({0.30, 0.9, 0.30}, {1, 0, 0}, 0.85, 0.17, 0.085),  // ears: wide front to back, thin
       blob({0.30, 0.9, -0.30}, {1, 0, 0}, 0.85, 0.17, 0.085),
-      blob({0.95, 0.2, 0.28}, {0, 1, 0}, 0.10, 0.25, 0.25),    // cheeks
+      blob({0.95, 0.2, 0.28}, {0, 1, 0}, 0.10, 0.25, 0.25),  // cheeks
       blob({0.95, 0.2, -0.28}, {0, 1, 0}, 0.10, 0.25, 0.25),
-      blob({-1.0, 0.2, 0.0}, {0, 1, 0}, 0.20, 0.22, 0.22),     // tail
-      blob({0.2, -1.0, 0.0}, {1, 0, 0}, -0.12, 0.60, 0.60),    // flattened underside
+      blob({-1.0, 0.2, 0.0}, {0, 1, 0}, 0.20, 0.22, 0.22),   // tail
+      blob({0.2, -1.0, 0.0}, {1, 0, 0}, -0.12, 0.60, 0.60),  // flattened underside
   };
   auto position = [blobs](double s, double t) {
     const glm::dvec3 w = sphere_dir(s, t);
@@ -185,8 +184,9 @@ Mesh make_builtin_mesh(const std::string& spec, int detail) {
     if (i.name == name) info = &i;
   VKBTF_CHECK(info, source << ": unknown built-in mesh (expected plane, sphere, torus, knot or bunny)");
   if (detail == 0) detail = info->default_detail;
-  VKBTF_CHECK(detail >= info->min_detail && detail <= info->max_detail,
-              source << ": detail " << detail << " is outside [" << info->min_detail << ", " << info->max_detail << "]");
+  VKBTF_CHECK(detail >= info->min_detail && detail <= info->max_detail, source << ": detail " << detail
+                                                                               << " is outside [" << info->min_detail
+                                                                               << ", " << info->max_detail << "]");
   if (name == "plane") return plane(detail);
   if (name == "sphere") return sphere(detail);
   if (name == "torus") return torus(detail);

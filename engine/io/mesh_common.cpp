@@ -17,14 +17,16 @@ bool finite(glm::vec4 v) { return finite(glm::vec3(v)) && std::isfinite(v.w); }
 void validate_mesh(const Mesh& m, const std::string& source) {
   const std::size_t n = m.positions.size();
   VKBTF_CHECK(n > 0, source << ": mesh has no vertices");
-  VKBTF_CHECK(m.normals.size() == n, source << ": mesh has " << m.normals.size() << " normals for " << n << " vertices");
+  VKBTF_CHECK(m.normals.size() == n,
+              source << ": mesh has " << m.normals.size() << " normals for " << n << " vertices");
   VKBTF_CHECK(m.uvs.size() == n, source << ": mesh has " << m.uvs.size() << " UVs for " << n << " vertices");
-  VKBTF_CHECK(m.tangents.size() == n, source << ": mesh has " << m.tangents.size() << " tangents for " << n << " vertices");
+  VKBTF_CHECK(m.tangents.size() == n,
+              source << ": mesh has " << m.tangents.size() << " tangents for " << n << " vertices");
   VKBTF_CHECK(!m.indices.empty() && m.indices.size() % 3 == 0,
               source << ": mesh index count " << m.indices.size() << " is not a non-zero multiple of 3");
   for (std::size_t i = 0; i < m.indices.size(); ++i)
-    VKBTF_CHECK(m.indices[i] < n, source << ": index " << m.indices[i] << " at position " << i
-                                         << " is out of range (" << n << " vertices)");
+    VKBTF_CHECK(m.indices[i] < n, source << ": index " << m.indices[i] << " at position " << i << " is out of range ("
+                                         << n << " vertices)");
   for (std::size_t i = 0; i < n; ++i)
     VKBTF_CHECK(finite(m.positions[i]) && finite(m.normals[i]) && finite(m.uvs[i]) && finite(m.tangents[i]),
                 source << ": vertex " << i << " has a NaN or infinite attribute");

@@ -67,7 +67,8 @@ Mesh make_vase_mesh(int around, int along) {
       const glm::dvec3 dir(std::cos(a), 0, -std::sin(a));
       m.positions.push_back(glm::vec3(dir * ring[jj].x + glm::dvec3(0, ring[jj].y, 0)));
       m.normals.push_back(glm::vec3(glm::normalize(dir * n2.x + glm::dvec3(0, n2.y, 0))));
-      m.uvs.push_back({static_cast<float>(a * kBelly), static_cast<float>(total * (1.0 - static_cast<double>(j) / along))});
+      m.uvs.push_back(
+          {static_cast<float>(a * kBelly), static_cast<float>(total * (1.0 - static_cast<double>(j) / along))});
     }
   }
   auto id = [&](int i, int j) { return static_cast<uint32_t>(j * (around + 1) + i); };

@@ -99,8 +99,7 @@ bool write_png_rows(png_structp png, png_infop info, const PngWriteJob* job) {
   const int filters = job->zlib_level <= 1 ? PNG_FILTER_NONE : job->zlib_level <= 3 ? PNG_FILTER_SUB : PNG_ALL_FILTERS;
   png_set_filter(png, PNG_FILTER_TYPE_BASE, filters);
   png_set_IHDR(png, info, job->width, job->height, job->bits, job->alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(png, info);
   if (job->bits == 16) png_set_swap(png);
@@ -200,8 +199,13 @@ void write_png_file(const fs::path& path, const Image& image, int bits, int zlib
     png_destroy_write_struct(&png, &info);
     throw file_error(path, std::string("cannot create the file (") + std::strerror(errno) + ")");
   }
-  PngWriteJob job{f, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), bits, zlib_level,
-                  rows.data(), channels == 4};
+  PngWriteJob job{f,
+                  static_cast<png_uint_32>(image.width),
+                  static_cast<png_uint_32>(image.height),
+                  bits,
+                  zlib_level,
+                  rows.data(),
+                  channels == 4};
   const bool ok = write_png_rows(png, info, &job);
   png_destroy_write_struct(&png, &info);
   const bool io_ok = std::ferror(f) == 0;

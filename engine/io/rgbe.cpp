@@ -20,7 +20,7 @@ namespace vkbtf {
 namespace {
 
 struct Axis {
-  char name = 0;   // 'X' or 'Y'
+  char name = 0;  // 'X' or 'Y'
   bool plus = false;
   long count = 0;
 };

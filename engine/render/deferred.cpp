@@ -54,9 +54,9 @@ std::span<const std::uint32_t> geometry_shader(std::uint32_t layers) {
 DeferredRenderer::DeferredRenderer(const gpu::Context& ctx, const DeferredOptions& options)
     : ctx_(&ctx), options_(options) {
   const std::string dev = ctx.device_name();
-  VKBTF_CHECK(options.max_lights >= 1 && options.max_lights <= VKBTF_RENDER_MAX_LIGHTS,
-              "deferred BTF renderer: max_lights " << options.max_lights << " is outside 1 .. "
-                                                   << VKBTF_RENDER_MAX_LIGHTS);
+  VKBTF_CHECK(
+      options.max_lights >= 1 && options.max_lights <= VKBTF_RENDER_MAX_LIGHTS,
+      "deferred BTF renderer: max_lights " << options.max_lights << " is outside 1 .. " << VKBTF_RENDER_MAX_LIGHTS);
   VKBTF_CHECK(options.draws_per_frame >= 1 && options.draws_per_frame <= 255,
               "deferred BTF renderer: draws_per_frame " << options.draws_per_frame << " is outside 1 .. 255");
   const std::uint32_t max_size = ctx.limits().maxImageDimension2D;
@@ -65,8 +65,9 @@ DeferredRenderer::DeferredRenderer(const gpu::Context& ctx, const DeferredOption
                                              << max_size << " (maxImageDimension2D of " << dev << ")");
   const VkFormat ds_format = choose_depth_stencil(ctx);
   Renderer::check_device(ctx, options.color_format, ds_format);
-  VKBTF_CHECK(optimal_has(ctx, kGBufferFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT),
-              dev << ": deferred BTF shading needs RGBA32F colour attachments that can be sampled (its G-buffer)");
+  VKBTF_CHECK(
+      optimal_has(ctx, kGBufferFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT),
+      dev << ": deferred BTF shading needs RGBA32F colour attachments that can be sampled (its G-buffer)");
   gbuffer_layers_ = VKBTF_GBUFFER_LAYERS_FOR(options.max_lights);
   VKBTF_CHECK(gbuffer_layers_ <= ctx.limits().maxColorAttachments,
               dev << ": " << gbuffer_layers_ << " colour attachments needed for " << options.max_lights
@@ -97,10 +98,10 @@ DeferredRenderer::DeferredRenderer(const gpu::Context& ctx, const DeferredOption
 
   gpu::GraphicsPipelineDesc resolve;
   resolve.vertex_spirv = shaders::btf_resolve_vert;
-  resolve.fragment_spirv = options.profile == DeferredOptions::Profile::Locate ? shaders::btf_resolve_profile_locate_frag
-                           : options.profile == DeferredOptions::Profile::Coefficients
-                               ? shaders::btf_resolve_profile_coefficients_frag
-                               : shaders::btf_resolve_frag;
+  resolve.fragment_spirv =
+      options.profile == DeferredOptions::Profile::Locate         ? shaders::btf_resolve_profile_locate_frag
+      : options.profile == DeferredOptions::Profile::Coefficients ? shaders::btf_resolve_profile_coefficients_frag
+                                                                  : shaders::btf_resolve_frag;
   resolve.bindings = bindings;
   resolve.color_format = options.color_format;
   resolve.depth_format = ds_format;
@@ -136,8 +137,8 @@ DeferredRenderer::DeferredRenderer(const gpu::Context& ctx, const DeferredOption
   ds.debug_name = "btf g-buffer depth-stencil";
   depth_stencil_ = gpu::Image2D(ctx, ds);
 
-  slots_ = DrawSlots(ctx, geometry_pipeline_, options.frames_in_flight, options.draws_per_frame,
-                     "btf deferred renderer");
+  slots_ =
+      DrawSlots(ctx, geometry_pipeline_, options.frames_in_flight, options.draws_per_frame, "btf deferred renderer");
 }
 
 VkDeviceSize DeferredRenderer::gbuffer_bytes() const {

@@ -21,9 +21,13 @@ using Vec3 = glm::vec<3, Real, glm::defaultp>;
 template <typename Real>
 constexpr Real inside_eps();
 template <>
-constexpr double inside_eps<double>() { return 1e-12; }
+constexpr double inside_eps<double>() {
+  return 1e-12;
+}
 template <>
-constexpr float inside_eps<float>() { return 1e-6f; }
+constexpr float inside_eps<float>() {
+  return 1e-6f;
+}
 
 template <typename Real>
 int cube_texel_index(Vec3<Real> d, int n) {
@@ -168,7 +172,8 @@ DirectionLookup::DirectionLookup(const DirectionTriangulation& tri, int face_siz
   };
   put(0, triangle_count_, hull_count_, face_size_, 0);
   for (std::size_t t = 0; t < tris.size(); ++t) {
-    for (int i = 0; i < 3; ++i) put(1 + 4 * t + i, tris[t].inv[i][0], tris[t].inv[i][1], tris[t].inv[i][2], tris[t].v[i]);
+    for (int i = 0; i < 3; ++i)
+      put(1 + 4 * t + i, tris[t].inv[i][0], tris[t].inv[i][1], tris[t].inv[i][2], tris[t].v[i]);
     double nb[3];
     for (int i = 0; i < 3; ++i)
       nb[i] = tris[t].neighbour[i] >= 0 ? tris[t].neighbour[i] : -1.0 - hull_of_edge[3 * t + i];

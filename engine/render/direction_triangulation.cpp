@@ -54,8 +54,8 @@ std::vector<std::array<int32_t, 3>> qhull_delaunay(const std::string& set_name, 
   qhT* qh = &qh_storage;
   qh_zero(qh, err_file);
   char options[] = "qhull d Qt Qbb Qc Qz";
-  const int exit_code = qh_new_qhull(qh, 2, static_cast<int>(pts.size()), coords.data(), False, options,
-                                     nullptr, err_file);
+  const int exit_code =
+      qh_new_qhull(qh, 2, static_cast<int>(pts.size()), coords.data(), False, options, nullptr, err_file);
   std::vector<std::array<int32_t, 3>> tris;
   bool bad_facet = false;
   if (exit_code == 0) {

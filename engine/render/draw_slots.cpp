@@ -32,8 +32,8 @@ gpu::SamplerDesc texel_sampler_desc() {
   return d;
 }
 
-DrawSlots::DrawSlots(const gpu::Context& ctx, const gpu::Pipeline& layout_of, std::uint32_t frames,
-                     std::uint32_t draws, const std::string& name) {
+DrawSlots::DrawSlots(const gpu::Context& ctx, const gpu::Pipeline& layout_of, std::uint32_t frames, std::uint32_t draws,
+                     const std::string& name) {
   VKBTF_CHECK(frames >= 1 && draws >= 1, name << ": frames in flight and draws per frame must be at least 1");
   const VkDeviceSize align = ctx.limits().minUniformBufferOffsetAlignment;
   stride_ = (sizeof(gpu_interface::RenderFrame) + align - 1) / align * align;
@@ -54,8 +54,8 @@ void DrawSlots::begin_frame(std::uint32_t slot) {
 gpu::DescriptorSet& DrawSlots::next(const void* frame, const MaterialGpu& m, VkSampler layer_sampler,
                                     VkSampler lookup_sampler) {
   Slot& slot = slots_[slot_];
-  VKBTF_CHECK(slot.used < slot.sets.size(), "BTF renderer: more than " << slot.sets.size()
-                                                                       << " draws in one frame (draws_per_frame)");
+  VKBTF_CHECK(slot.used < slot.sets.size(),
+              "BTF renderer: more than " << slot.sets.size() << " draws in one frame (draws_per_frame)");
   const VkDeviceSize offset = stride_ * slot.used;
   slot.uniforms.write(frame, sizeof(gpu_interface::RenderFrame), offset);
   gpu::DescriptorSet& set = slot.sets[slot.used++];

@@ -132,8 +132,8 @@ Image generate_sky(int width) {
 Image generate_studio(int width) {
   return fill_map(width, [](glm::dvec3 d) {
     glm::dvec3 v = d.y >= 0 ? glm::dvec3(0.05) : glm::dvec3(0.02);
-    v += glm::dvec3(6.0, 5.8, 5.4) * inside(d, 30, 60, 25, 45);      // key
-    v += glm::dvec3(1.2, 1.3, 1.5) * inside(d, 140, 180, 5, 30);     // fill
+    v += glm::dvec3(6.0, 5.8, 5.4) * inside(d, 30, 60, 25, 45);       // key
+    v += glm::dvec3(1.2, 1.3, 1.5) * inside(d, 140, 180, 5, 30);      // fill
     v += glm::dvec3(10.0, 10.0, 10.0) * inside(d, 275, 285, 35, 65);  // rim
     return v;
   });

@@ -14,10 +14,10 @@
 namespace vkbtf::render {
 
 struct EnvironmentLightOptions {
-  int count = 32;              // lights (at most; regions of zero power give none)
-  double intensity = 1.0;      // --env-intensity: scales the radiance
-  double rotate_deg = 0.0;     // --env-rotate: added to every column's azimuth
-  bool upper_only = false;     // only the upper half of the map (texture space: nothing below the surface lights it)
+  int count = 32;           // lights (at most; regions of zero power give none)
+  double intensity = 1.0;   // --env-intensity: scales the radiance
+  double rotate_deg = 0.0;  // --env-rotate: added to every column's azimuth
+  bool upper_only = false;  // only the upper half of the map (texture space: nothing below the surface lights it)
 };
 
 // One light of the set: world direction towards it (+Y up; the map's frame) and its RGB
@@ -29,6 +29,7 @@ struct EnvironmentLight {
 
 // The map (validated, environment.hpp) as at most options.count lights. The upper and lower
 // halves are always cut apart first (rows above and below the horizon).
-[[nodiscard]] std::vector<EnvironmentLight> environment_lights(const Image& map, const EnvironmentLightOptions& options);
+[[nodiscard]] std::vector<EnvironmentLight> environment_lights(const Image& map,
+                                                               const EnvironmentLightOptions& options);
 
 }  // namespace vkbtf::render

@@ -117,8 +117,8 @@ Image render_texture_space_lit(const gpu::Context& ctx, const MaterialGpu& mater
 Image render_texture_space_sampled(const gpu::Context& ctx, const MaterialGpu& material, const Direction& view,
                                    const std::vector<glm::dvec3>& weights, LightBlend blend) {
   const DirectionSet& set = material.light_directions().set;
-  VKBTF_CHECK(weights.size() == set.size(), material.name() << ": " << weights.size() << " weights for "
-                                                            << set.size() << " sampled lights");
+  VKBTF_CHECK(weights.size() == set.size(),
+              material.name() << ": " << weights.size() << " weights for " << set.size() << " sampled lights");
   std::vector<TangentLight> lights;
   for (std::size_t j = 0; j < set.size(); ++j)
     if (weights[j] != glm::dvec3(0.0)) lights.push_back({local_direction(set[j]), glm::vec3(weights[j])});

@@ -30,8 +30,8 @@ namespace vkbtf::render {
 // Texture space at the forced local view: each light's world direction taken in the tangent frame
 // (environment_to_tangent: the map's up is the normal), RGB intensity; lights at or below the
 // surface give nothing, as in the shader.
-[[nodiscard]] Image render_texture_space_lit(const gpu::Context& ctx, const MaterialGpu& material, const Direction& view,
-                                             std::span<const EnvironmentLight> lights,
+[[nodiscard]] Image render_texture_space_lit(const gpu::Context& ctx, const MaterialGpu& material,
+                                             const Direction& view, std::span<const EnvironmentLight> lights,
                                              LightBlend blend = LightBlend::Cosine);
 // Texture space: Σ_j weights[j] · (the render at sampled light j), one weight per light of the
 // material (environment_reference.hpp).

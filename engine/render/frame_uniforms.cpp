@@ -45,15 +45,14 @@ RenderFrame mesh_frame(const MaterialGpu& material, const DrawParams& p) {
   f.model = p.model;
   f.camera_position = glm::vec4(p.camera_position, p.camera_at_infinity ? 0.0f : 1.0f);
   for (std::size_t i = 0; i < p.lights.size(); ++i) {
-    f.light_vector[i] = glm::vec4(p.lights[i].type == LightType::Directional ? glm::normalize(p.lights[i].vector)
-                                                                             : p.lights[i].vector,
-                                  0.0f);
+    f.light_vector[i] = glm::vec4(
+        p.lights[i].type == LightType::Directional ? glm::normalize(p.lights[i].vector) : p.lights[i].vector, 0.0f);
     const float type = p.lights[i].type == LightType::Point ? float(VKBTF_LIGHT_POINT) : float(VKBTF_LIGHT_DIRECTIONAL);
     f.light_radiance[i] = glm::vec4(p.lights[i].radiance, type);
   }
   const double r = p.uv_rotate_deg * kDegToRad;
-  f.uv_transform = glm::vec4(static_cast<float>(p.uv_scale * std::cos(r)), static_cast<float>(p.uv_scale * std::sin(r)),
-                             0.0f, 0.0f);
+  f.uv_transform =
+      glm::vec4(static_cast<float>(p.uv_scale * std::cos(r)), static_cast<float>(p.uv_scale * std::sin(r)), 0.0f, 0.0f);
   f.counts = {static_cast<std::uint32_t>(p.lights.size()), VKBTF_RENDER_MODE_MESH, 0u, 0u};
   fill_material(f, material, p.light_blend);
   return f;

@@ -40,9 +40,9 @@ double framing_distance(const SceneBounds& bounds, double fov_y_deg, double aspe
 
 void fit_clip_planes(CameraParams& camera, const SceneBounds& bounds) {
   const double r = std::max(bounds.radius(), 1e-9);
-  const glm::dvec3 eye = camera.target + glm::dvec3(direction_from_azimuth_elevation(camera.azimuth_deg,
-                                                                                      camera.elevation_deg)) *
-                                             camera.distance;
+  const glm::dvec3 eye =
+      camera.target +
+      glm::dvec3(direction_from_azimuth_elevation(camera.azimuth_deg, camera.elevation_deg)) * camera.distance;
   const double d = glm::length(eye - bounds.center());
   camera.far_plane = 1.05 * (d + r);
   camera.near_plane = std::max(d - 1.05 * r, 1e-4 * camera.far_plane);

@@ -25,9 +25,9 @@ constexpr VkFormat kDepth = VK_FORMAT_D32_SFLOAT;
 
 void check_size(const gpu::Context& ctx, std::uint32_t w, std::uint32_t h) {
   const std::uint32_t max = ctx.limits().maxImageDimension2D;
-  VKBTF_CHECK(w >= 1 && h >= 1 && w <= max && h <= max,
-              "render size " << w << " x " << h << " is outside 1 .. " << max << " (maxImageDimension2D of "
-                             << ctx.device_name() << ")");
+  VKBTF_CHECK(w >= 1 && h >= 1 && w <= max && h <= max, "render size " << w << " x " << h << " is outside 1 .. " << max
+                                                                       << " (maxImageDimension2D of "
+                                                                       << ctx.device_name() << ")");
 }
 
 double process_cpu_ms() {
@@ -112,7 +112,8 @@ DeferredOptions deferred_options(const SceneParams& scene) {
   options.color_format = kColor;
   options.width = scene.width;
   options.height = scene.height;
-  options.max_lights = static_cast<std::uint32_t>(std::clamp<std::size_t>(scene.lights.size(), 1, VKBTF_RENDER_MAX_LIGHTS));
+  options.max_lights =
+      static_cast<std::uint32_t>(std::clamp<std::size_t>(scene.lights.size(), 1, VKBTF_RENDER_MAX_LIGHTS));
   options.frames_in_flight = 1;
   options.draws_per_frame = 1;
   options.nearest_mip_level = scene.nearest_mip_level;
@@ -284,10 +285,8 @@ FrameTiming time_mesh_frames(const gpu::Context& ctx, const MaterialGpu& materia
       [&](VkCommandBuffer cmd) {
         timer.begin(cmd, "frame");
         target.begin(cmd, scene.background, 1.0f);
-        if (shader == MeshShader::Plain)
-          renderer.draw_mesh_plain(cmd, material, gpu_mesh, params);
-        else
-          renderer.draw_mesh(cmd, material, gpu_mesh, params);
+        if (shader == MeshShader::Plain) renderer.draw_mesh_plain(cmd, material, gpu_mesh, params);
+        else renderer.draw_mesh(cmd, material, gpu_mesh, params);
         target.end(cmd);
         timer.end(cmd);
       },

@@ -35,7 +35,7 @@ struct SceneParams {
   LightBlend light_blend = LightBlend::Cosine;
   std::array<float, 4> background{0.0f, 0.0f, 0.0f, 1.0f};
   VkPipelineCache pipeline_cache = VK_NULL_HANDLE;  // optional, for the renderer's pipelines
-  bool nearest_mip_level = false;                    // RendererOptions::nearest_mip_level
+  bool nearest_mip_level = false;                   // RendererOptions::nearest_mip_level
   // The BTF shader's path: Deferred (default: a G-buffer pass, then the shading once per covered
   // pixel, render/deferred.hpp) or Forward (shaded while rasterising, render/renderer.hpp, the
   // path a host embeds). Same image; the deferred resolve always uses the stored mip level.

@@ -35,7 +35,8 @@ DirectionSetGpu upload_directions(const gpu::Context& ctx, const DirectionSet& s
   const auto& texels = d.lookup->geometry_texels();
   d.geometry = gpu::create_buffer_with_data(ctx, std::span<const float>(texels),
                                             VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, what + " geometry");
-  d.geometry_view = gpu::BufferView(ctx, d.geometry, VK_FORMAT_R32G32B32A32_SFLOAT, 0, VK_WHOLE_SIZE, what + " geometry");
+  d.geometry_view =
+      gpu::BufferView(ctx, d.geometry, VK_FORMAT_R32G32B32A32_SFLOAT, 0, VK_WHOLE_SIZE, what + " geometry");
   const auto n = static_cast<std::uint32_t>(d.lookup->face_size());
   gpu::ImageDesc desc;
   desc.width = desc.height = n;
@@ -102,7 +103,8 @@ MaterialGpuSize material_gpu_size(std::uint32_t width, std::uint32_t height, std
   return s;
 }
 
-void check_material_fits(const gpu::Context& ctx, const MaterialGpuSize& size, int components, const std::string& what) {
+void check_material_fits(const gpu::Context& ctx, const MaterialGpuSize& size, int components,
+                         const std::string& what) {
   const VkPhysicalDeviceLimits& lim = ctx.limits();
   const std::string device = ctx.device_name();
   VKBTF_CHECK(size.width > 0 && size.height > 0, what << ": material has no texels");
@@ -123,10 +125,10 @@ void check_material_fits(const gpu::Context& ctx, const MaterialGpuSize& size, i
               what << ": material needs " << size.weight_texels << " weight texels, more than the device's "
                    << "maxTexelBufferElements " << lim.maxTexelBufferElements << " (" << device << ")");
   const VkDeviceSize max_alloc = ctx.properties11().maxMemoryAllocationSize;
-  VKBTF_CHECK(size.image_bytes <= max_alloc,
-              what << ": each of the material's " << size.split.images << " layer images needs "
-                   << mib(size.image_bytes) << ", more than the device's maxMemoryAllocationSize " << mib(max_alloc)
-                   << " (" << device << ")");
+  VKBTF_CHECK(size.image_bytes <= max_alloc, what << ": each of the material's " << size.split.images
+                                                  << " layer images needs " << mib(size.image_bytes)
+                                                  << ", more than the device's maxMemoryAllocationSize "
+                                                  << mib(max_alloc) << " (" << device << ")");
   VkDeviceSize heap = 0;
   const auto& mem = ctx.memory_properties();
   for (std::uint32_t h = 0; h < mem.memoryHeapCount; ++h)
@@ -190,20 +192,22 @@ MaterialGpu::MaterialGpu(const gpu::Context& ctx, const MaterialSource& src)
   const int C = src.components;
   VKBTF_CHECK(V > 0 && L > 0, name_ << ": material has no views or no lights");
   if (kind_ == MaterialKind::TileSet)
-    VKBTF_CHECK(src.tile_size > 0 && src.width == 4u * static_cast<std::uint32_t>(src.tile_size) &&
-                    src.height == src.width,
-                name_ << ": a tile set's layers must be the 4T x 4T Wei atlas (T = " << src.tile_size << ", layers "
-                      << src.width << " x " << src.height << ")");
+    VKBTF_CHECK(
+        src.tile_size > 0 && src.width == 4u * static_cast<std::uint32_t>(src.tile_size) && src.height == src.width,
+        name_ << ": a tile set's layers must be the 4T x 4T Wei atlas (T = " << src.tile_size << ", layers "
+              << src.width << " x " << src.height << ")");
   // Direction sets are small: triangulate first so their size counts in the budget. A set that
   // cannot be triangulated (fewer than 3 directions, ...) is an error of this material's file.
   std::uint64_t dir_bytes = 0;
   try {
     DirectionTriangulation view_tri(src.views), light_tri(src.lights);
-    dir_bytes = direction_set_gpu_bytes(DirectionLookup(view_tri)) + direction_set_gpu_bytes(DirectionLookup(light_tri));
+    dir_bytes =
+        direction_set_gpu_bytes(DirectionLookup(view_tri)) + direction_set_gpu_bytes(DirectionLookup(light_tri));
   } catch (const Error& e) {
     throw file_error(name_, e.what());
   }
-  size_ = material_gpu_size(src.width, src.height, V, L, C, dir_bytes, max_layers_per_image(ctx, src.max_layers_per_image));
+  size_ =
+      material_gpu_size(src.width, src.height, V, L, C, dir_bytes, max_layers_per_image(ctx, src.max_layers_per_image));
   check_material_fits(ctx, size_, C, name_);
   VKBTF_CHECK(src.weights.size() == V * L * static_cast<std::size_t>(C),
               name_ << ": " << src.weights.size() << " weights, expected V·L·C = " << V * L * C);

@@ -73,15 +73,14 @@ struct MaterialGpuSize {
   std::uint64_t layer_bytes = 0;        // every image, every level
   std::uint64_t weight_texels = 0;      // kLightBlendTables · V · L · ceil((C + 1) / 8)
   std::uint64_t weight_bytes = 0;
-  std::uint64_t direction_bytes = 0;    // both triangulations and lookup cubemaps
+  std::uint64_t direction_bytes = 0;  // both triangulations and lookup cubemaps
   [[nodiscard]] std::uint64_t total_bytes() const { return layer_bytes + weight_bytes + direction_bytes; }
 };
 
 // `max_layers_per_image`: the layers one array image may hold (the device's maxImageArrayLayers;
 // 0 = no split, every layer in one image, for sizes computed without a device).
 [[nodiscard]] MaterialGpuSize material_gpu_size(std::uint32_t width, std::uint32_t height, std::size_t views,
-                                                std::size_t lights, int components,
-                                                std::uint64_t direction_bytes = 0,
+                                                std::size_t lights, int components, std::uint64_t direction_bytes = 0,
                                                 std::uint32_t max_layers_per_image = 0);
 
 // The layers one image may hold on this device: maxImageArrayLayers, or `override_limit` when it
@@ -117,8 +116,8 @@ struct MaterialSource {
   std::vector<float> weights;  // β[view][light][k], (view·L + light)·C + k
   // Fills view v's mean (W·H·3) and its C eigen-textures (C·W·H·3, texture k at k·W·H·3).
   std::function<void(std::size_t view, std::vector<float>& mean, std::vector<float>& eigen)> read_view;
-  int tile_size = 0;         // tile set: T (the layers are the 4T × 4T Wei atlas)
-  std::uint32_t seed32 = 0;  // tile set: low ^ high 32 bits of the tiling seed
+  int tile_size = 0;                       // tile set: T (the layers are the 4T × 4T Wei atlas)
+  std::uint32_t seed32 = 0;                // tile set: low ^ high 32 bits of the tiling seed
   std::uint32_t max_layers_per_image = 0;  // 0: the device's maxImageArrayLayers; smaller: split sooner (tests)
 };
 

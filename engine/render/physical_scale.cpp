@@ -27,8 +27,9 @@ double mesh_metres_per_uv(const Mesh& mesh) {
 }
 
 double physical_uv_scale(const Mesh& mesh, double texel_size_mm, unsigned width_texels) {
-  VKBTF_CHECK(texel_size_mm > 0 && std::isfinite(texel_size_mm) && width_texels > 0,
-              "physical uv scale: texel size " << texel_size_mm << " mm and width " << width_texels << " must be positive");
+  VKBTF_CHECK(
+      texel_size_mm > 0 && std::isfinite(texel_size_mm) && width_texels > 0,
+      "physical uv scale: texel size " << texel_size_mm << " mm and width " << width_texels << " must be positive");
   return mesh_metres_per_uv(mesh) * 1000.0 / (double(width_texels) * texel_size_mm);
 }
 

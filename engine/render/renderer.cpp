@@ -19,7 +19,6 @@ using gpu_interface::RenderFrame;
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
-
 bool format_has(const gpu::Context& ctx, VkFormat format, VkFormatFeatureFlags optimal, VkFormatFeatureFlags buffer) {
   VkFormatProperties p{};
   vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), format, &p);
@@ -56,7 +55,7 @@ MeshGpu upload_mesh(const gpu::Context& ctx, const Mesh& mesh) {
   v.reserve(mesh.vertex_count() * 12);
   for (std::size_t i = 0; i < mesh.vertex_count(); ++i) {
     const auto &p = mesh.positions[i], &n = mesh.normals[i];
-    const auto &uv = mesh.uvs[i];
+    const auto& uv = mesh.uvs[i];
     const auto& t = mesh.tangents[i];
     v.insert(v.end(), {p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y, t.x, t.y, t.z, t.w});
   }
@@ -71,7 +70,8 @@ MeshGpu upload_mesh(const gpu::Context& ctx, const Mesh& mesh) {
 
 void Renderer::check_device(const gpu::Context& ctx, VkFormat color_format, VkFormat depth_format) {
   const std::string dev = ctx.device_name();
-  VKBTF_CHECK(ctx.enabled_features13().dynamicRendering, dev << ": the BTF renderer needs dynamicRendering (Vulkan 1.3)");
+  VKBTF_CHECK(ctx.enabled_features13().dynamicRendering,
+              dev << ": the BTF renderer needs dynamicRendering (Vulkan 1.3)");
   // Per stage: the array of layer images (render_interface.h), 2 lookup cubemaps and the deferred
   // G-buffer; 3 texel buffers.
   const VkPhysicalDeviceLimits& lim = ctx.limits();
@@ -82,8 +82,9 @@ void Renderer::check_device(const gpu::Context& ctx, VkFormat color_format, VkFo
                   << " sampled images per stage; the device's maxPerStageDescriptorSamplers is "
                   << lim.maxPerStageDescriptorSamplers << ", maxPerStageDescriptorSampledImages "
                   << lim.maxPerStageDescriptorSampledImages);
-  VKBTF_CHECK(color_format != VK_FORMAT_UNDEFINED && format_has(ctx, color_format, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT, 0),
-              dev << ": colour format " << color_format << " is not usable as a colour attachment");
+  VKBTF_CHECK(
+      color_format != VK_FORMAT_UNDEFINED && format_has(ctx, color_format, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT, 0),
+      dev << ": colour format " << color_format << " is not usable as a colour attachment");
   VKBTF_CHECK(depth_format == VK_FORMAT_UNDEFINED ||
                   format_has(ctx, depth_format, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT, 0),
               dev << ": depth format " << depth_format << " is not usable as a depth attachment");
@@ -206,8 +207,7 @@ void Renderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const
   const BtfPipelines pipes = pipelines_for(material);
   if (options_.specialised_components > 0 && material.components() == options_.specialised_components)
     record_mesh(cmd, tiles ? *pipes.tiled_specialised : *pipes.mesh_specialised, material, mesh, p);
-  else
-    record_mesh(cmd, tiles ? *pipes.tiled : *pipes.mesh, material, mesh, p);
+  else record_mesh(cmd, tiles ? *pipes.tiled : *pipes.mesh, material, mesh, p);
 }
 
 void Renderer::draw_mesh_plain(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh,

@@ -56,8 +56,8 @@ struct DrawParams {
   glm::mat4 model{1.0f};            // object → world (rotation, translation, uniform scale)
   glm::vec3 camera_position{0.0f};
   bool camera_at_infinity = false;  // orthographic: camera_position is the unit direction towards the camera
-  std::vector<Light> lights;  // at most VKBTF_RENDER_MAX_LIGHTS (4)
-  float uv_scale = 1.0f;      // material uv = R(uv_rotate) · uv_scale · mesh uv
+  std::vector<Light> lights;        // at most VKBTF_RENDER_MAX_LIGHTS (4)
+  float uv_scale = 1.0f;            // material uv = R(uv_rotate) · uv_scale · mesh uv
   float uv_rotate_deg = 0.0f;
   LightBlend light_blend = LightBlend::Cosine;
 };
@@ -116,8 +116,8 @@ class Renderer {
   void draw_mesh_plain(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& params);
   // Inside the host's dynamic rendering over a target of the material's texel size: the same
   // fragment code at every texel, with forced local view and light directions (level 0 texels).
-  void draw_texture_space(VkCommandBuffer cmd, const MaterialGpu& material, glm::vec3 local_view,
-                          glm::vec3 local_light, float intensity = 1.0f, LightBlend blend = LightBlend::Cosine);
+  void draw_texture_space(VkCommandBuffer cmd, const MaterialGpu& material, glm::vec3 local_view, glm::vec3 local_light,
+                          float intensity = 1.0f, LightBlend blend = LightBlend::Cosine);
 
  private:
   gpu::DescriptorSet& next_set(const MaterialGpu& material, const void* frame_data);
@@ -139,10 +139,10 @@ class Renderer {
   gpu::GraphicsPipeline texture_space_pipeline_;
   gpu::GraphicsPipeline plain_pipeline_;
   gpu::GraphicsPipeline tiled_pipeline_;
-  gpu::GraphicsPipeline mesh_specialised_;   // when options_.specialised_components > 0
+  gpu::GraphicsPipeline mesh_specialised_;  // when options_.specialised_components > 0
   gpu::GraphicsPipeline tiled_specialised_;
   gpu::GraphicsPipelineDesc mesh_desc_, tiled_desc_, texture_space_desc_;  // for the split variants
-  std::map<std::uint32_t, SplitPipelines> split_pipelines_;              // by layer image count
+  std::map<std::uint32_t, SplitPipelines> split_pipelines_;                // by layer image count
   gpu::Sampler layer_sampler_;
   gpu::Sampler lookup_sampler_;
   DrawSlots slots_;

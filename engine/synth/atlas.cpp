@@ -48,7 +48,8 @@ TileMap assemble_atlas(const TileGeometry& g, const DiamondSet& diamonds, const 
   VKBTF_CHECK(seams.size() == kOverlapCount, "tile assembly: " << seams.size() << " seams, expected 16");
   for (const Texel& c : {diamonds.horizontal[0], diamonds.horizontal[1], diamonds.vertical[0], diamonds.vertical[1]})
     VKBTF_CHECK(g.centre_valid(c), "tile assembly: diamond centre (" << c.x << ", " << c.y << ") does not fit the "
-                                       << g.exemplar_width() << "x" << g.exemplar_height() << " exemplar");
+                                                                     << g.exemplar_width() << "x" << g.exemplar_height()
+                                                                     << " exemplar");
   const int t = g.tile_size(), h = g.half();
   TileMap map;
   map.tile_size = t;
@@ -84,13 +85,16 @@ TileMap assemble_atlas(const TileGeometry& g, const DiamondSet& diamonds, const 
 
 std::vector<float> gather(std::span<const std::uint32_t> source, std::span<const float> layer, int channels) {
   VKBTF_CHECK(channels > 0, "gather: " << channels << " channels");
-  VKBTF_CHECK(layer.size() % static_cast<std::size_t>(channels) == 0,
-              "gather: layer of " << layer.size() << " floats is not a whole number of " << channels << "-channel texels");
+  VKBTF_CHECK(
+      layer.size() % static_cast<std::size_t>(channels) == 0,
+      "gather: layer of " << layer.size() << " floats is not a whole number of " << channels << "-channel texels");
   const std::size_t texels = layer.size() / channels;
   std::vector<float> out(source.size() * channels);
   for (std::size_t i = 0; i < source.size(); ++i) {
-    VKBTF_CHECK(source[i] < texels, "gather: source texel " << source[i] << " outside a layer of " << texels << " texels");
-    for (int c = 0; c < channels; ++c) out[i * channels + c] = layer[static_cast<std::size_t>(source[i]) * channels + c];
+    VKBTF_CHECK(source[i] < texels,
+                "gather: source texel " << source[i] << " outside a layer of " << texels << " texels");
+    for (int c = 0; c < channels; ++c)
+      out[i * channels + c] = layer[static_cast<std::size_t>(source[i]) * channels + c];
   }
   return out;
 }

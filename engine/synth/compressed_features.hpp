@@ -11,12 +11,12 @@
 namespace vkbtf {
 class CompressedBtf;
 class Progress;
-}
+}  // namespace vkbtf
 
 namespace vkbtf::synth {
 
 enum class ViewWeighting { uniform, solid_angle };
-[[nodiscard]] std::string to_string(ViewWeighting w);          // "uniform" | "solid-angle"
+[[nodiscard]] std::string to_string(ViewWeighting w);                             // "uniform" | "solid-angle"
 [[nodiscard]] ViewWeighting view_weighting_from_string(const std::string& name);  // vkbtf::Error otherwise
 
 // The solid angle of each direction's cell on the upper hemisphere, as fractions summing to 1:

@@ -10,7 +10,8 @@ namespace vkbtf::synth {
 
 EdgeStripFilter::EdgeStripFilter(const FeatureImage& f, const TileGeometry& g, double tolerance)
     : width_(f.width), height_(f.height), half_(g.half()), tolerance_(tolerance) {
-  VKBTF_CHECK(tolerance > 0 && std::isfinite(tolerance), "edge-strip tolerance " << tolerance << " must be greater than 0");
+  VKBTF_CHECK(tolerance > 0 && std::isfinite(tolerance),
+              "edge-strip tolerance " << tolerance << " must be greater than 0");
   VKBTF_CHECK(f.width == g.exemplar_width() && f.height == g.exemplar_height() && f.width >= 2 && f.height >= 2,
               "edge-strip filter: feature image " << f.width << "x" << f.height << " does not match the "
                                                   << g.exemplar_width() << "x" << g.exemplar_height() << " exemplar");
@@ -45,7 +46,8 @@ void EdgeStripFilter::add_direction_images(const std::vector<ImageView>& images,
     std::vector<double> gradient(static_cast<std::size_t>(width_) * height_, 0.0);
     double sum = 0;
     for (int y = 0; y + 1 < height_; ++y)
-      for (int x = 0; x + 1 < width_; ++x) sum += gradient[static_cast<std::size_t>(y) * width_ + x] = gradient_magnitude(image, x, y);
+      for (int x = 0; x + 1 < width_; ++x)
+        sum += gradient[static_cast<std::size_t>(y) * width_ + x] = gradient_magnitude(image, x, y);
     directions_.push_back(make_layer(gradient, sum / (static_cast<double>(width_ - 1) * (height_ - 1))));
   }
 }

@@ -11,7 +11,8 @@ namespace vkbtf::synth {
 AtlasBlend feather_atlas(const TileGeometry& g, const DiamondSet& diamonds, const std::vector<Seam>& seams,
                          const TileMap& map, int radius) {
   VKBTF_CHECK(radius >= 0 && radius <= 16, "seam feathering radius " << radius << " is not in 0..16");
-  VKBTF_CHECK(seams.size() == kOverlapCount && map.tile_size == g.tile_size(), "feathering: seams or atlas do not match the geometry");
+  VKBTF_CHECK(seams.size() == kOverlapCount && map.tile_size == g.tile_size(),
+              "feathering: seams or atlas do not match the geometry");
   AtlasBlend blend;
   blend.radius = radius;
   blend.other = map.source;
@@ -23,10 +24,12 @@ AtlasBlend feather_atlas(const TileGeometry& g, const DiamondSet& diamonds, cons
   for (int s = 0; s < kOverlapCount; ++s)
     for (const LocalTexel& l : g.band()) {
       int d = 1 << 20;
-      for (const LocalTexel& p : seams[static_cast<std::size_t>(s)].path) d = std::min(d, std::max(std::abs(p.a - l.a), std::abs(p.b - l.b)));
+      for (const LocalTexel& p : seams[static_cast<std::size_t>(s)].path)
+        d = std::min(d, std::max(std::abs(p.a - l.a), std::abs(p.b - l.b)));
       const double fall = std::max(0.0, 1.0 - static_cast<double>(d) / (radius + 1));
       const double taper = std::min(1.0, static_cast<double>(g.band_half_width(l)) / (radius + 1));
-      local[static_cast<std::size_t>(s)][static_cast<std::size_t>(l.b) * h + l.a] = static_cast<float>(0.5 * fall * taper);
+      local[static_cast<std::size_t>(s)][static_cast<std::size_t>(l.b) * h + l.a] =
+          static_cast<float>(0.5 * fall * taper);
     }
   for (int index = 0; index < kTileCount; ++index) {
     const TileColours tile = tile_colours(index);
@@ -50,8 +53,10 @@ AtlasBlend feather_atlas(const TileGeometry& g, const DiamondSet& diamonds, cons
   return blend;
 }
 
-std::vector<float> gather_blended(const TileMap& map, const AtlasBlend& blend, std::span<const float> layer, int channels) {
-  VKBTF_CHECK(blend.other.size() == map.texels() && blend.weight.size() == map.texels(), "blended gather: blend does not match the atlas");
+std::vector<float> gather_blended(const TileMap& map, const AtlasBlend& blend, std::span<const float> layer,
+                                  int channels) {
+  VKBTF_CHECK(blend.other.size() == map.texels() && blend.weight.size() == map.texels(),
+              "blended gather: blend does not match the atlas");
   std::vector<float> out = gather(map.source, layer, channels);
   for (std::size_t i = 0; i < map.texels(); ++i) {
     const float w = blend.weight[i];

@@ -28,7 +28,7 @@ struct AtlasBlend {
 
 // A layer of the exemplar (`channels` floats per texel) assembled into the atlas with blending:
 // out = (1 − w)·layer[source] + w·layer[other], in float.
-[[nodiscard]] std::vector<float> gather_blended(const TileMap& map, const AtlasBlend& blend, std::span<const float> layer,
-                                                int channels);
+[[nodiscard]] std::vector<float> gather_blended(const TileMap& map, const AtlasBlend& blend,
+                                                std::span<const float> layer, int channels);
 
 }  // namespace vkbtf::synth

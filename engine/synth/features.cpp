@@ -11,14 +11,14 @@ namespace vkbtf::synth {
 namespace {
 
 void check_view(const ViewPca& view, int v, std::size_t texels, std::size_t components) {
-  VKBTF_CHECK(view.mean.size() == texels * 3, "feature image: view " << v << " mean has " << view.mean.size()
-                                                  << " floats, expected " << texels * 3);
-  VKBTF_CHECK(view.eigen_textures.size() == components,
-              "feature image: view " << v << " has " << view.eigen_textures.size() << " eigen-textures, expected "
-                                     << components);
-  VKBTF_CHECK(view.eigenvalues.size() == components,
-              "feature image: view " << v << " has " << view.eigenvalues.size() << " eigenvalues for " << components
-                                     << " eigen-textures");
+  VKBTF_CHECK(view.mean.size() == texels * 3,
+              "feature image: view " << v << " mean has " << view.mean.size() << " floats, expected " << texels * 3);
+  VKBTF_CHECK(view.eigen_textures.size() == components, "feature image: view "
+                                                            << v << " has " << view.eigen_textures.size()
+                                                            << " eigen-textures, expected " << components);
+  VKBTF_CHECK(view.eigenvalues.size() == components, "feature image: view " << v << " has " << view.eigenvalues.size()
+                                                                            << " eigenvalues for " << components
+                                                                            << " eigen-textures");
   for (std::size_t k = 0; k < components; ++k) {
     VKBTF_CHECK(view.eigen_textures[k].size() == texels * 3,
                 "feature image: view " << v << " eigen-texture " << k + 1 << " has " << view.eigen_textures[k].size()

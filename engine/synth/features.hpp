@@ -18,9 +18,7 @@ struct FeatureImage {
 
   [[nodiscard]] std::size_t texels() const { return static_cast<std::size_t>(width) * height; }
   [[nodiscard]] const float* at(std::size_t texel) const { return values.data() + texel * dims; }
-  [[nodiscard]] const float* at(int x, int y) const {
-    return at(static_cast<std::size_t>(y) * width + x);
-  }
+  [[nodiscard]] const float* at(int x, int y) const { return at(static_cast<std::size_t>(y) * width + x); }
 };
 
 // One view of a compressed BTF as plain arrays (docs/design.md §4): the mean over lights and the C
@@ -39,8 +37,7 @@ struct ViewPca {
 // x_vl = m_v + Σ_k β_vlk E_vk (exact when Σ_l β_lk = 0 and Σ_l β_lk β_lk' = λ_k δ_kk').
 // Throws vkbtf::Error on inconsistent sizes (every view must have the same C), a negative
 // eigenvalue or view weight, or L < 1.
-[[nodiscard]] FeatureImage make_feature_image(int width, int height, int lights,
-                                              std::span<const ViewPca> views,
+[[nodiscard]] FeatureImage make_feature_image(int width, int height, int lights, std::span<const ViewPca> views,
                                               std::span<const double> view_weights = {});
 
 // The same, one view at a time, for readers that stream a compressed file view by view:

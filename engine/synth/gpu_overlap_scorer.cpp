@@ -57,8 +57,12 @@ void check_subgroups(const gpu::Context& ctx) {
 
 GpuOverlapScorer::GpuOverlapScorer(gpu::Context& ctx, const FeatureImage& features, const TileGeometry& geometry,
                                    const GpuOverlapScorerOptions& options)
-    : ctx_(ctx), width_(features.width), height_(features.height), batch_(options.batch),
-      options_limit_(options.max_texels_per_part), geometry_(geometry) {
+    : ctx_(ctx),
+      width_(features.width),
+      height_(features.height),
+      batch_(options.batch),
+      options_limit_(options.max_texels_per_part),
+      geometry_(geometry) {
   VKBTF_CHECK(features.width == geometry.exemplar_width() && features.height == geometry.exemplar_height(),
               "GPU overlap scorer: feature image " << features.width << "x" << features.height << " is not the "
                                                    << geometry.exemplar_width() << "x" << geometry.exemplar_height()
@@ -81,8 +85,8 @@ GpuOverlapScorer::GpuOverlapScorer(gpu::Context& ctx, const FeatureImage& featur
   const std::vector<std::int32_t> table = band_offset_table(geometry);
   offsets_ = gpu::create_buffer_with_data(ctx, std::span<const std::int32_t>(table),
                                           VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, "synth overlap band offsets");
-  offsets_view_ = gpu::BufferView(ctx, offsets_, VK_FORMAT_R32G32B32A32_SINT, 0, VK_WHOLE_SIZE,
-                                  "synth overlap band offsets view");
+  offsets_view_ =
+      gpu::BufferView(ctx, offsets_, VK_FORMAT_R32G32B32A32_SINT, 0, VK_WHOLE_SIZE, "synth overlap band offsets view");
   upload_features(features);
 
   const VkDeviceSize centre_bytes = batch_ * 4 * sizeof(std::int32_t);
@@ -90,8 +94,8 @@ GpuOverlapScorer::GpuOverlapScorer(gpu::Context& ctx, const FeatureImage& featur
   centres_ = gpu::Buffer(ctx, centre_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::GpuOnly,
                          "synth overlap centres");
   centres_staging_ = gpu::Buffer(ctx, centre_bytes, 0, gpu::MemoryUse::Upload, "synth overlap centres staging");
-  sums_ = gpu::Buffer(ctx, sum_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::GpuOnly,
-                      "synth overlap sums");
+  sums_ =
+      gpu::Buffer(ctx, sum_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::GpuOnly, "synth overlap sums");
   sums_readback_ = gpu::Buffer(ctx, sum_bytes, 0, gpu::MemoryUse::Readback, "synth overlap sums readback");
   host_sums_.resize(batch_ * kGroupsPerSet * kSumsPerGroup * 4);
 
@@ -172,8 +176,8 @@ void GpuOverlapScorer::score(const std::vector<CandidateSet>& candidates, std::v
       VKBTF_CHECK(geometry_.centre_valid(centre),
                   "GPU overlap scorer: set " << i << " has the centre (" << centre.x << ", " << centre.y
                                              << ") outside the valid centres [" << geometry_.centre_min() << ", "
-                                             << geometry_.centre_max_x() << "] x [" << geometry_.centre_min()
-                                             << ", " << geometry_.centre_max_y() << "]");
+                                             << geometry_.centre_max_x() << "] x [" << geometry_.centre_min() << ", "
+                                             << geometry_.centre_max_y() << "]");
   }
   for (std::size_t first = 0; first < candidates.size(); first += batch_)
     score_batch(candidates.data() + first, std::min(batch_, candidates.size() - first), scores.data() + first);

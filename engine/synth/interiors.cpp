@@ -89,8 +89,8 @@ std::array<TileInterior, kTileCount> add_tile_interiors(const TileGeometry& g, c
       for (Quadrant q : kQuadrants)
         for (const LocalTexel& l : ring_texels) {
           const Texel p = g.tile_texel(q, l);
-          accumulate_distance(features.at(patch_texel(candidates[k], p)), features.at(map.source[atlas_texel(map, cell, p)]),
-                              features.dims, diff, norm);
+          accumulate_distance(features.at(patch_texel(candidates[k], p)),
+                              features.at(map.source[atlas_texel(map, cell, p)]), features.dims, diff, norm);
         }
       rms[k] = std::sqrt(diff / static_cast<double>(4 * ring_texels.size()));
     });
@@ -109,7 +109,8 @@ std::array<TileInterior, kTileCount> add_tile_interiors(const TileGeometry& g, c
         const float* a = features.at(ta);
         const float* b = features.at(tb);
         double c = gradient.penalty(ta, tb);
-        for (int d = 0; d < features.dims; ++d) c += (static_cast<double>(a[d]) - b[d]) * (static_cast<double>(a[d]) - b[d]);
+        for (int d = 0; d < features.dims; ++d)
+          c += (static_cast<double>(a[d]) - b[d]) * (static_cast<double>(a[d]) - b[d]);
         const std::size_t i = static_cast<std::size_t>(l.b) * h + l.a;
         cost[i] = c;
         allowed[i] = 1;

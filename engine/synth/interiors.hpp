@@ -30,7 +30,7 @@ struct InteriorRing {
 [[nodiscard]] InteriorRing interior_ring(const TileGeometry& geometry);  // throws when !interiors_fit
 
 struct InteriorSettings {
-  int tries = 32;          // candidate centres per tile
+  int tries = 32;  // candidate centres per tile
   std::uint64_t seed = 1;
   double gradient_weight = kDefaultSeamGradientWeight;  // the ring seam's gradient term (seams.hpp)
 };

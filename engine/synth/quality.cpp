@@ -54,7 +54,8 @@ std::optional<double> boundary_gradient_ratio_if_defined(const ImageView& image,
       }
     }
   if (n_on == 0 || n_off == 0) {
-    why = "the mask covers " + std::to_string(n_on) + " and leaves " + std::to_string(n_off) + " texels with a gradient";
+    why =
+        "the mask covers " + std::to_string(n_on) + " and leaves " + std::to_string(n_off) + " texels with a gradient";
     return std::nullopt;
   }
   const double interior = off / static_cast<double>(n_off);
@@ -170,7 +171,10 @@ double histogram_distance(const ImageView& a, const ImageView& b, int bins) {
       std::vector<double> h(bins, 0);
       const std::size_t n = image.values.size() / image.channels;
       for (std::size_t i = c; i < image.values.size(); i += image.channels) {
-        int bin = hi > lo ? static_cast<int>((static_cast<double>(image.values[i]) - lo) / (static_cast<double>(hi) - lo) * bins) : 0;
+        int bin =
+            hi > lo
+                ? static_cast<int>((static_cast<double>(image.values[i]) - lo) / (static_cast<double>(hi) - lo) * bins)
+                : 0;
         h[std::clamp(bin, 0, bins - 1)] += 1.0 / static_cast<double>(n);
       }
       return h;

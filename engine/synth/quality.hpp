@@ -31,7 +31,8 @@ struct ImageView {
 // The same ratio, or nothing where it is undefined (the mask covers every texel with a gradient or
 // none, or the unmasked texels have no gradient); `why` then says which. Throws only on a wrong mask size.
 [[nodiscard]] std::optional<double> boundary_gradient_ratio_if_defined(const ImageView& image,
-                                                                       std::span<const unsigned char> mask, std::string& why);
+                                                                       std::span<const unsigned char> mask,
+                                                                       std::string& why);
 
 // Texels within Chebyshev distance `radius` of a non-zero texel of `mask` (width × height).
 [[nodiscard]] std::vector<unsigned char> dilate(std::span<const unsigned char> mask, int width, int height, int radius);
@@ -41,8 +42,9 @@ struct ImageView {
 [[nodiscard]] std::vector<unsigned char> tile_edge_mask(int width, int height, int tile_size, int radius);
 
 // Texels of a tiling (given by its atlas map, tiling_atlas_map) within `radius` of a seam path.
-[[nodiscard]] std::vector<unsigned char> tiling_seam_mask(const TileMap& atlas, std::span<const std::uint32_t> tiling_map,
-                                                          int width, int height, int radius);
+[[nodiscard]] std::vector<unsigned char> tiling_seam_mask(const TileMap& atlas,
+                                                          std::span<const std::uint32_t> tiling_map, int width,
+                                                          int height, int radius);
 
 // Pearson correlation of I(p) and I(p + (dx, dy)) over every p where both lie in the image,
 // per channel, averaged over the channels that vary (1 when none varies). A texture repeating

@@ -20,7 +20,8 @@ GridPath min_cost_path(int width, int height, std::span<const double> cost, std:
   VKBTF_CHECK(allowed.empty() || static_cast<int>(allowed.size()) == n,
               "path grid: " << allowed.size() << " mask entries for " << n << " texels");
   VKBTF_CHECK(start >= 0 && start < n && goal >= 0 && goal < n, "path grid: start or goal outside the grid");
-  for (double c : cost) VKBTF_CHECK(std::isfinite(c) && c >= 0, "path grid: cost " << c << " is negative or not finite");
+  for (double c : cost)
+    VKBTF_CHECK(std::isfinite(c) && c >= 0, "path grid: cost " << c << " is negative or not finite");
   auto ok = [&](int i) { return allowed.empty() || allowed[i] != 0; };
   VKBTF_CHECK(ok(start) && ok(goal), "path grid: start or goal is masked out");
 
@@ -165,7 +166,8 @@ std::vector<Seam> compute_seams(const TileGeometry& g, const FeatureImage& f, co
   std::vector<Seam> seams(kOverlapCount);
   for (Quadrant q : kQuadrants)
     for (int hc = 0; hc < 2; ++hc)
-      for (int vc = 0; vc < 2; ++vc) seams[overlap_index(q, hc, vc)] = compute_seam(g, f, diamonds, q, hc, vc, gradient);
+      for (int vc = 0; vc < 2; ++vc)
+        seams[overlap_index(q, hc, vc)] = compute_seam(g, f, diamonds, q, hc, vc, gradient);
   return seams;
 }
 

@@ -63,9 +63,9 @@ struct SeamGradient {
 // quadrant's horizontal boundary (a = 0 or b = T/2−1) copy the horizontal diamond, those connected
 // to the vertical boundary (b = 0 or a = T/2−1) the vertical one, path texels the horizontal one.
 // Texels outside the band always keep their default side (nearest edge).
-[[nodiscard]] Seam compute_seam(const TileGeometry& geometry, const FeatureImage& features,
-                                const DiamondSet& diamonds, Quadrant q, int horizontal_colour,
-                                int vertical_colour, const SeamGradient& gradient = {});
+[[nodiscard]] Seam compute_seam(const TileGeometry& geometry, const FeatureImage& features, const DiamondSet& diamonds,
+                                Quadrant q, int horizontal_colour, int vertical_colour,
+                                const SeamGradient& gradient = {});
 
 // All 16 seams, indexed by overlap_index(q, h, v).
 [[nodiscard]] std::vector<Seam> compute_seams(const TileGeometry& geometry, const FeatureImage& features,

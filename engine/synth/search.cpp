@@ -74,7 +74,9 @@ void CpuOverlapScorer::score(const std::vector<CandidateSet>& candidates, std::v
 CandidateSet draw_candidate(const TileGeometry& g, std::uint64_t seed, int index) {
   SplitMix64 rng(hash_ints(seed, index, 0x6469616d6f6e64));  // "diamond"
   CandidateSet c;
-  auto draw = [&] { return Texel{rng.uniform(g.centre_min(), g.centre_max_x()), rng.uniform(g.centre_min(), g.centre_max_y())}; };
+  auto draw = [&] {
+    return Texel{rng.uniform(g.centre_min(), g.centre_max_x()), rng.uniform(g.centre_min(), g.centre_max_y())};
+  };
   c.horizontal[0] = draw();
   c.horizontal[1] = draw();
   c.vertical[0] = draw();
@@ -133,8 +135,8 @@ SearchResult search_diamonds(const TileGeometry& g, OverlapScorer& scorer, const
   result.drawn = drawn;
   result.epsilon_auto = !settings.epsilon.has_value();
   bool have_best = false, best_accepted = false;
-  double best_relative = 0;          // automatic ε: r of the kept set
-  std::vector<double> relative;      // automatic ε: r of every scored set, in order
+  double best_relative = 0;      // automatic ε: r of the kept set
+  std::vector<double> relative;  // automatic ε: r of every scored set, in order
   std::vector<CandidateSet> candidates;
   std::vector<OverlapScores> scores;
   for (int first = 0; first < result.tries; first += batch) {
@@ -164,8 +166,8 @@ SearchResult search_diamonds(const TileGeometry& g, OverlapScorer& scorer, const
       const double ratio = s.max_ratio();
       result.accepted_count += accepted;
       // Any accepted set beats every rejected one; otherwise the smaller max ratio wins.
-      const bool better = !have_best || (accepted && !best_accepted) ||
-                          (accepted == best_accepted && ratio < result.max_ratio);
+      const bool better =
+          !have_best || (accepted && !best_accepted) || (accepted == best_accepted && ratio < result.max_ratio);
       if (better) {
         have_best = true;
         best_accepted = accepted;
@@ -181,16 +183,16 @@ SearchResult search_diamonds(const TileGeometry& g, OverlapScorer& scorer, const
     for (OverlapError& e : result.scores.overlaps) e.d_max = result.epsilon * e.reference_rms;
     best_accepted = result.scores.accepted();
     result.max_ratio = result.scores.max_ratio();
-    result.accepted_count = static_cast<int>(std::count_if(relative.begin(), relative.end(), [&](double r) { return r < result.epsilon; }));
+    result.accepted_count =
+        static_cast<int>(std::count_if(relative.begin(), relative.end(), [&](double r) { return r < result.epsilon; }));
   } else {
     result.epsilon = *settings.epsilon;
   }
   result.accepted = best_accepted;
   if (!best_accepted) {
     std::ostringstream w;
-    w << "no diamond set of " << result.tries << " tries has every overlap below d_max (epsilon "
-      << result.epsilon << (result.epsilon_auto ? ", automatic" : "") << "); keeping the best seen, max d/d_max = "
-      << result.max_ratio;
+    w << "no diamond set of " << result.tries << " tries has every overlap below d_max (epsilon " << result.epsilon
+      << (result.epsilon_auto ? ", automatic" : "") << "); keeping the best seen, max d/d_max = " << result.max_ratio;
     result.warning = w.str();
   }
   return result;

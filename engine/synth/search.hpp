@@ -25,8 +25,8 @@ struct OverlapScores {
 
 // The texel pairs of one overlap of a candidate set: for every band texel (geometry.band(), in
 // order) of quadrant q, (a = the horizontal diamond's texel, b = the vertical diamond's texel).
-[[nodiscard]] std::vector<TexelPair> overlap_pairs(const TileGeometry& geometry, const DiamondSet& diamonds,
-                                                   Quadrant q, int horizontal_colour, int vertical_colour);
+[[nodiscard]] std::vector<TexelPair> overlap_pairs(const TileGeometry& geometry, const DiamondSet& diamonds, Quadrant q,
+                                                   int horizontal_colour, int vertical_colour);
 
 // Scores candidate sets. score() resizes `scores` to candidates.size() and fills d and
 // reference_rms of every overlap (d_max is left to the caller, who knows ε). Implementations:
@@ -85,14 +85,14 @@ struct SearchResult {
   DiamondSet diamonds;
   double epsilon = 0;         // the ε used (given, or ε_auto)
   bool epsilon_auto = false;  // ε was derived by the automatic rule
-  OverlapScores scores;   // of the kept set, d_max filled in
-  double max_ratio = 0;   // of the kept set
-  bool accepted = false;  // the kept set has every d < d_max
-  int accepted_count = 0; // how many of the tries were accepted
-  int kept_index = 0;     // index of the kept set in the candidate stream
-  int tries = 0;          // sets scored
-  int drawn = 0;          // sets drawn from the stream (more than tries when a filter skipped some)
-  std::string warning;    // non-empty when no set was accepted
+  OverlapScores scores;       // of the kept set, d_max filled in
+  double max_ratio = 0;       // of the kept set
+  bool accepted = false;      // the kept set has every d < d_max
+  int accepted_count = 0;     // how many of the tries were accepted
+  int kept_index = 0;         // index of the kept set in the candidate stream
+  int tries = 0;              // sets scored
+  int drawn = 0;              // sets drawn from the stream (more than tries when a filter skipped some)
+  std::string warning;        // non-empty when no set was accepted
 };
 
 class EdgeStripFilter;

@@ -30,9 +30,9 @@ Image preview_beside_exemplar(const Image& tiling, const Image& exemplar) {
   constexpr int kGap = 4;
   Image out(tiling.width + kGap + exemplar.width, std::max(tiling.height, exemplar.height));
   for (int y = 0; y < tiling.height; ++y) std::copy_n(tiling.at(0, y), 3 * tiling.width, out.at(0, y));
-  for (int y = 0; y < exemplar.height; ++y) std::copy_n(exemplar.at(0, y), 3 * exemplar.width, out.at(tiling.width + kGap, y));
+  for (int y = 0; y < exemplar.height; ++y)
+    std::copy_n(exemplar.at(0, y), 3 * exemplar.width, out.at(tiling.width + kGap, y));
   return out;
 }
-
 
 }  // namespace vkbtf::synth

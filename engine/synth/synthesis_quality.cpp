@@ -81,15 +81,17 @@ std::vector<DirectionPair> quality_pairs(std::size_t views, std::size_t lights) 
 
 int quality_tiling_size(int tile_size) { return std::min(512, 16 * tile_size); }
 
-QualityReport measure_quality(const TileSet& tiles, const TileMap& map, const CompressedBtf& exemplar, std::uint64_t seed) {
+QualityReport measure_quality(const TileSet& tiles, const TileMap& map, const CompressedBtf& exemplar,
+                              std::uint64_t seed) {
   QualityReport r;
   const int t = tiles.tile_size();
   const int size = quality_tiling_size(t);
   r.tiling_size = size;
   r.seed = seed;
-  VKBTF_CHECK(map.tile_size == t && exemplar.info().views.size() == tiles.view_count() &&
-                  exemplar.info().lights.size() == tiles.light_count(),
-              tiles.path().string() << ": quality: the tile set does not match its exemplar " << exemplar.path().string());
+  VKBTF_CHECK(
+      map.tile_size == t && exemplar.info().views.size() == tiles.view_count() &&
+          exemplar.info().lights.size() == tiles.light_count(),
+      tiles.path().string() << ": quality: the tile set does not match its exemplar " << exemplar.path().string());
   const std::vector<std::uint32_t> tiling_map = tiling_atlas_map(t, size, size, seed);
   const std::vector<unsigned char> seam_mask = tiling_seam_mask(map, tiling_map, size, size, r.mask_radius);
   const std::vector<unsigned char> edge_mask = tile_edge_mask(size, size, t, r.mask_radius);
@@ -119,8 +121,12 @@ QualityReport measure_quality(const TileSet& tiles, const TileMap& map, const Co
     const Image source = exemplar.reconstruct(p.view, p.light);
     const ImageView tv{size, size, 3, tiling.rgb};
     const ImageView sv{source.width, source.height, 3, source.rgb};
-    PairFigures figures{p.view, p.light, seam.add_ratio(tv, seam_mask), edge.add_ratio(tv, edge_mask),
-                        autocorrelation_at_lag(tv, t), histogram_distance(tv, sv)};
+    PairFigures figures{p.view,
+                        p.light,
+                        seam.add_ratio(tv, seam_mask),
+                        edge.add_ratio(tv, edge_mask),
+                        autocorrelation_at_lag(tv, t),
+                        histogram_distance(tv, sv)};
     corr.add(figures.autocorrelation);
     hist.add(figures.histogram_distance);
     r.per_pair.push_back(figures);
@@ -139,11 +145,12 @@ QualityReport measure_quality(const TileSet& tiles, const TileMap& map, const Co
   auto note = [&](const char* figure, const char* mask, const Accumulator& a) {
     if (a.why_not.empty()) return;
     const std::size_t measured = a.n;
-    r.notes.push_back(std::string(figure) + (measured ? " measured at " + std::to_string(measured) + " of " +
-                                                            std::to_string(pairs.size()) + " pairs"
-                                                      : std::string(" not measurable")) +
-                      ": on the " + std::to_string(size) + "^2 tiling of tile size " + std::to_string(t) + ", " + mask +
-                      " (" + std::to_string(r.mask_radius) + " texels either side): " + a.why_not);
+    r.notes.push_back(
+        std::string(figure) +
+        (measured ? " measured at " + std::to_string(measured) + " of " + std::to_string(pairs.size()) + " pairs"
+                  : std::string(" not measurable")) +
+        ": on the " + std::to_string(size) + "^2 tiling of tile size " + std::to_string(t) + ", " + mask + " (" +
+        std::to_string(r.mask_radius) + " texels either side): " + a.why_not);
   };
   note("seam boundary-gradient ratio", "the seam mask", seam);
   note("tile-edge boundary-gradient ratio", "the tile-edge mask", edge);

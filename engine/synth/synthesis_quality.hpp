@@ -44,7 +44,7 @@ struct QualityReport {
   int tiling_size = 0;
   std::uint64_t seed = 0;
   std::size_t pairs = 0;
-  int mask_radius = 2;          // texels either side of a seam or tile edge
+  int mask_radius = 2;            // texels either side of a seam or tile edge
   Statistic seam_gradient_ratio;  // mean gradient within 2 texels of a seam / elsewhere
   Statistic edge_gradient_ratio;  // the same for tile edges
   Statistic autocorrelation;      // at lag T (mean of (T,0) and (0,T))

@@ -35,11 +35,12 @@ std::string settings_json(const SynthesizeOptions& o, double epsilon) {
   std::snprintf(b, sizeof b,
                 "{\"tile_size\": %d, \"overlap\": %d, \"epsilon\": %.17g, \"epsilon_rule\": \"%s\", \"tries\": %d, "
                 "\"seed\": %llu, \"view_weights\": \"%s\", \"backend\": \"%s\", \"feather\": %d, \"interiors\": %s, "
-                "\"interior_tries\": %d, \"edge_strip_tolerance\": %.17g, \"edge_strip_direction_tolerance\": %.17g, \"seam_gradient_weight\": %.17g}",
-                o.tile_size, o.overlap, epsilon, o.epsilon ? "given" : "auto", o.tries, static_cast<unsigned long long>(o.seed),
-                to_string(o.view_weights).c_str(), to_string(o.backend).c_str(), o.feather,
-                o.interiors ? "true" : "false", o.interior_tries, o.edge_strip_tolerance, o.edge_strip_direction_tolerance,
-                o.seam_gradient_weight);
+                "\"interior_tries\": %d, \"edge_strip_tolerance\": %.17g, \"edge_strip_direction_tolerance\": %.17g, "
+                "\"seam_gradient_weight\": %.17g}",
+                o.tile_size, o.overlap, epsilon, o.epsilon ? "given" : "auto", o.tries,
+                static_cast<unsigned long long>(o.seed), to_string(o.view_weights).c_str(),
+                to_string(o.backend).c_str(), o.feather, o.interiors ? "true" : "false", o.interior_tries,
+                o.edge_strip_tolerance, o.edge_strip_direction_tolerance, o.seam_gradient_weight);
   return b;
 }
 
@@ -49,16 +50,20 @@ void check_synthesize_options(const SynthesizeOptions& o) {
   const bool auto_tile = o.tile_size == SynthesizeOptions::kAutoTileSize;
   VKBTF_CHECK(auto_tile || (o.tile_size >= 4 && (o.tile_size & (o.tile_size - 1)) == 0),
               "tile size " << o.tile_size << " is not a power of two of at least 4");
-  VKBTF_CHECK(o.overlap == SynthesizeOptions::kAutoOverlap || (o.overlap >= 0 && (auto_tile || o.overlap < o.tile_size / 4)),
-              "overlap " << o.overlap << " must be at least 0 and less than T/4 = " << o.tile_size / 4 << " for tile size " << o.tile_size);
-  VKBTF_CHECK(!o.epsilon || (*o.epsilon > 0 && std::isfinite(*o.epsilon)), "epsilon " << *o.epsilon << " must be a positive number");
+  VKBTF_CHECK(
+      o.overlap == SynthesizeOptions::kAutoOverlap || (o.overlap >= 0 && (auto_tile || o.overlap < o.tile_size / 4)),
+      "overlap " << o.overlap << " must be at least 0 and less than T/4 = " << o.tile_size / 4 << " for tile size "
+                 << o.tile_size);
+  VKBTF_CHECK(!o.epsilon || (*o.epsilon > 0 && std::isfinite(*o.epsilon)),
+              "epsilon " << *o.epsilon << " must be a positive number");
   VKBTF_CHECK(o.tries >= 1, "tries " << o.tries << " must be at least 1");
   VKBTF_CHECK(o.feather >= 0 && o.feather <= 16, "seam feathering radius " << o.feather << " is not in 0..16");
   VKBTF_CHECK(o.interior_tries >= 1, "interior tries " << o.interior_tries << " must be at least 1");
   VKBTF_CHECK(o.edge_strip_tolerance >= 0 && std::isfinite(o.edge_strip_tolerance),
               "edge-strip tolerance " << o.edge_strip_tolerance << " must be 0 (off) or a positive number");
-  VKBTF_CHECK(o.edge_strip_direction_tolerance >= 0 && std::isfinite(o.edge_strip_direction_tolerance),
-              "edge-strip direction tolerance " << o.edge_strip_direction_tolerance << " must be 0 (off) or a positive number");
+  VKBTF_CHECK(
+      o.edge_strip_direction_tolerance >= 0 && std::isfinite(o.edge_strip_direction_tolerance),
+      "edge-strip direction tolerance " << o.edge_strip_direction_tolerance << " must be 0 (off) or a positive number");
   VKBTF_CHECK(o.seam_gradient_weight >= 0 && std::isfinite(o.seam_gradient_weight),
               "seam gradient weight " << o.seam_gradient_weight << " must be 0 (off) or a positive number");
 }
@@ -73,10 +78,12 @@ SynthesizeOptions resolve_synthesize_options(const SynthesizeOptions& options, i
     // T = 4 leaves no room for an interior (interiors_fit): with interiors on, T = 8 is the least.
     const int least = o.interiors ? 8 : 4;
     VKBTF_CHECK(t >= least && t <= side / 2,
-                "exemplar of " << width << "x" << height << " is too small for an automatic tile size: it needs T ≤ half its "
+                "exemplar of " << width << "x" << height
+                               << " is too small for an automatic tile size: it needs T ≤ half its "
                                << "smaller side and T ≥ " << least << (o.interiors ? " with interiors on" : "")
                                << ", so at least " << 2 * least << "x" << 2 * least << " texels"
-                               << (o.interiors ? " (or turn the interiors off, or give a tile size)" : " (or give a tile size)"));
+                               << (o.interiors ? " (or turn the interiors off, or give a tile size)"
+                                               : " (or give a tile size)"));
     o.tile_size = t;
   }
   if (o.overlap == SynthesizeOptions::kAutoOverlap) o.overlap = o.tile_size / 8;
@@ -195,15 +202,16 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
         const int i = overlap_index(q, h, v);
         const OverlapError& e = search.scores.overlaps[static_cast<std::size_t>(i)];
         const Seam& s = seams[static_cast<std::size_t>(i)];
-        r.overlaps[static_cast<std::size_t>(i)] = {quadrant_name(q), h, v, e.d, e.d_max, error_ratio(e.d, e.d_max), s.cost,
-                                                   static_cast<int>(s.path.size())};
+        r.overlaps[static_cast<std::size_t>(i)] = {
+            quadrant_name(q), h, v, e.d, e.d_max, error_ratio(e.d, e.d_max), s.cost, static_cast<int>(s.path.size())};
       }
   t = now();
   TileMap map = assemble_atlas(*geometry, d, seams);
   r.seconds.atlas += now() - t;
   if (o.interiors && interiors_fit(*geometry)) {
     t = now();
-    const auto interiors = add_tile_interiors(*geometry, d, features, map, InteriorSettings{o.interior_tries, o.seed, o.seam_gradient_weight});
+    const auto interiors = add_tile_interiors(*geometry, d, features, map,
+                                              InteriorSettings{o.interior_tries, o.seed, o.seam_gradient_weight});
     for (const TileInterior& i : interiors)
       r.interiors.push_back({i.centre.x, i.centre.y, i.ring_rms, i.cost, i.texels});
     r.seconds.interiors = now() - t;
@@ -250,7 +258,9 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
       layers.mean = gather_blended(map, blend, pca.mean, 3);
       for (int k = 0; k < r.components; ++k) {
         const std::vector<float> e = gather_blended(
-            map, blend, std::span<const float>(pca.eigen.data() + static_cast<std::size_t>(k) * exemplar_values, exemplar_values), 3);
+            map, blend,
+            std::span<const float>(pca.eigen.data() + static_cast<std::size_t>(k) * exemplar_values, exemplar_values),
+            3);
         layers.eigen.insert(layers.eigen.end(), e.begin(), e.end());
       }
       const double t_write = now();
@@ -265,8 +275,12 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
   }
 
   const PictureDirections pd = picture_directions(info.views, info.lights);
-  r.picture_pair = {pd.view, pd.light, info.views[pd.view].theta_deg, info.views[pd.view].phi_deg,
-                    info.lights[pd.light].theta_deg, info.lights[pd.light].phi_deg};
+  r.picture_pair = {pd.view,
+                    pd.light,
+                    info.views[pd.view].theta_deg,
+                    info.views[pd.view].phi_deg,
+                    info.lights[pd.light].theta_deg,
+                    info.lights[pd.light].phi_deg};
   std::vector<std::unique_ptr<AtomicOutput>> pictures;  // written, committed after the tile set
   {
     const TileSet tiles(written);

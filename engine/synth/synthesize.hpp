@@ -27,16 +27,16 @@ struct SynthesizeOptions {
   static constexpr int kAutoTileSize = 0;
   static constexpr int kAutoOverlap = -1;
   static constexpr int kMaxAutoTileSize = 64;
-  int tile_size = kAutoTileSize;   // auto: the largest power of two ≤ 64 and ≤ half the exemplar's smaller side
-  int overlap = kAutoOverlap;      // auto: T/8
-  std::optional<double> epsilon;   // none: ε_auto, the quantile rule of search.hpp
+  int tile_size = kAutoTileSize;  // auto: the largest power of two ≤ 64 and ≤ half the exemplar's smaller side
+  int overlap = kAutoOverlap;     // auto: T/8
+  std::optional<double> epsilon;  // none: ε_auto, the quantile rule of search.hpp
   int tries = 256;
   std::uint64_t seed = 1;  // the candidate draws and the tile set's default tiling seed
   ViewWeighting view_weights = ViewWeighting::uniform;
   Backend backend = Backend::Gpu;
-  int feather = 0;         // seam feathering radius in texels (0: hard seams, the measured best)
-  bool interiors = true;   // give every tile its own interior patch (interiors.hpp; T ≥ 8)
-  int interior_tries = 32; // candidate interior centres per tile
+  int feather = 0;          // seam feathering radius in texels (0: hard seams, the measured best)
+  bool interiors = true;    // give every tile its own interior patch (interiors.hpp; T ≥ 8)
+  int interior_tries = 32;  // candidate interior centres per tile
   // Diamond sets are scored only when their four edge strips' mean feature gradient is within this
   // relative tolerance of the exemplar's (edge_strips.hpp); 0 turns the filter off.
   double edge_strip_tolerance = 0.03;
@@ -45,8 +45,8 @@ struct SynthesizeOptions {
   double edge_strip_direction_tolerance = 0.0;
   // Weight of the seam cost's gradient term (seams.hpp), for the diagonal and the interior seams (0: off).
   double seam_gradient_weight = kDefaultSeamGradientWeight;
-  bool pictures = true;    // TILES.atlas.png, TILES.seams.png, TILES.preview.png
-  bool quality = true;     // measure the quality figures
+  bool pictures = true;                 // TILES.atlas.png, TILES.seams.png, TILES.preview.png
+  bool quality = true;                  // measure the quality figures
   gpu::Context* gpu_context = nullptr;  // for the GPU backend; null: one from the environment
 };
 
@@ -78,27 +78,27 @@ struct SynthesisReport {
   std::size_t views = 0, lights = 0;
   int components = 0, feature_dims = 0;
   int tile_size = 0, overlap = 0, tries = 0, feather = 0;
-  double epsilon = 0;              // the ε used
-  bool epsilon_auto = false;       // ε_auto (else given)
-  double epsilon_quantile = 0;     // the automatic rule's quantile (kAutoEpsilonQuantile) when epsilon_auto
-  double accepted_share = 0;       // accepted_count / tries
+  double epsilon = 0;           // the ε used
+  bool epsilon_auto = false;    // ε_auto (else given)
+  double epsilon_quantile = 0;  // the automatic rule's quantile (kAutoEpsilonQuantile) when epsilon_auto
+  double accepted_share = 0;    // accepted_count / tries
   std::uint64_t seed = 0;
   int accepted_count = 0, kept_index = 0;
-  int drawn = 0;                       // candidate sets drawn (tries of them scored)
-  double kept_strip_gradient = 0;      // the kept set's edge-strip gradient over the exemplar's
+  int drawn = 0;                   // candidate sets drawn (tries of them scored)
+  double kept_strip_gradient = 0;  // the kept set's edge-strip gradient over the exemplar's
   bool accepted = false;
   double max_ratio = 0;
   // random_pair_epsilon of the feature image: the ε at which two random patches of this exemplar
   // have d ≈ d_max on average (an ε well below it accepts no set).
   double random_pair_epsilon = 0;
-  std::string warning;  // non-empty when no set was accepted
+  std::string warning;            // non-empty when no set was accepted
   std::array<int, 8> diamonds{};  // h0 (x, y), h1, v0, v1
   std::array<OverlapReport, 16> overlaps{};
   struct InteriorReport {
-    int x = 0, y = 0;       // patch centre in the exemplar
-    double ring_rms = 0;    // RMS feature difference patch vs frame over the ring
-    double seam_cost = 0;   // over the four quadrant paths
-    int texels = 0;         // tile texels copying the patch
+    int x = 0, y = 0;      // patch centre in the exemplar
+    double ring_rms = 0;   // RMS feature difference patch vs frame over the ring
+    double seam_cost = 0;  // over the four quadrant paths
+    int texels = 0;        // tile texels copying the patch
   };
   std::vector<InteriorReport> interiors;  // per tile index, empty when interiors are off
   std::size_t file_bytes = 0;
@@ -111,7 +111,8 @@ struct SynthesisReport {
   bool quality_measured = false;
   double scorer_gpu_seconds = 0;  // GPU timestamps of the scoring dispatches (gpu backend)
   struct Seconds {
-    double features = 0, search = 0, seams = 0, interiors = 0, atlas = 0, write = 0, quality = 0, pictures = 0, total = 0;
+    double features = 0, search = 0, seams = 0, interiors = 0, atlas = 0, write = 0, quality = 0, pictures = 0,
+           total = 0;
   } seconds;
 
   [[nodiscard]] std::string to_json() const;

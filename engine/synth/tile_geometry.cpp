@@ -48,12 +48,12 @@ TileGeometry::TileGeometry(int tile_size, int overlap, int exemplar_width, int e
   VKBTF_CHECK(tile_size >= 4 && (tile_size & (tile_size - 1)) == 0,
               "tile size " << tile_size << " is not a power of two of at least 4");
   VKBTF_CHECK(exemplar_width >= tile_size && exemplar_height >= tile_size,
-              "exemplar of " << exemplar_width << "x" << exemplar_height << " cannot hold the diamonds of "
-                             << tile_size << "x" << tile_size << " tiles (it needs at least " << tile_size << "x"
-                             << tile_size << ")");
+              "exemplar of " << exemplar_width << "x" << exemplar_height << " cannot hold the diamonds of " << tile_size
+                             << "x" << tile_size << " tiles (it needs at least " << tile_size << "x" << tile_size
+                             << ")");
   VKBTF_CHECK(overlap >= 0 && overlap < tile_size / 4,
-              "overlap " << overlap << " must be at least 0 and less than T/4 = " << tile_size / 4
-                         << " for tile size " << tile_size);
+              "overlap " << overlap << " must be at least 0 and less than T/4 = " << tile_size / 4 << " for tile size "
+                         << tile_size);
   for (int b = 0; b < half(); ++b)
     for (int a = 0; a < half(); ++a)
       if (in_band({a, b})) band_.push_back({a, b});
@@ -84,9 +84,7 @@ LocalTexel TileGeometry::local_of(Texel p) const {
   return {a, b};
 }
 
-int TileGeometry::band_half_width(LocalTexel l) const {
-  return std::min(overlap_, half() - 1 - std::max(l.a, l.b));
-}
+int TileGeometry::band_half_width(LocalTexel l) const { return std::min(overlap_, half() - 1 - std::max(l.a, l.b)); }
 
 bool TileGeometry::in_band(LocalTexel l) const { return std::abs(l.a - l.b) <= band_half_width(l); }
 

@@ -32,8 +32,8 @@ inline constexpr int kTileCount = 16;
 // The four quadrants of a tile around its centre; each holds one half-diagonal and one seam
 // between its horizontal diamond (N or S) and its vertical diamond (E or W).
 enum class Quadrant : int { north_east = 0, south_east = 1, south_west = 2, north_west = 3 };
-inline constexpr std::array<Quadrant, 4> kQuadrants{Quadrant::north_east, Quadrant::south_east,
-                                                    Quadrant::south_west, Quadrant::north_west};
+inline constexpr std::array<Quadrant, 4> kQuadrants{Quadrant::north_east, Quadrant::south_east, Quadrant::south_west,
+                                                    Quadrant::north_west};
 [[nodiscard]] Edge horizontal_edge(Quadrant q);  // north for NE/NW, south for SE/SW
 [[nodiscard]] Edge vertical_edge(Quadrant q);    // east for NE/SE, west for SW/NW
 [[nodiscard]] const char* quadrant_name(Quadrant q);

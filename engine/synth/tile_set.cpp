@@ -8,9 +8,10 @@
 namespace vkbtf::synth {
 
 TileSynthesis build_tile_set(const FeatureImage& features, const TileSetSettings& settings, OverlapScorer* scorer) {
-  VKBTF_CHECK(features.dims > 0 && features.values.size() == features.texels() * static_cast<std::size_t>(features.dims),
-              "feature image of " << features.width << "x" << features.height << "x" << features.dims << " holds "
-                                  << features.values.size() << " values");
+  VKBTF_CHECK(
+      features.dims > 0 && features.values.size() == features.texels() * static_cast<std::size_t>(features.dims),
+      "feature image of " << features.width << "x" << features.height << "x" << features.dims << " holds "
+                          << features.values.size() << " values");
   TileGeometry geometry(settings.tile_size, settings.overlap, features.width, features.height);
   std::unique_ptr<CpuOverlapScorer> cpu;
   if (!scorer) {

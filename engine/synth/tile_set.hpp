@@ -13,8 +13,8 @@
 namespace vkbtf::synth {
 
 struct TileSetSettings {
-  int tile_size = 64;   // T, a power of two
-  int overlap = 8;      // < T/4
+  int tile_size = 64;     // T, a power of two
+  int overlap = 8;        // < T/4
   SearchSettings search;  // ε, tries, seed
 };
 
@@ -28,6 +28,6 @@ struct TileSynthesis {
 // Validates the settings (vkbtf::Error naming the sizes), searches the diamonds with `scorer`
 // (the CPU scorer when null), computes the seams and assembles the atlas. Deterministic.
 [[nodiscard]] TileSynthesis build_tile_set(const FeatureImage& features, const TileSetSettings& settings,
-                                     OverlapScorer* scorer = nullptr);
+                                           OverlapScorer* scorer = nullptr);
 
 }  // namespace vkbtf::synth

@@ -24,24 +24,24 @@ inline constexpr int kTileColours = 2;
 
 // Everything a tile-set file says besides the atlas pixels.
 struct TileSetHeader {
-  int tile_size = 0;           // T; the atlas is 4T × 4T
+  int tile_size = 0;  // T; the atlas is 4T × 4T
   int overlap = 0;
   double epsilon = 0;
   int colours = kTileColours;  // per edge direction
   std::uint64_t seed = 1;      // the default seed of the hashed tiling
   int hash_version = kTileHashVersion;
-  DiamondSet diamonds;         // centres in the exemplar
+  DiamondSet diamonds;  // centres in the exemplar
   int exemplar_width = 0, exemplar_height = 0;
   DirectionSet views, lights;
-  int components = 0;          // C
+  int components = 0;  // C
   Storage storage = Storage::Half;
-  std::string source;          // the compressed file synthesized from
-  std::string source_btf;      // what that file was compressed from (its vkbtf.source)
-  double texel_size_mm = 0;    // the exemplar's texel size in mm (0: unknown), kept by atlas and tilings
-  std::string settings;        // the synthesis settings, JSON
-  std::vector<float> weights;  // β[view][light][k], index (view·L + light)·C + k
+  std::string source;               // the compressed file synthesized from
+  std::string source_btf;           // what that file was compressed from (its vkbtf.source)
+  double texel_size_mm = 0;         // the exemplar's texel size in mm (0: unknown), kept by atlas and tilings
+  std::string settings;             // the synthesis settings, JSON
+  std::vector<float> weights;       // β[view][light][k], index (view·L + light)·C + k
   std::vector<double> eigenvalues;  // L per view, [view][j]
-  std::vector<int> dropped;    // per view
+  std::vector<int> dropped;         // per view
 
   [[nodiscard]] int atlas_size() const { return 4 * tile_size; }
 };
@@ -112,7 +112,8 @@ class TileSet {
 };
 
 // m + Σ_k β_k E_k per value, in float, k in order; `values` P floats per layer.
-[[nodiscard]] Image reconstruct_layers(int width, int height, const AtlasLayers& layers, const float* betas, int components);
+[[nodiscard]] Image reconstruct_layers(int width, int height, const AtlasLayers& layers, const float* betas,
+                                       int components);
 
 // True when `path` is an OpenEXR file whose first part says vkbtf.kind = tileset (never throws).
 [[nodiscard]] bool is_tile_set_file(const std::filesystem::path& path);

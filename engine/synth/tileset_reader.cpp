@@ -46,22 +46,26 @@ void TileSet::State::open() {
   if (kind->value() != layout::kKind) throw file_error(path, "not a tile set (vkbtf.kind is '" + kind->value() + "')");
   version = int_attribute(path, h0, layout::kAttrVersion);
   if (version < 1 || version > kTileSetFormatVersion)
-    throw file_error(path, "tile-set format version " + std::to_string(version) + " is not supported (this reader knows 1.." +
-                               std::to_string(kTileSetFormatVersion) + ")");
+    throw file_error(path, "tile-set format version " + std::to_string(version) +
+                               " is not supported (this reader knows 1.." + std::to_string(kTileSetFormatVersion) +
+                               ")");
   TileSetHeader& h = header;
   h.tile_size = int_attribute(path, h0, layout::kAttrTileSize);
   if (h.tile_size < 4 || h.tile_size > kMaxTileSize || (h.tile_size & (h.tile_size - 1)) != 0)
-    throw file_error(path, "tile size " + std::to_string(h.tile_size) + " is not a power of two in 4.." + std::to_string(kMaxTileSize));
+    throw file_error(path, "tile size " + std::to_string(h.tile_size) + " is not a power of two in 4.." +
+                               std::to_string(kMaxTileSize));
   h.overlap = int_attribute(path, h0, layout::kAttrOverlap);
-  if (h.overlap < 0 || h.overlap >= h.tile_size / 4) throw file_error(path, "overlap " + std::to_string(h.overlap) + " is not below T/4");
+  if (h.overlap < 0 || h.overlap >= h.tile_size / 4)
+    throw file_error(path, "overlap " + std::to_string(h.overlap) + " is not below T/4");
   h.epsilon = double_attribute(path, h0, layout::kAttrEpsilon);
   if (!(h.epsilon > 0) || !std::isfinite(h.epsilon)) throw file_error(path, "epsilon is not a positive number");
   h.colours = int_attribute(path, h0, layout::kAttrColours);
-  if (h.colours != kTileColours) throw file_error(path, std::to_string(h.colours) + " colours per edge are not supported (only 2)");
+  if (h.colours != kTileColours)
+    throw file_error(path, std::to_string(h.colours) + " colours per edge are not supported (only 2)");
   h.hash_version = int_attribute(path, h0, layout::kAttrHashVersion);
   if (h.hash_version != kTileHashVersion)
-    throw file_error(path, "tiling hash version " + std::to_string(h.hash_version) + " is not supported (this reader knows " +
-                               std::to_string(kTileHashVersion) + ")");
+    throw file_error(path, "tiling hash version " + std::to_string(h.hash_version) +
+                               " is not supported (this reader knows " + std::to_string(kTileHashVersion) + ")");
   const std::string seed = string_attribute(path, h0, layout::kAttrSeed);
   {
     std::size_t used = 0;
@@ -71,13 +75,16 @@ void TileSet::State::open() {
     } catch (const std::exception&) {
       ok = false;
     }
-    if (!ok || used != seed.size()) throw file_error(path, "hash seed '" + seed + "' is not an unsigned 64-bit integer");
+    if (!ok || used != seed.size())
+      throw file_error(path, "hash seed '" + seed + "' is not an unsigned 64-bit integer");
   }
   h.exemplar_width = int_attribute(path, h0, layout::kAttrExemplarWidth);
   h.exemplar_height = int_attribute(path, h0, layout::kAttrExemplarHeight);
-  if (h.exemplar_width < h.tile_size || h.exemplar_height < h.tile_size || h.exemplar_width > (1 << 16) || h.exemplar_height > (1 << 16))
-    throw file_error(path, "exemplar size " + std::to_string(h.exemplar_width) + "x" + std::to_string(h.exemplar_height) +
-                               " cannot hold tiles of " + std::to_string(h.tile_size));
+  if (h.exemplar_width < h.tile_size || h.exemplar_height < h.tile_size || h.exemplar_width > (1 << 16) ||
+      h.exemplar_height > (1 << 16))
+    throw file_error(path, "exemplar size " + std::to_string(h.exemplar_width) + "x" +
+                               std::to_string(h.exemplar_height) + " cannot hold tiles of " +
+                               std::to_string(h.tile_size));
   {
     std::istringstream in(string_attribute(path, h0, layout::kAttrDiamonds));
     std::vector<int> v;
@@ -85,10 +92,12 @@ void TileSet::State::open() {
     while (in >> x) v.push_back(x);
     if (!in.eof() || v.size() != 8) throw file_error(path, "diamonds attribute does not hold 4 centres");
     const TileGeometry g(h.tile_size, h.overlap, h.exemplar_width, h.exemplar_height);
-    Texel* centres[4] = {&h.diamonds.horizontal[0], &h.diamonds.horizontal[1], &h.diamonds.vertical[0], &h.diamonds.vertical[1]};
+    Texel* centres[4] = {&h.diamonds.horizontal[0], &h.diamonds.horizontal[1], &h.diamonds.vertical[0],
+                         &h.diamonds.vertical[1]};
     for (int i = 0; i < 4; ++i) {
       *centres[i] = {v[2 * static_cast<std::size_t>(i)], v[2 * static_cast<std::size_t>(i) + 1]};
-      if (!g.centre_valid(*centres[i])) throw file_error(path, "diamond centre " + std::to_string(i) + " lies outside the exemplar");
+      if (!g.centre_valid(*centres[i]))
+        throw file_error(path, "diamond centre " + std::to_string(i) + " lies outside the exemplar");
     }
   }
   LayerAttributes layers = read_layer_attributes(path, h0);
@@ -111,8 +120,10 @@ void TileSet::State::open() {
   const int size = h.atlas_size();
   const std::string window = "the " + std::to_string(size) + "x" + std::to_string(size) + " atlas";
   for (std::size_t v = 0; v < static_cast<std::size_t>(views); ++v)
-    check_layer_part(*file, static_cast<int>(v), path, layout::view_part_name(v), size, size, window, h.components, h.storage);
-  WeightsPart weights = read_weights_part(*file, views, path, h.views.size(), h.lights.size(), h.components, ViewRecord::DroppedOnly);
+    check_layer_part(*file, static_cast<int>(v), path, layout::view_part_name(v), size, size, window, h.components,
+                     h.storage);
+  WeightsPart weights =
+      read_weights_part(*file, views, path, h.views.size(), h.lights.size(), h.components, ViewRecord::DroppedOnly);
   h.weights = std::move(weights.weights);
   h.eigenvalues = std::move(weights.eigenvalues);
   h.dropped = std::move(weights.dropped);
@@ -142,12 +153,14 @@ int TileSet::format_version() const { return state_->version; }
 float TileSet::weight(std::size_t view, std::size_t light, int k) const {
   VKBTF_CHECK(view < view_count() && light < light_count() && k >= 0 && k < components(),
               path().string() << ": weight (" << view << ", " << light << ", " << k << ") is out of range");
-  return header().weights[(view * light_count() + light) * static_cast<std::size_t>(components()) + static_cast<std::size_t>(k)];
+  return header()
+      .weights[(view * light_count() + light) * static_cast<std::size_t>(components()) + static_cast<std::size_t>(k)];
 }
 
 AtlasLayers TileSet::read_view(std::size_t view) const {
   const State& s = *state_;
-  VKBTF_CHECK(view < view_count(), s.path.string() << ": view " << view << " is out of range (" << view_count() << " views)");
+  VKBTF_CHECK(view < view_count(), s.path.string()
+                                       << ": view " << view << " is out of range (" << view_count() << " views)");
   const std::string name = layout::view_part_name(view);
   const int size = atlas_size();
   const std::size_t p = static_cast<std::size_t>(size) * size * 3;
@@ -160,7 +173,10 @@ AtlasLayers TileSet::read_view(std::size_t view) const {
     for (int k = 0; k <= c; ++k)
       for (int ch = 0; ch < 3; ++ch)
         fb.insert(layer_name(k) + kChannelSuffix[ch],
-                  Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(all.data() + static_cast<std::size_t>(k) * p + static_cast<std::size_t>(ch)), xs, ys));
+                  Imf::Slice(Imf::FLOAT,
+                             reinterpret_cast<char*>(all.data() + static_cast<std::size_t>(k) * p +
+                                                     static_cast<std::size_t>(ch)),
+                             xs, ys));
     in.setFrameBuffer(fb);
     in.readPixels(0, size - 1);
   } catch (const std::exception& e) {
@@ -190,9 +206,11 @@ Image reconstruct_layers(int width, int height, const AtlasLayers& layers, const
 }
 
 Image TileSet::reconstruct_atlas(std::size_t view, std::size_t light) const {
-  VKBTF_CHECK(light < light_count(), path().string() << ": light " << light << " is out of range (" << light_count() << " lights)");
+  VKBTF_CHECK(light < light_count(), path().string()
+                                         << ": light " << light << " is out of range (" << light_count() << " lights)");
   const AtlasLayers layers = read_view(view);
-  const float* betas = header().weights.data() + (view * light_count() + light) * static_cast<std::size_t>(components());
+  const float* betas =
+      header().weights.data() + (view * light_count() + light) * static_cast<std::size_t>(components());
   return reconstruct_layers(atlas_size(), atlas_size(), layers, betas, components());
 }
 

@@ -57,11 +57,13 @@ void check_header(const fs::path& target, const TileSetHeader& h) {
   VKBTF_CHECK(views >= 1 && lights >= 2 && h.components >= 1 && c <= lights - 1,
               target.string() << ": " << views << " views, " << lights << " lights and " << h.components
                               << " components do not make a tile set");
-  VKBTF_CHECK(h.weights.size() == views * lights * c && h.eigenvalues.size() == views * lights && h.dropped.size() == views,
-              target.string() << ": weights, eigenvalues or dropped counts do not match " << views << " views x " << lights
-                              << " lights x " << c << " components");
+  VKBTF_CHECK(
+      h.weights.size() == views * lights * c && h.eigenvalues.size() == views * lights && h.dropped.size() == views,
+      target.string() << ": weights, eigenvalues or dropped counts do not match " << views << " views x " << lights
+                      << " lights x " << c << " components");
   VKBTF_CHECK(h.colours == kTileColours && h.hash_version == kTileHashVersion,
-              target.string() << ": only " << kTileColours << " colours and hash version " << kTileHashVersion << " are written");
+              target.string() << ": only " << kTileColours << " colours and hash version " << kTileHashVersion
+                              << " are written");
 }
 
 }  // namespace
@@ -82,7 +84,8 @@ TileSetWriter::TileSetWriter(const fs::path& target, TileSetHeader header) {
   state_->written.assign(h.views.size(), false);
   std::vector<Imf::Header> headers;
   for (std::size_t v = 0; v < h.views.size(); ++v) {
-    Imf::Header part = layer_part_header(h.atlas_size(), h.atlas_size(), layout::view_part_name(v), v, h.components, h.storage);
+    Imf::Header part =
+        layer_part_header(h.atlas_size(), h.atlas_size(), layout::view_part_name(v), v, h.components, h.storage);
     if (v == 0) insert_file_attributes(part, h);
     headers.push_back(std::move(part));
   }
@@ -101,9 +104,11 @@ void TileSetWriter::write_view(std::size_t view, const AtlasLayers& layers) {
   const std::size_t p = static_cast<std::size_t>(size) * size * 3;
   const auto c = static_cast<std::size_t>(h.components);
   VKBTF_CHECK(s.file, target.string() << ": the writer is closed");
-  VKBTF_CHECK(view < s.written.size() && !s.written[view], target.string() << ": atlas view " << view << " is out of range or written twice");
-  VKBTF_CHECK(layers.mean.size() == p && layers.eigen.size() == p * c,
-              target.string() << ": atlas view " << view << " does not hold " << c + 1 << " layers of " << size << "x" << size);
+  VKBTF_CHECK(view < s.written.size() && !s.written[view],
+              target.string() << ": atlas view " << view << " is out of range or written twice");
+  VKBTF_CHECK(
+      layers.mean.size() == p && layers.eigen.size() == p * c,
+      target.string() << ": atlas view " << view << " does not hold " << c + 1 << " layers of " << size << "x" << size);
   try {
     write_layer_part(*s.file, static_cast<int>(view), size, size, h.components, h.storage, layers.mean, layers.eigen);
   } catch (const std::exception& e) {

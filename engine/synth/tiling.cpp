@@ -20,13 +20,16 @@ namespace {
 
 int edge_colour(std::uint32_t kind, std::int32_t i, std::int32_t j, std::uint64_t seed) {
   const auto seed32 = static_cast<std::uint32_t>(seed) ^ static_cast<std::uint32_t>(seed >> 32);
-  const std::uint32_t h = fmix32(fmix32(fmix32(seed32 ^ kind) ^ static_cast<std::uint32_t>(i)) ^ static_cast<std::uint32_t>(j));
+  const std::uint32_t h =
+      fmix32(fmix32(fmix32(seed32 ^ kind) ^ static_cast<std::uint32_t>(i)) ^ static_cast<std::uint32_t>(j));
   return static_cast<int>(h >> 31);
 }
 
 }  // namespace
 
-int hashed_horizontal_edge(std::int32_t i, std::int32_t j, std::uint64_t seed) { return edge_colour(0x68u, i, j, seed); }
+int hashed_horizontal_edge(std::int32_t i, std::int32_t j, std::uint64_t seed) {
+  return edge_colour(0x68u, i, j, seed);
+}
 
 int hashed_vertical_edge(std::int32_t i, std::int32_t j, std::uint64_t seed) { return edge_colour(0x76u, i, j, seed); }
 
@@ -48,7 +51,8 @@ std::vector<TileColours> scanline_tiling(int columns, int rows, std::uint64_t se
   for (int j = 0; j < rows; ++j)
     for (int i = 0; i < columns; ++i) {
       TileColours c;
-      c.north = j == 0 ? static_cast<int>(rng.next() >> 63) : tiles[static_cast<std::size_t>(j - 1) * columns + i].south;
+      c.north =
+          j == 0 ? static_cast<int>(rng.next() >> 63) : tiles[static_cast<std::size_t>(j - 1) * columns + i].south;
       c.west = i == 0 ? static_cast<int>(rng.next() >> 63) : tiles[static_cast<std::size_t>(j) * columns + i - 1].east;
       c.east = static_cast<int>(rng.next() >> 63);
       c.south = c.east ^ c.north ^ c.west;
@@ -91,7 +95,8 @@ std::vector<float> materialise(std::span<const float> atlas_layer, int channels,
   return gather(tiling_atlas_map(tile_size, width, height, seed, method), atlas_layer, channels);
 }
 
-std::vector<std::uint32_t> compose(std::span<const std::uint32_t> tiling_map, std::span<const std::uint32_t> atlas_source) {
+std::vector<std::uint32_t> compose(std::span<const std::uint32_t> tiling_map,
+                                   std::span<const std::uint32_t> atlas_source) {
   std::vector<std::uint32_t> out(tiling_map.size());
   for (std::size_t i = 0; i < tiling_map.size(); ++i) {
     VKBTF_CHECK(tiling_map[i] < atlas_source.size(),

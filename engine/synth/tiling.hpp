@@ -39,8 +39,8 @@ enum class TilingMethod { hashed, scanline };
                                                           TilingMethod method = TilingMethod::hashed);
 
 // Materialises a width × height tiling of one atlas layer (`channels` floats per atlas texel).
-[[nodiscard]] std::vector<float> materialise(std::span<const float> atlas_layer, int channels, int tile_size,
-                                             int width, int height, std::uint64_t seed,
+[[nodiscard]] std::vector<float> materialise(std::span<const float> atlas_layer, int channels, int tile_size, int width,
+                                             int height, std::uint64_t seed,
                                              TilingMethod method = TilingMethod::hashed);
 
 // Composes a tiling's atlas map with a TileMap's source map: the exemplar texel each output

@@ -56,7 +56,8 @@ std::size_t write_tiling(const TileSet& tiles, int width, int height, std::uint6
     const std::size_t atlas_values = layers.mean.size();
     pca.eigen.reserve(static_cast<std::size_t>(width) * height * 3 * c);
     for (std::size_t k = 0; k < c; ++k) {
-      const std::vector<float> e = gather(map, std::span<const float>(layers.eigen.data() + k * atlas_values, atlas_values), 3);
+      const std::vector<float> e =
+          gather(map, std::span<const float>(layers.eigen.data() + k * atlas_values, atlas_values), 3);
       pca.eigen.insert(pca.eigen.end(), e.begin(), e.end());
     }
     pca.weights.assign(th.weights.begin() + static_cast<std::ptrdiff_t>(v * lights * c),
@@ -71,7 +72,8 @@ std::size_t write_tiling(const TileSet& tiles, int width, int height, std::uint6
   return writer.commit();
 }
 
-Image evaluate_tiling(const TileSet& tiles, int width, int height, std::uint64_t seed, std::size_t view, std::size_t light) {
+Image evaluate_tiling(const TileSet& tiles, int width, int height, std::uint64_t seed, std::size_t view,
+                      std::size_t light) {
   check_tiling_size(tiles.path(), width, height);
   VKBTF_CHECK(view < tiles.view_count() && light < tiles.light_count(),
               tiles.path().string() << ": direction pair (" << view << ", " << light << ") is out of range ("

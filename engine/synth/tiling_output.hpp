@@ -29,7 +29,7 @@ std::size_t write_tiling(const TileSet& tiles, int width, int height, std::uint6
 
 // The same tiling decompressed at (view, light): the atlas reconstructed there, then gathered.
 // Equals CompressedBtf(write_tiling's file).reconstruct(view, light) bit for bit.
-[[nodiscard]] Image evaluate_tiling(const TileSet& tiles, int width, int height, std::uint64_t seed,
-                                    std::size_t view, std::size_t light);
+[[nodiscard]] Image evaluate_tiling(const TileSet& tiles, int width, int height, std::uint64_t seed, std::size_t view,
+                                    std::size_t light);
 
 }  // namespace vkbtf::synth

@@ -181,8 +181,7 @@ void bind_commands(py::module_& m) {
             o.env_lights = value.cast<int>();
             if (o.env_lights < 1 || o.env_lights > 1024)
               throw UsageError("env_lights: 1 … 1024, got " + std::to_string(o.env_lights));
-          }
-          else throw py::type_error("render() got an unexpected keyword argument '" + key + "'");
+          } else throw py::type_error("render() got an unexpected keyword argument '" + key + "'");
         }
         if (o.shading != "deferred" && o.shading != "forward")
           throw UsageError("shading: deferred | forward, got '" + o.shading + "'");

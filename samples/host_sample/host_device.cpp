@@ -11,7 +11,8 @@
 namespace host {
 
 void check(VkResult result, const char* what) {
-  if (result != VK_SUCCESS) throw std::runtime_error(std::string("host: ") + what + " failed (" + std::to_string(result) + ")");
+  if (result != VK_SUCCESS)
+    throw std::runtime_error(std::string("host: ") + what + " failed (" + std::to_string(result) + ")");
 }
 
 namespace {
@@ -41,7 +42,8 @@ HostDevice::HostDevice(std::atomic<std::uint64_t>& messages) {
   app.apiVersion = VK_API_VERSION_1_3;
   std::vector<const char*> layers, extensions;
   VkDebugUtilsMessengerCreateInfoEXT messenger{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-  messenger.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messenger.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
   messenger.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT;
   messenger.pfnUserCallback = count_message;
   messenger.pUserData = &messages;

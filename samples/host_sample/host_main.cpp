@@ -91,10 +91,11 @@ std::vector<std::uint8_t> draw_frame(const host::HostDevice& dev, const Args& ar
   external.debug_utils_enabled = dev.debug_utils;
   const std::unique_ptr<vkbtf::gpu::Context> ctx = vkbtf::gpu::Context::adopt(external);
 
-  vkbtf::gpu::PipelineCache cache = args.cache.empty() ? vkbtf::gpu::PipelineCache(*ctx)
-                                                       : vkbtf::gpu::PipelineCache::load(*ctx, args.cache);
+  vkbtf::gpu::PipelineCache cache =
+      args.cache.empty() ? vkbtf::gpu::PipelineCache(*ctx) : vkbtf::gpu::PipelineCache::load(*ctx, args.cache);
   if (!args.cache.empty()) std::printf("%s\n", cache.load_note().c_str());
-  const vkbtf::render::MaterialGpu material = vkbtf::app::upload_material(*ctx, vkbtf::app::open_material_file(args.material));
+  const vkbtf::render::MaterialGpu material =
+      vkbtf::app::upload_material(*ctx, vkbtf::app::open_material_file(args.material));
   vkbtf::render::RendererOptions options;
   options.color_format = kColor;
   options.depth_format = kDepth;
@@ -109,8 +110,8 @@ std::vector<std::uint8_t> draw_frame(const host::HostDevice& dev, const Args& ar
   host::HostImage color = host::create_host_image(dev, args.width, args.height, kColor,
                                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                                   VK_IMAGE_ASPECT_COLOR_BIT);
-  host::HostImage depth = host::create_host_image(dev, args.width, args.height, kDepth,
-                                                  VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+  host::HostImage depth = host::create_host_image(
+      dev, args.width, args.height, kDepth, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
   host::HostBuffer readback = host::create_readback_buffer(dev, VkDeviceSize(args.width) * args.height * 4);
 
   VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -142,11 +143,11 @@ std::vector<std::uint8_t> draw_frame(const host::HostDevice& dev, const Args& ar
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   host::check(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
-  barrier(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-          VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-  barrier(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-          VK_PIPELINE_STAGE_2_NONE, 0,
+  barrier(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  barrier(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+          VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
           VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
           VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
   VkRenderingAttachmentInfo color_att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -172,9 +173,9 @@ std::vector<std::uint8_t> draw_frame(const host::HostDevice& dev, const Args& ar
   const VkRect2D scissor{{0, 0}, {args.width, args.height}};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  ground.draw(cmd, &cam.view_projection[0][0]);                 // the host's own geometry
+  ground.draw(cmd, &cam.view_projection[0][0]);  // the host's own geometry
   renderer.begin_frame(0);
-  renderer.draw_mesh(cmd, material, sphere, params);            // the BTF object, same pass
+  renderer.draw_mesh(cmd, material, sphere, params);  // the BTF object, same pass
   vkCmdEndRendering(cmd);
   barrier(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,

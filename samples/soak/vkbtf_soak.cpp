@@ -90,7 +90,9 @@ Reading read_now() {
   return {static_cast<double>(current_resident_bytes()) / (1024.0 * 1024.0), live.count, live.bytes};
 }
 
-json to_json(const Reading& r) { return {{"rss_mib", r.rss_mib}, {"vk_allocations", r.vk_allocations}, {"vk_bytes", r.vk_bytes}}; }
+json to_json(const Reading& r) {
+  return {{"rss_mib", r.rss_mib}, {"vk_allocations", r.vk_allocations}, {"vk_bytes", r.vk_bytes}};
+}
 
 // Lit pixels of the frame (any positive channel); -1 if a value is not finite.
 long lit_pixels(const std::vector<float>& rgba) {
@@ -161,13 +163,18 @@ int run(const Settings& s) {
     }  // the material and the mesh are released here
     const Reading r = read_now();
     if (seg >= s.warmup_segments)
-      peak_rss_mib = std::max({peak_rss_mib, before_upload.rss_mib, after_upload.rss_mib, after_frames.rss_mib, r.rss_mib});
-    segments.push_back({{"segment", seg}, {"material", content.material_name(m)}, {"mesh", content.mesh_name(g)},
-                        {"lit_pixels", lit}, {"after_upload", to_json(after_upload)},
-                        {"after_frames", to_json(after_frames)}, {"after_release", to_json(r)}});
+      peak_rss_mib =
+          std::max({peak_rss_mib, before_upload.rss_mib, after_upload.rss_mib, after_frames.rss_mib, r.rss_mib});
+    segments.push_back({{"segment", seg},
+                        {"material", content.material_name(m)},
+                        {"mesh", content.mesh_name(g)},
+                        {"lit_pixels", lit},
+                        {"after_upload", to_json(after_upload)},
+                        {"after_frames", to_json(after_frames)},
+                        {"after_release", to_json(r)}});
     if (lit <= 0)
-      failures.push_back("segment " + std::to_string(seg) + " (" + content.material_name(m) + " on " + content.mesh_name(g) +
-                         "): the last frame is " + (lit < 0 ? "not finite" : "empty"));
+      failures.push_back("segment " + std::to_string(seg) + " (" + content.material_name(m) + " on " +
+                         content.mesh_name(g) + "): the last frame is " + (lit < 0 ? "not finite" : "empty"));
   }
   const double frame_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_frames).count();
   const Reading end = read_now();
@@ -181,25 +188,37 @@ int run(const Settings& s) {
   // Under AddressSanitizer freed memory stays resident in its quarantine: reported, not checked.
   const bool rss_checked = kResidentMemoryFollowsFrees;
   if (rss_checked && growth_mib > s.rss_margin_mib)
-    failures.push_back("resident memory grew by " + std::to_string(growth_mib) + " MiB from the warm-up to the end (margin " +
-                       std::to_string(s.rss_margin_mib) + " MiB)");
+    failures.push_back("resident memory grew by " + std::to_string(growth_mib) +
+                       " MiB from the warm-up to the end (margin " + std::to_string(s.rss_margin_mib) + " MiB)");
   if (rss_checked && peak_growth_mib > s.rss_margin_mib)
     failures.push_back("resident memory reached " + std::to_string(peak_growth_mib) +
-                       " MiB above the reading after the warm-up (margin " + std::to_string(s.rss_margin_mib) + " MiB)");
+                       " MiB above the reading after the warm-up (margin " + std::to_string(s.rss_margin_mib) +
+                       " MiB)");
   if (validation != 0) failures.push_back(std::to_string(validation) + " validation message(s)");
 
-  const json report = {
-      {"frames", s.frames}, {"width", s.width}, {"height", s.height}, {"switch_every", s.switch_every},
-      {"warmup_segments", s.warmup_segments}, {"rss_margin_mib", s.rss_margin_mib}, {"rss_checked", rss_checked},
-      {"device", ctx->device_name()},
-      {"validation_enabled", ctx->validation_enabled()}, {"validation_messages", validation},
-      {"frame_seconds", frame_seconds}, {"ms_per_frame", 1000.0 * frame_seconds / s.frames},
-      {"total_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},
-      {"initial", to_json(initial)}, {"after_warmup", to_json(after_warmup)}, {"end", to_json(end)},
-      {"rss_growth_mib", growth_mib}, {"rss_peak_growth_mib", peak_growth_mib}, {"measured_frames", measured_frames},
-      {"rss_growth_kib_per_frame", measured_frames ? growth_mib * 1024.0 / measured_frames : 0.0},
-      {"segments", segments}, {"failures", failures},
-      {"passed", failures.empty()}};
+  const json report = {{"frames", s.frames},
+                       {"width", s.width},
+                       {"height", s.height},
+                       {"switch_every", s.switch_every},
+                       {"warmup_segments", s.warmup_segments},
+                       {"rss_margin_mib", s.rss_margin_mib},
+                       {"rss_checked", rss_checked},
+                       {"device", ctx->device_name()},
+                       {"validation_enabled", ctx->validation_enabled()},
+                       {"validation_messages", validation},
+                       {"frame_seconds", frame_seconds},
+                       {"ms_per_frame", 1000.0 * frame_seconds / s.frames},
+                       {"total_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},
+                       {"initial", to_json(initial)},
+                       {"after_warmup", to_json(after_warmup)},
+                       {"end", to_json(end)},
+                       {"rss_growth_mib", growth_mib},
+                       {"rss_peak_growth_mib", peak_growth_mib},
+                       {"measured_frames", measured_frames},
+                       {"rss_growth_kib_per_frame", measured_frames ? growth_mib * 1024.0 / measured_frames : 0.0},
+                       {"segments", segments},
+                       {"failures", failures},
+                       {"passed", failures.empty()}};
   const std::string text = report.dump(1) + "\n";
   std::fputs(text.c_str(), stdout);
   if (!s.json_path.empty()) write_file_atomically(s.json_path, text.data(), text.size());

@@ -10,7 +10,7 @@ struct OrbitState {
   double target[3] = {0.0, 0.0, 0.0};
   double scene_radius = 1.0;  // the bounding sphere of the shown mesh: zoom limits and pan speed
   double light_azimuth = 40.0, light_elevation = 50.0;
-  double exposure = 0.0;  // stops
+  double exposure = 0.0;           // stops
   bool paper_light_blend = false;  // B toggles render::LightBlend::Paper / Cosine
 
   // Mouse drag by (dx, dy) pixels: 0.3 degrees a pixel; elevation kept within ±89 degrees

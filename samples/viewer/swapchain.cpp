@@ -29,7 +29,8 @@ VkSurfaceFormatKHR Swapchain::choose_format(const gpu::Context& ctx, VkSurfaceKH
   for (const bool want_srgb : {true, false})
     for (const VkSurfaceFormatKHR& f : formats) {
       const bool srgb = f.format == VK_FORMAT_B8G8R8A8_SRGB || f.format == VK_FORMAT_R8G8B8A8_SRGB;
-      if (is_usable_format(f.format) && srgb == want_srgb && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) return f;
+      if (is_usable_format(f.format) && srgb == want_srgb && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR)
+        return f;
     }
   throw Error(ctx.device_name() + ": the window surface offers no 8-bit RGBA or BGRA sRGB-colour-space format");
 }

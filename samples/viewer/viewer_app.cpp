@@ -83,8 +83,10 @@ void install_callbacks(GLFWwindow* window) {
       case GLFW_KEY_N: ++in.mesh_step; break;
       case GLFW_KEY_B: in.state.paper_light_blend = !in.state.paper_light_blend; break;
       case GLFW_KEY_F: in.frame_requested = true; break;
-      case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: in.state.exposure += 0.5; break;
-      case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: in.state.exposure -= 0.5; break;
+      case GLFW_KEY_EQUAL:
+      case GLFW_KEY_KP_ADD: in.state.exposure += 0.5; break;
+      case GLFW_KEY_MINUS:
+      case GLFW_KEY_KP_SUBTRACT: in.state.exposure -= 0.5; break;
       default: break;
     }
   });
@@ -192,7 +194,8 @@ int run_viewer(const ViewerOptions& o) {
     };
     make_deferred();
     std::vector<render::MaterialGpu> materials;
-    for (const std::string& m : o.materials) materials.push_back(app::upload_material(*ctx, app::open_material_file(m)));
+    for (const std::string& m : o.materials)
+      materials.push_back(app::upload_material(*ctx, app::open_material_file(m)));
     std::vector<render::MeshGpu> meshes;
     std::vector<render::SceneBounds> bounds;
     for (const std::string& m : o.meshes) {
@@ -205,7 +208,8 @@ int run_viewer(const ViewerOptions& o) {
     pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     pool_info.queueFamilyIndex = ctx->queue_family_index();
     VkCommandPool pool_handle = VK_NULL_HANDLE;
-    VKBTF_VK_CHECK(vkCreateCommandPool(ctx->device(), &pool_info, nullptr, &pool_handle), "Vulkan: cannot create a command pool");
+    VKBTF_VK_CHECK(vkCreateCommandPool(ctx->device(), &pool_info, nullptr, &pool_handle),
+                   "Vulkan: cannot create a command pool");
     const gpu::UniqueCommandPool pool(ctx->device(), pool_handle);
     std::vector<FrameSlot> slots(o.frames_in_flight);
     for (std::size_t s = 0; s < slots.size(); ++s) {
@@ -291,7 +295,8 @@ int run_viewer(const ViewerOptions& o) {
       OverlayCopy overlay;
       for (std::uint32_t scale = kOverlayScale; scale >= 1 && overlay.texels == nullptr; --scale) {
         const TextBitmap text = rasterize_text(line, scale);  // the largest scale that fits the window
-        if (text.rgba.size() <= kOverlayMaxBytes && text.width + 8 <= extent.width && text.height + 8 <= extent.height) {
+        if (text.rgba.size() <= kOverlayMaxBytes && text.width + 8 <= extent.width &&
+            text.height + 8 <= extent.height) {
           slot.overlay.write(text.rgba.data(), text.rgba.size());
           overlay = {&slot.overlay, text.width, text.height};
         }
@@ -322,10 +327,10 @@ int run_viewer(const ViewerOptions& o) {
       params.view_projection = cam.view_projection;
       params.camera_position = cam.position;
       const float radiance = static_cast<float>(o.light_intensity * std::exp2(input.state.exposure));
-      params.lights = {render::Light{render::LightType::Directional,
-                                     render::direction_from_azimuth_elevation(input.state.light_azimuth,
-                                                                              input.state.light_elevation),
-                                     glm::vec3(radiance)}};
+      params.lights = {render::Light{
+          render::LightType::Directional,
+          render::direction_from_azimuth_elevation(input.state.light_azimuth, input.state.light_elevation),
+          glm::vec3(radiance)}};
       params.uv_scale = static_cast<float>(o.uv_scale);
       params.uv_rotate_deg = static_cast<float>(o.uv_rotate);
       params.light_blend = input.state.paper_light_blend ? render::LightBlend::Paper : render::LightBlend::Cosine;

@@ -10,7 +10,7 @@
 namespace vkbtf::viewer {
 
 struct ViewerOptions {
-  std::vector<std::string> materials;  // compressed BTF or tile-set files; M cycles
+  std::vector<std::string> materials;                 // compressed BTF or tile-set files; M cycles
   std::vector<std::string> meshes{"builtin:sphere"};  // N cycles
   std::uint32_t width = 960, height = 640;
   double camera_azimuth = 30, camera_elevation = 30, camera_distance = 3.5;
@@ -18,14 +18,14 @@ struct ViewerOptions {
   double exposure = 0;
   double uv_scale = 1.0;
   double uv_rotate = 0;
-  std::uint64_t frames = 0;    // 0: until the window closes
-  std::uint64_t cycle = 0;     // every `cycle` frames, the next material and mesh (0: only by keys)
-  std::string screenshot;      // PNG of the last frame (with --frames)
+  std::uint64_t frames = 0;  // 0: until the window closes
+  std::uint64_t cycle = 0;   // every `cycle` frames, the next material and mesh (0: only by keys)
+  std::string screenshot;    // PNG of the last frame (with --frames)
   std::uint32_t resize_width = 0, resize_height = 0;  // resize the window to this at frame `frames / 2` (tests)
   bool vsync = true;
   std::uint32_t frames_in_flight = 2;
   bool paper_light_blend = false;  // the initial render::LightBlend (B toggles)
-  bool deferred = true;  // render::DeferredRenderer (G-buffer + resolve) or the forward render::Renderer
+  bool deferred = true;            // render::DeferredRenderer (G-buffer + resolve) or the forward render::Renderer
 };
 
 // Returns the process exit code: 0, or 3 when validation was on and reported messages.

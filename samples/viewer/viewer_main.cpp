@@ -10,10 +10,11 @@
 
 int main(int argc, char** argv) {
   vkbtf::viewer::ViewerOptions o;
-  CLI::App app{"vkbtf-viewer: real-time BTF viewer.\n"
-               "Left drag: orbit; scroll: zoom; middle or shift-left drag: pan; F: frame the mesh;\n"
-               "right drag or arrow keys: light; M / N: next material / mesh;\n"
-               "B: light blend cosine / paper; + / -: exposure; Esc: quit."};
+  CLI::App app{
+      "vkbtf-viewer: real-time BTF viewer.\n"
+      "Left drag: orbit; scroll: zoom; middle or shift-left drag: pan; F: frame the mesh;\n"
+      "right drag or arrow keys: light; M / N: next material / mesh;\n"
+      "B: light blend cosine / paper; + / -: exposure; Esc: quit."};
   app.add_option("--material", o.materials, "compressed BTF or tile-set file (repeat to switch with M)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -49,8 +50,8 @@ int main(int argc, char** argv) {
   o.deferred = shading == "deferred";
   o.paper_light_blend = light_blend == "paper";
   int resize_w = 0, resize_h = 0;
-  if (!resize.empty() && (!vkbtf::app::parse_size(resize, resize_w, resize_h) || resize_w < 16 || resize_h < 16 ||
-                          o.frames == 0)) {
+  if (!resize.empty() &&
+      (!vkbtf::app::parse_size(resize, resize_w, resize_h) || resize_w < 16 || resize_h < 16 || o.frames == 0)) {
     std::fprintf(stderr, "vkbtf-viewer: --resize-to must be WxH (at least 16x16) and needs --frames N\n");
     return vkbtf::kExitUsage;
   }

@@ -119,13 +119,15 @@ nlohmann::json bench_compress_folder(gpu::Context& ctx, const fs::path& folder, 
   j["compress_gram_fraction_of_peak"] = peak > 0 ? gram / peak : 0.0;
   j["compress_peak_resident_bytes"] = automatic.peak_bytes;
   j["compress_backend_auto"] = stages["auto"]["backend"];
-  std::printf("compress: decode alone %.2f s before, %.2f s after; compress (auto → %s) %.2f s: compress_over_decode "
-              "%.2f (cpu %.2f, gpu %.2f; same run)\n",
-              decode_before.seconds, decode_after.seconds, stages["auto"]["backend"].get<std::string>().c_str(),
-              automatic.seconds, automatic.seconds / decode, cpu.seconds / decode, gpu.seconds / decode);
-  std::printf("compress: CPU Gram %.1f GFLOPS against a measured peak of %.1f GFLOPS (double-precision rank-k update "
-              "of %zu x %zu, every core): %.0f %%\n",
-              gram, peak, p, lights, 100.0 * (peak > 0 ? gram / peak : 0.0));
+  std::printf(
+      "compress: decode alone %.2f s before, %.2f s after; compress (auto → %s) %.2f s: compress_over_decode "
+      "%.2f (cpu %.2f, gpu %.2f; same run)\n",
+      decode_before.seconds, decode_after.seconds, stages["auto"]["backend"].get<std::string>().c_str(),
+      automatic.seconds, automatic.seconds / decode, cpu.seconds / decode, gpu.seconds / decode);
+  std::printf(
+      "compress: CPU Gram %.1f GFLOPS against a measured peak of %.1f GFLOPS (double-precision rank-k update "
+      "of %zu x %zu, every core): %.0f %%\n",
+      gram, peak, p, lights, 100.0 * (peak > 0 ? gram / peak : 0.0));
   std::printf("compress: auto chose %s: %s\n", stages["auto"]["backend"].get<std::string>().c_str(),
               stages["auto"]["backend_reason"].get<std::string>().c_str());
   return j;

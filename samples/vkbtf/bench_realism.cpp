@@ -20,11 +20,12 @@ nlohmann::json bench_realism(gpu::Context& ctx, bool quick, GeneratorLighting li
   std::size_t view0 = 0;
   for (std::size_t v = 0; v < dirs.size(); ++v)
     if (dirs[v].theta_deg < dirs[view0].theta_deg) view0 = v;
-  std::printf("\nrealism: bonn81, seed 1, %s lighting, camera blur σ %.2f; near-black = luminance < 2 %% of the image's 95th "
-              "percentile, max over view θ %.0f° × light θ 60°–75°; compression GPU, half storage\n",
-              lighting_name(lighting), camera_blur, dirs[view0].theta_deg);
-  std::printf("%-9s %5s %12s %14s %12s %14s %12s %9s\n", "material", "size", "near-black", "rel.err C=5",
-              "PSNR C=5", "rel.err C=16", "PSNR C=16", "gen. s");
+  std::printf(
+      "\nrealism: bonn81, seed 1, %s lighting, camera blur σ %.2f; near-black = luminance < 2 %% of the image's 95th "
+      "percentile, max over view θ %.0f° × light θ 60°–75°; compression GPU, half storage\n",
+      lighting_name(lighting), camera_blur, dirs[view0].theta_deg);
+  std::printf("%-9s %5s %12s %14s %12s %14s %12s %9s\n", "material", "size", "near-black", "rel.err C=5", "PSNR C=5",
+              "rel.err C=16", "PSNR C=16", "gen. s");
   const std::vector<int> sizes = quick ? std::vector<int>{32} : std::vector<int>{64, 128};
   for (const auto& material : generator_material_names())
     for (const int size : sizes) {
@@ -36,10 +37,15 @@ nlohmann::json bench_realism(gpu::Context& ctx, bool quick, GeneratorLighting li
       for (std::size_t l = 0; l < images.size(); ++l)
         if (NearBlackStats::counts(dirs[l])) near_black.add(images[l]);
       const double gen_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      nlohmann::json row = {{"material", material}, {"size", size}, {"lighting", lighting_name(lighting)},
-                            {"camera_blur", camera_blur}, {"view_theta_deg", dirs[view0].theta_deg},
-                            {"near_black_images", near_black.images()}, {"near_black_max_share", near_black.max()},
-                            {"near_black_mean_share", near_black.mean()}, {"generate_view_seconds", gen_seconds}};
+      nlohmann::json row = {{"material", material},
+                            {"size", size},
+                            {"lighting", lighting_name(lighting)},
+                            {"camera_blur", camera_blur},
+                            {"view_theta_deg", dirs[view0].theta_deg},
+                            {"near_black_images", near_black.images()},
+                            {"near_black_max_share", near_black.max()},
+                            {"near_black_mean_share", near_black.mean()},
+                            {"generate_view_seconds", gen_seconds}};
       double err[2] = {0, 0}, psnr[2] = {0, 0};
       const int components[2] = {5, 16};
       for (int i = 0; i < 2; ++i) {

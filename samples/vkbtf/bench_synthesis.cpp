@@ -23,7 +23,8 @@ namespace {
 double wall() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 double cpu() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-fs::path make_input(gpu::Context& ctx, const std::string& material, int size, const DirectionSet& dirs, const fs::path& out) {
+fs::path make_input(gpu::Context& ctx, const std::string& material, int size, const DirectionSet& dirs,
+                    const fs::path& out) {
   GeneratedBtf source(MaterialParams{material, 1, size}, dirs, dirs, GeneratorBackend::Gpu, &ctx);
   CompressOptions options;
   options.components = 5;
@@ -49,8 +50,8 @@ nlohmann::json bench_synthesis(gpu::Context& ctx, bool quick, const fs::path& sc
   o.backend = Backend::Gpu;
   o.gpu_context = &ctx;
   const synth::SynthesisReport r = synth::synthesize_tile_set(input, scratch / "tiles.exr", o);
-  const std::string config = std::to_string(size) + "², " + dirs.name() + ", C = 5, T = " + std::to_string(tile) + ", " +
-                             std::to_string(o.tries) + " tries, gpu scorer";
+  const std::string config = std::to_string(size) + "², " + dirs.name() + ", C = 5, T = " + std::to_string(tile) +
+                             ", " + std::to_string(o.tries) + " tries, gpu scorer";
 
   // The error evaluation alone, both scorers on the same candidate sets, in this run.
   const CompressedBtf file(input);
@@ -72,24 +73,35 @@ nlohmann::json bench_synthesis(gpu::Context& ctx, bool quick, const fs::path& sc
   const double cpu_wall = wall() - t, cpu_cpu = cpu() - c;
 
   std::printf("\nsynthesis: %s (input generated and compressed in %.2f s, not counted)\n", config.c_str(), setup);
-  std::printf("  seconds: features %.2f, search %.2f, seams %.2f, interiors %.2f, atlas %.2f, write %.2f, quality %.2f, pictures %.2f; whole stage %.2f\n",
-              r.seconds.features, r.seconds.search, r.seconds.seams, r.seconds.interiors, r.seconds.atlas, r.seconds.write, r.seconds.quality,
-              r.seconds.pictures, r.seconds.total);
-  std::printf("  search: %d of %d accepted, max d/d_max %.3f at epsilon %g%s (random-pair epsilon %.3f)\n", r.accepted_count,
-              r.tries, r.max_ratio, r.epsilon, r.epsilon_auto ? " (auto)" : "", r.random_pair_epsilon);
-  std::printf("  overlap errors of %d sets: GPU %.3f s wall (%.3f CPU s), CPU %.3f s wall (%.3f CPU s): GPU/CPU time ratio %.3f\n",
-              o.tries, gpu_wall, gpu_cpu, cpu_wall, cpu_cpu, gpu_wall / cpu_wall);
+  std::printf(
+      "  seconds: features %.2f, search %.2f, seams %.2f, interiors %.2f, atlas %.2f, write %.2f, quality %.2f, "
+      "pictures %.2f; whole stage %.2f\n",
+      r.seconds.features, r.seconds.search, r.seconds.seams, r.seconds.interiors, r.seconds.atlas, r.seconds.write,
+      r.seconds.quality, r.seconds.pictures, r.seconds.total);
+  std::printf("  search: %d of %d accepted, max d/d_max %.3f at epsilon %g%s (random-pair epsilon %.3f)\n",
+              r.accepted_count, r.tries, r.max_ratio, r.epsilon, r.epsilon_auto ? " (auto)" : "",
+              r.random_pair_epsilon);
+  std::printf(
+      "  overlap errors of %d sets: GPU %.3f s wall (%.3f CPU s), CPU %.3f s wall (%.3f CPU s): GPU/CPU time ratio "
+      "%.3f\n",
+      o.tries, gpu_wall, gpu_cpu, cpu_wall, cpu_cpu, gpu_wall / cpu_wall);
   j["config"] = config;
   j["setup_seconds"] = setup;
   j["seconds"] = nlohmann::json::parse(r.to_json())["seconds"];
   j["search"] = nlohmann::json::parse(r.to_json())["search"];
-  j["scoring"] = {{"sets", o.tries},          {"gpu_wall_seconds", gpu_wall}, {"gpu_process_cpu_seconds", gpu_cpu},
-                  {"cpu_wall_seconds", cpu_wall}, {"cpu_process_cpu_seconds", cpu_cpu}, {"gpu_over_cpu_time", gpu_wall / cpu_wall},
+  j["scoring"] = {{"sets", o.tries},
+                  {"gpu_wall_seconds", gpu_wall},
+                  {"gpu_process_cpu_seconds", gpu_cpu},
+                  {"cpu_wall_seconds", cpu_wall},
+                  {"cpu_process_cpu_seconds", cpu_cpu},
+                  {"gpu_over_cpu_time", gpu_wall / cpu_wall},
                   {"gpu_timestamp_seconds", gpu_scorer.gpu_seconds()}};
 
   // Quality of every material (the gates of the tests apply to leather and pebbles only).
-  std::printf("  quality (%d², test13, T = 32, 512² tiling, 16 pairs): material, seam ratio, edge ratio, autocorrelation at T (same-source fraction), histogram distance\n",
-              quick ? 64 : 128);
+  std::printf(
+      "  quality (%d², test13, T = 32, 512² tiling, 16 pairs): material, seam ratio, edge ratio, autocorrelation at T "
+      "(same-source fraction), histogram distance\n",
+      quick ? 64 : 128);
   for (const std::string material : {"knit", "leather", "pebbles", "weave"}) {
     const fs::path in = make_input(ctx, material, quick ? 64 : 128, test13(), scratch / (material + "-q.exr"));
     synth::SynthesizeOptions q;
@@ -102,7 +114,8 @@ nlohmann::json bench_synthesis(gpu::Context& ctx, bool quick, const fs::path& sc
     q.pictures = false;
     const synth::QualityReport qr = synth::synthesize_tile_set(in, scratch / (material + "-tiles.exr"), q).quality;
     std::printf("    %-8s %.3f %.3f %.3f (%.3f) %.3f%s\n", material.c_str(), qr.seam_gradient_ratio.mean,
-                qr.edge_gradient_ratio.mean, qr.autocorrelation.mean, qr.same_source_fraction, qr.histogram_distance.mean,
+                qr.edge_gradient_ratio.mean, qr.autocorrelation.mean, qr.same_source_fraction,
+                qr.histogram_distance.mean,
                 material == "knit" || material == "weave" ? "  (structured: reported, not gated)" : "");
     j["quality"][material] = {{"seam_gradient_ratio", qr.seam_gradient_ratio.mean},
                               {"edge_gradient_ratio", qr.edge_gradient_ratio.mean},

@@ -7,7 +7,20 @@
 
 namespace vkbtf::cli {
 
-enum class Subcommand { None, Generate, Info, Bench, Compress, Decompress, Convert, Synthesize, Tile, Render, GenerateMesh, GenerateEnv };
+enum class Subcommand {
+  None,
+  Generate,
+  Info,
+  Bench,
+  Compress,
+  Decompress,
+  Convert,
+  Synthesize,
+  Tile,
+  Render,
+  GenerateMesh,
+  GenerateEnv
+};
 
 struct CommandLine {
   Subcommand command = Subcommand::None;

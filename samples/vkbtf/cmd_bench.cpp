@@ -54,8 +54,8 @@ std::string load_average() {
 
 // Generates `views` views of a material and returns the time; the images are dropped (or written when sink != null).
 Row bench_generate(const std::string& label, int size, std::size_t views_to_run, GeneratorBackend backend,
-                   gpu::Context* ctx, const fs::path* folder,
-                   GeneratorLighting lighting = GeneratorLighting::Measured, const std::string& material = "leather") {
+                   gpu::Context* ctx, const fs::path* folder, GeneratorLighting lighting = GeneratorLighting::Measured,
+                   const std::string& material = "leather") {
   const DirectionSet dirs = bonn81();
   GeneratedBtf source(MaterialParams{material, 1, size, lighting}, dirs, dirs, backend, ctx);
   std::unique_ptr<ImageFolderWriter> writer;
@@ -113,8 +113,8 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   scene.width = quick ? 320 : 1280;
   scene.height = quick ? 180 : 720;
   scene.camera = {30.0, 35.0, 3.2, 40.0, false, 1.0};
-  scene.lights = {render::Light{render::LightType::Directional, render::direction_from_azimuth_elevation(40, 50),
-                                glm::vec3(1.0f)}};
+  scene.lights = {
+      render::Light{render::LightType::Directional, render::direction_from_azimuth_elevation(40, 50), glm::vec3(1.0f)}};
   scene.uv_scale = 4.0f;
   const int warmup = 2, frames = quick ? 2 : 8;
   std::vector<Row> rows;
@@ -130,7 +130,8 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   };
   // Row 0 is the headline (the tile set, deferred), row 3 the baseline.
   const std::vector<Pass> passes = {
-      {&tile_material, render::MeshShader::Btf, ", BTF tile set T=" + std::to_string(so.tile_size) + " C=5", "tile_set"},
+      {&tile_material, render::MeshShader::Btf, ", BTF tile set T=" + std::to_string(so.tile_size) + " C=5",
+       "tile_set"},
       {&tile_material, render::MeshShader::Btf, ", tile set, forward", "tile_set_forward", Shading::Forward},
       {&material, render::MeshShader::Btf, ", BTF compressed " + std::to_string(size) + "² C=5", "compressed"},
       {&material, render::MeshShader::Plain, ", plain texture", "plain", Shading::Forward},
@@ -143,7 +144,8 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
     render::SceneParams pass_scene = scene;
     pass_scene.shading = p.shading;
     pass_scene.nearest_mip_level = p.nearest_mip_level;
-    const render::FrameTiming t = render::time_mesh_frames(ctx, *p.material, torus, pass_scene, p.shader, warmup, frames);
+    const render::FrameTiming t =
+        render::time_mesh_frames(ctx, *p.material, torus, pass_scene, p.shader, warmup, frames);
     Row r;
     r.stage = "render";
     r.config = where + p.label;
@@ -185,10 +187,11 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   const std::string load_after = load_average();
   const double full = cpu_ms[0], geometry = profile[0], locate = profile[1] - profile[0],
                coefficients = profile[2] - profile[1], fetches = full - profile[2];
-  std::printf("render: profile of the deferred tile-set frame (CPU ms per frame): G-buffer pass %.1f, + resolve's"
-              " G-buffer reads, tiling hash and locates %.1f, + light-combined weights %.1f, + layer fetches %.1f ="
-              " %.1f (GPU ms of the variants: %s)\n",
-              geometry, locate, coefficients, fetches, full, profile_gpu.c_str());
+  std::printf(
+      "render: profile of the deferred tile-set frame (CPU ms per frame): G-buffer pass %.1f, + resolve's"
+      " G-buffer reads, tiling hash and locates %.1f, + light-combined weights %.1f, + layer fetches %.1f ="
+      " %.1f (GPU ms of the variants: %s)\n",
+      geometry, locate, coefficients, fetches, full, profile_gpu.c_str());
   const std::pair<double, const char*> parts[] = {{geometry, "the G-buffer pass (geometry and rasterisation)"},
                                                   {locate, "the tiling hash and the direction locates"},
                                                   {coefficients, "the weight fetches"},
@@ -196,7 +199,8 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   const auto* top = &parts[0];
   for (const auto& part : parts)
     if (part.first > top->first) top = &part;
-  std::printf("render: limited by %s: %.0f %% of the tile-set frame's CPU time\n", top->second, 100.0 * top->first / full);
+  std::printf("render: limited by %s: %.0f %% of the tile-set frame's CPU time\n", top->second,
+              100.0 * top->first / full);
   std::printf("render: load average %s before the render rows, %s after\n", load_before.c_str(), load_after.c_str());
   extra["render_limited_by"] = top->second;
   extra["render_peak_resident_bytes"] = peak_resident_bytes();
@@ -236,9 +240,10 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   rows.push_back(env_row);
   extra["render_env_over_tile_set_frame_time"] = env_t.wall_ms / timings[0].wall_ms;
   extra["render_env_over_tile_set_cpu_time"] = env_t.cpu_ms / timings[0].cpu_ms;
-  std::printf("render: environment: load + prepare 512x256 %.3f s; sky frame %.2f ms = %.2f x the tile-set frame "
-              "(CPU time %.2f x)\n",
-              env_prepare, env_t.wall_ms, env_t.wall_ms / timings[0].wall_ms, env_t.cpu_ms / timings[0].cpu_ms);
+  std::printf(
+      "render: environment: load + prepare 512x256 %.3f s; sky frame %.2f ms = %.2f x the tile-set frame "
+      "(CPU time %.2f x)\n",
+      env_prepare, env_t.wall_ms, env_t.wall_ms / timings[0].wall_ms, env_t.cpu_ms / timings[0].cpu_ms);
   extra["render_tile_set_gpu_bytes"] = tile_material.size().total_bytes();
   extra["render_materialised_1024_bytes"] = render::material_gpu_size(1024, 1024, 81, 81, 5).total_bytes();
   std::printf("render: tile-set material on the GPU %.2f MiB; a 1024² 81-view material at C=5 would need %.1f MiB\n",
@@ -332,7 +337,8 @@ int run_bench(const BenchOptions& o) {
     fs::remove_all(folder, removed);
     if (!o.quick) {  // the memory bound at 512²: its own folder, compressed on the default backend
       const fs::path wide = scratch / "generated-512";
-      rows.push_back(bench_generate("512², 81x81, gpu, PNG folder", 512, all_views, GeneratorBackend::Gpu, ctx.get(), &wide));
+      rows.push_back(
+          bench_generate("512², 81x81, gpu, PNG folder", 512, all_views, GeneratorBackend::Gpu, ctx.get(), &wide));
       nlohmann::json wide_stages;
       rows.push_back(bench_compress_one(wide, scratch / "wide.exr", Backend::Auto, ctx.get(), wide_stages, "auto"));
       compress_figures["compress_512_peak_resident_bytes"] = rows.back().peak_bytes;
@@ -341,8 +347,7 @@ int run_bench(const BenchOptions& o) {
       fs::remove_all(wide, removed);
     }
   }
-  if (with_realism)
-    realism = bench_realism(*ctx, o.quick, lighting_by_name(o.lighting), o.camera_blur, scratch);
+  if (with_realism) realism = bench_realism(*ctx, o.quick, lighting_by_name(o.lighting), o.camera_blur, scratch);
   double gltf_seconds = 0, gltf_triplanar_seconds = 0;
   std::size_t gltf_triangles = 0;
   if (with_gltf) {
@@ -365,10 +370,11 @@ int run_bench(const BenchOptions& o) {
                 r.unit.c_str(), static_cast<double>(r.peak_bytes) / (1 << 20));
   if (with_generate) {
     std::printf("generator GPU/CPU throughput ratio at %d²: %.2f (same run)\n", small, ratio);
-    std::printf("generator time, measured / direct lighting at %d²: leather gpu %.2f, cpu %.2f; pebbles gpu %.2f, "
-                "cpu %.2f (same run)\n",
-                small, measured_over_direct[0], measured_over_direct[1], pebbles_measured_over_direct[0],
-                pebbles_measured_over_direct[1]);
+    std::printf(
+        "generator time, measured / direct lighting at %d²: leather gpu %.2f, cpu %.2f; pebbles gpu %.2f, "
+        "cpu %.2f (same run)\n",
+        small, measured_over_direct[0], measured_over_direct[1], pebbles_measured_over_direct[0],
+        pebbles_measured_over_direct[1]);
   }
   if (with_compress) {
     std::printf("compress stages (s):");
@@ -377,15 +383,17 @@ int run_bench(const BenchOptions& o) {
                   key.c_str(), st["backend"].get<std::string>().c_str(), st["read"].get<double>(),
                   st["gram"].get<double>(), st["gram_kernel"].get<double>(), st["eigen"].get<double>(),
                   st["project"].get<double>(), st["error"].get<double>(), st["write"].get<double>());
-    std::printf("\ncompress_over_decode at %d²: %.2f; CPU Gram %.1f of a measured %.1f GFLOPS (%.0f %%); CPU / GPU "
-                "backend time %.2f (same run)\n",
-                large, compress_figures["compress_over_decode"].get<double>(),
-                compress_figures["compress_gram_gflops"].get<double>(),
-                compress_figures["compress_gram_peak_gflops"].get<double>(),
-                100.0 * compress_figures["compress_gram_fraction_of_peak"].get<double>(),
-                compress_figures["compress_cpu_seconds_over_gpu_seconds"].get<double>());
+    std::printf(
+        "\ncompress_over_decode at %d²: %.2f; CPU Gram %.1f of a measured %.1f GFLOPS (%.0f %%); CPU / GPU "
+        "backend time %.2f (same run)\n",
+        large, compress_figures["compress_over_decode"].get<double>(),
+        compress_figures["compress_gram_gflops"].get<double>(),
+        compress_figures["compress_gram_peak_gflops"].get<double>(),
+        100.0 * compress_figures["compress_gram_fraction_of_peak"].get<double>(),
+        compress_figures["compress_cpu_seconds_over_gpu_seconds"].get<double>());
     if (compress_figures.contains("compress_512_peak_resident_bytes"))
-      std::printf("compress at 512²: %.1f s, peak resident %.0f MiB\n", compress_figures["compress_512_seconds"].get<double>(),
+      std::printf("compress at 512²: %.1f s, peak resident %.0f MiB\n",
+                  compress_figures["compress_512_seconds"].get<double>(),
                   compress_figures["compress_512_peak_resident_bytes"].get<double>() / (1 << 20));
   }
   nlohmann::json j;
@@ -413,8 +421,12 @@ int run_bench(const BenchOptions& o) {
     j["gltf_load_1m_triangles"] = gltf_triangles;
   }
   for (const auto& r : rows)
-    j["rows"].push_back({{"stage", r.stage}, {"config", r.config}, {"seconds", r.seconds}, {"rate", r.rate},
-                         {"unit", r.unit}, {"peak_resident_bytes", r.peak_bytes}});
+    j["rows"].push_back({{"stage", r.stage},
+                         {"config", r.config},
+                         {"seconds", r.seconds},
+                         {"rate", r.rate},
+                         {"unit", r.unit},
+                         {"peak_resident_bytes", r.peak_bytes}});
   const std::string text = j.dump(2) + "\n";
   write_file_atomically(o.out_json, text.data(), text.size());
   return 0;

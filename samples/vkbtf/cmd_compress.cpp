@@ -53,12 +53,14 @@ void copy_views(BtfSource& source, BtfSink& sink, const std::string& label) {
 int run_compress(const CompressCliOptions& o) {
   if (!o.report.empty() && fs::path(o.report).extension() != ".json")
     throw file_error(o.report, "the report is JSON: give a .json path");
-  if (fs::path(o.out).extension() != ".exr") throw file_error(o.out, "the compressed file is OpenEXR: give a .exr path");
+  if (fs::path(o.out).extension() != ".exr")
+    throw file_error(o.out, "the compressed file is OpenEXR: give a .exr path");
   auto source = open_btf_input(o.input);
   if (!o.report.empty()) {
     AtomicOutput probe(o.report);  // an unwritable report path fails before the work
   }
-  const CompressReport report = app::compress_source(*source, o.input, o.out, o.components, o.backend, o.storage, o.verify);
+  const CompressReport report =
+      app::compress_source(*source, o.input, o.out, o.components, o.backend, o.storage, o.verify);
   std::fputs(report.to_table().c_str(), stdout);
   if (!o.report.empty()) {
     const std::string json = report.to_json();
@@ -71,8 +73,10 @@ int run_decompress(const DecompressOptions& o) {
   if (o.all) {
     CompressedBtfSource source(o.input);
     if (!source.info().views.integer_angles() || !source.info().lights.integer_angles())
-      throw file_error(o.input, "has non-integer direction angles, which image-folder names cannot carry; use "
-                                "`vkbtf convert " + o.input + " OUT.btf` instead");
+      throw file_error(o.input,
+                       "has non-integer direction angles, which image-folder names cannot carry; use "
+                       "`vkbtf convert " +
+                           o.input + " OUT.btf` instead");
     ImageFolderWriter writer(o.out, source.info(), folder_format(o.format));
     copy_views(source, writer, "decompress");
     return 0;
@@ -118,7 +122,8 @@ int run_convert(const ConvertOptions& o) {
     const std::string to = o.to.empty() ? "dfmf" : o.to;
     if (to == "pvf") {
       if (in_kind != BtfFileKind::Compressed)
-        throw file_error(o.input, "PVF output needs a vkbtf compressed input (compress it first): it is a " + to_string(in_kind));
+        throw file_error(
+            o.input, "PVF output needs a vkbtf compressed input (compress it first): it is a " + to_string(in_kind));
       convert_compressed_to_pvf(o.input, out);  // lossless
       return 0;
     }

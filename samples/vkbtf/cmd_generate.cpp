@@ -39,7 +39,8 @@ int run_generate(const GenerateOptions& o) {
   const DirectionSet sampling = sampling_by_name(o.sampling);
   const bool to_btf = o.format == "btf";
   if (!to_btf && !sampling.integer_angles())
-    throw Error("--sampling " + o.sampling + " has non-integer angles, which image-folder names cannot carry: use --format btf");
+    throw Error("--sampling " + o.sampling +
+                " has non-integer angles, which image-folder names cannot carry: use --format btf");
   const fs::path out = o.out;
   if (to_btf && out.extension() != ".btf") throw file_error(out, "--format btf writes one file: give a FILE.btf");
 
@@ -55,8 +56,9 @@ int run_generate(const GenerateOptions& o) {
   if (to_btf) {
     sink = std::make_unique<DfmfWriter>(out, info);
   } else {
-    const auto fmt = o.format == "exr" ? ImageFolderFormat::Exr32
-                     : o.format == "png16" ? ImageFolderFormat::Png16 : ImageFolderFormat::Png8;
+    const auto fmt = o.format == "exr"     ? ImageFolderFormat::Exr32
+                     : o.format == "png16" ? ImageFolderFormat::Png16
+                                           : ImageFolderFormat::Png8;
     auto writer = std::make_unique<ImageFolderWriter>(out, info, fmt);
     folder_writer = writer.get();
     sink = std::move(writer);
@@ -100,17 +102,20 @@ int run_generate(const GenerateOptions& o) {
   j["backend"] = o.backend;
   j["lighting"] = o.lighting;
   j["camera_blur"] = o.camera_blur;
-  j["near_black"] = {{"light_theta_deg", {kRealismLightThetaMin, kRealismLightThetaMax}},
-                     {"images", near_black.images()}, {"mean_share", near_black.mean()},
-                     {"max_share", near_black.max()},
-                     {"definition", "share of texels with linear Rec. 709 luminance < 2 % of the image's 95th percentile"}};
+  j["near_black"] = {
+      {"light_theta_deg", {kRealismLightThetaMin, kRealismLightThetaMax}},
+      {"images", near_black.images()},
+      {"mean_share", near_black.mean()},
+      {"max_share", near_black.max()},
+      {"definition", "share of texels with linear Rec. 709 luminance < 2 % of the image's 95th percentile"}};
   j["images"] = info.image_count();
   j["seconds"] = seconds;
   j["views"] = directions_json(info.views);
   j["lights"] = directions_json(info.lights);
   j["directions_note"] = "[theta, phi] in degrees, local frame of docs/design.md §2";
   j["contact_sheet"] = {{"file", side.contact_sheet.filename().string()},
-                        {"rows_are_views", sheet.views()}, {"columns_are_lights", sheet.lights()}};
+                        {"rows_are_views", sheet.views()},
+                        {"columns_are_lights", sheet.lights()}};
   const std::string text = j.dump(2) + "\n";
   if (to_btf) {
     sink->finish();
@@ -124,12 +129,13 @@ int run_generate(const GenerateOptions& o) {
     sink->finish();
   }
   std::printf("generated %s: %zu images of %dx%d in %.1f s (%.1f images/s) -> %s\n", o.material.c_str(),
-              info.image_count(), info.width, info.height, seconds,
-              static_cast<double>(info.image_count()) / seconds, out.string().c_str());
+              info.image_count(), info.width, info.height, seconds, static_cast<double>(info.image_count()) / seconds,
+              out.string().c_str());
   if (near_black.images() > 0)
-    std::printf("near-black texels (luminance < 2 %% of the 95th percentile) at light θ 60°–75°: mean %.1f %%, "
-                "max %.1f %% over %zu images (%s lighting)\n",
-                100.0 * near_black.mean(), 100.0 * near_black.max(), near_black.images(), o.lighting.c_str());
+    std::printf(
+        "near-black texels (luminance < 2 %% of the 95th percentile) at light θ 60°–75°: mean %.1f %%, "
+        "max %.1f %% over %zu images (%s lighting)\n",
+        100.0 * near_black.mean(), 100.0 * near_black.max(), near_black.images(), o.lighting.c_str());
   return 0;
 }
 

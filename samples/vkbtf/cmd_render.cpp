@@ -36,11 +36,17 @@ void describe_render(const RenderOptions& o, const Mesh& mesh, const render::Sce
   nlohmann::json j;
   j["output"] = o.out;
   j["mesh"] = {{"source", o.mesh}, {"triangles", mesh.triangle_count()}, {"vertices", mesh.vertex_count()}};
-  j["bounds"] = {{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}},
-                 {"center", {b.center().x, b.center().y, b.center().z}}, {"radius", b.radius()}};
-  j["camera"] = {{"azimuth_deg", c.azimuth_deg}, {"elevation_deg", c.elevation_deg}, {"distance", c.distance},
-                 {"target", {c.target.x, c.target.y, c.target.z}}, {"fov_y_deg", c.fov_y_deg},
-                 {"near", c.near_plane}, {"far", c.far_plane}};
+  j["bounds"] = {{"min", {b.min.x, b.min.y, b.min.z}},
+                 {"max", {b.max.x, b.max.y, b.max.z}},
+                 {"center", {b.center().x, b.center().y, b.center().z}},
+                 {"radius", b.radius()}};
+  j["camera"] = {{"azimuth_deg", c.azimuth_deg},
+                 {"elevation_deg", c.elevation_deg},
+                 {"distance", c.distance},
+                 {"target", {c.target.x, c.target.y, c.target.z}},
+                 {"fov_y_deg", c.fov_y_deg},
+                 {"near", c.near_plane},
+                 {"far", c.far_plane}};
   nlohmann::json lights = nlohmann::json::array();
   for (const render::Light& l : scene.lights)
     lights.push_back({{"type", l.type == render::LightType::Point ? "point" : "directional"},
@@ -48,8 +54,8 @@ void describe_render(const RenderOptions& o, const Mesh& mesh, const render::Sce
                       {"intensity", {l.radiance.r, l.radiance.g, l.radiance.b}}});
   j["lights"] = lights;
   if (!o.env.empty())
-    j["environment"] = {{"file", o.env}, {"intensity", o.env_intensity}, {"rotate_deg", o.env_rotate},
-                        {"lights", o.env_lights}};
+    j["environment"] = {
+        {"file", o.env}, {"intensity", o.env_intensity}, {"rotate_deg", o.env_rotate}, {"lights", o.env_lights}};
   j["light_blend"] = render::light_blend_name(scene.light_blend);
   j["size"] = {scene.width, scene.height};
   j["coverage"] = covered;
@@ -59,7 +65,6 @@ void describe_render(const RenderOptions& o, const Mesh& mesh, const render::Sce
 }
 
 }  // namespace
-
 
 int run_render(const RenderOptions& o) {
   const std::filesystem::path out(o.out);

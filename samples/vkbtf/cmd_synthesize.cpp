@@ -23,7 +23,8 @@ int run_synthesize(const SynthesizeOptions& o) {
   const synth::SynthesisReport report = synth::synthesize_tile_set(o.input, o.out, s);
   std::fputs(report.to_table().c_str(), stdout);
   if (!report.warning.empty()) std::fprintf(stderr, "vkbtf synthesize: warning: %s\n", report.warning.c_str());
-  for (const std::string& note : report.quality.notes) std::fprintf(stderr, "vkbtf synthesize: note: %s\n", note.c_str());
+  for (const std::string& note : report.quality.notes)
+    std::fprintf(stderr, "vkbtf synthesize: note: %s\n", note.c_str());
   if (!o.report.empty()) {
     const std::string json = report.to_json();
     write_file_atomically(o.report, json.data(), json.size());

@@ -24,9 +24,9 @@ int run_tile(const TileOptions& o) {
     Progress progress("tile", tiles.view_count(), "views");
     bytes = synth::write_tiling(tiles, width, height, seed, o.out, &progress);
   }
-  std::printf("tiled %s: %dx%d texels, seed %llu, %zu views x %zu lights, C = %d -> %s (%zu bytes)\n", o.input.c_str(), width,
-              height, static_cast<unsigned long long>(seed), tiles.view_count(), tiles.light_count(), tiles.components(),
-              o.out.c_str(), bytes);
+  std::printf("tiled %s: %dx%d texels, seed %llu, %zu views x %zu lights, C = %d -> %s (%zu bytes)\n", o.input.c_str(),
+              width, height, static_cast<unsigned long long>(seed), tiles.view_count(), tiles.light_count(),
+              tiles.components(), o.out.c_str(), bytes);
   return 0;
 }
 

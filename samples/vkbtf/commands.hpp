@@ -72,9 +72,9 @@ struct DecompressOptions {
 struct ConvertOptions {
   std::string input;
   std::string out;
-  std::string to;               // for .btf outputs: dfmf | pvf (default dfmf)
-  std::string format = "exr";   // for folder outputs: png | png16 | exr
-  int components = 5;           // for raw → compressed
+  std::string to;              // for .btf outputs: dfmf | pvf (default dfmf)
+  std::string format = "exr";  // for folder outputs: png | png16 | exr
+  int components = 5;          // for raw → compressed
 };
 
 int run_compress(const CompressCliOptions& o);

@@ -11,10 +11,10 @@
 namespace vkbtf::test {
 
 struct DfmfChannelSpec {
-  int scalar = 4;                         // 2, 4 or 8
+  int scalar = 4;  // 2, 4 or 8
   std::uint32_t k = 2;
-  std::vector<double> s, u, sxv;          // S[k], U[rows × k], SxV[cols × k], component fastest
-  std::int64_t rows = -1, cols = -1;      // declared sizes; -1: the true ones
+  std::vector<double> s, u, sxv;      // S[k], U[rows × k], SxV[cols × k], component fastest
+  std::int64_t rows = -1, cols = -1;  // declared sizes; -1: the true ones
 };
 
 struct DfmfSpec {

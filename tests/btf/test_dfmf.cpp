@@ -18,8 +18,9 @@ namespace {
 
 // Distinct, irregular floats, some negative (linear HDR values are not clamped).
 float value(std::size_t v, std::size_t l, int x, int y, int c) {
-  std::uint32_t h = static_cast<std::uint32_t>(v * 73856093u ^ l * 19349663u ^ static_cast<std::uint32_t>(x) * 83492791u ^
-                                               static_cast<std::uint32_t>(y) * 2654435761u ^ static_cast<std::uint32_t>(c) * 97u);
+  std::uint32_t h =
+      static_cast<std::uint32_t>(v * 73856093u ^ l * 19349663u ^ static_cast<std::uint32_t>(x) * 83492791u ^
+                                 static_cast<std::uint32_t>(y) * 2654435761u ^ static_cast<std::uint32_t>(c) * 97u);
   h ^= h >> 13;
   h *= 0x5bd1e995u;
   h ^= h >> 15;
@@ -108,8 +109,10 @@ TEST_CASE("dfmf writer: incomplete or bad input leaves no file", "[btf][dfmf]") 
     CHECK(error_of([&] { w.finish(); }).find("view 1 (θ 30, φ 0) was never written") != std::string::npos);
     auto bad = view_images(info, 1);
     bad[4].at(2, 1)[0] = NAN;
-    CHECK(error_of([&] { w.write_view(1, bad); }) == (dir / "a.btf").string() + ": view 1 light 4 has NaN/Inf at (2,1)");
-    CHECK(error_of([&] { w.write_view(1, std::vector<Image>(13, Image(2, 2))); }).find("is 2x2, expected 3x2") != std::string::npos);
+    CHECK(error_of([&] { w.write_view(1, bad); }) ==
+          (dir / "a.btf").string() + ": view 1 light 4 has NaN/Inf at (2,1)");
+    CHECK(error_of([&] { w.write_view(1, std::vector<Image>(13, Image(2, 2))); }).find("is 2x2, expected 3x2") !=
+          std::string::npos);
   }
   CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()) == 0);
 }

@@ -91,7 +91,8 @@ TEST_CASE("dfmf: hand-made colour model 11 file decodes to the hand-computed val
       for (int x = 0; x < 2; ++x) {
         double want[3];
         expected_rgb(kHand[l][y][x], want);
-        for (int c = 0; c < 3; ++c) CHECK(imgs[static_cast<std::size_t>(l)].at(x, y)[c] == Approx(want[c]).epsilon(1e-6));
+        for (int c = 0; c < 3; ++c)
+          CHECK(imgs[static_cast<std::size_t>(l)].at(x, y)[c] == Approx(want[c]).epsilon(1e-6));
       }
   // Two texels worked through by hand: light 0, image (1,1) = file column 1, c = (1, 0.5, −0.25):
   // Y = e − 1e-5, U = e/2, V = −e/4 -> scaled RGB (3.887354, 2.576445, 2.740098); light 1, image
@@ -142,7 +143,10 @@ TEST_CASE("dfmf: a file cut at any offset is a clear error naming it", "[btf][df
   const fs::path p = dir / "cut.btf";
   for (std::size_t n = 0; n < bytes.size(); ++n) {
     test::write_bytes(p, {bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n)});
-    const std::string e = error_of([&] { DfmfSource s(p); (void)s.read_view(0); });
+    const std::string e = error_of([&] {
+      DfmfSource s(p);
+      (void)s.read_view(0);
+    });
     INFO("cut at " << n << ": " << e);
     CHECK(e.rfind(p.string() + ": ", 0) == 0);
   }
@@ -157,7 +161,10 @@ TEST_CASE("dfmf: signatures, absurd sizes, wrong counts, NaN: each a clear error
   auto error_for = [&](const std::string& name, const std::vector<std::uint8_t>& bytes) {
     const fs::path p = dir / name;
     test::write_bytes(p, bytes);
-    std::string e = error_of([&] { DfmfSource s(p); (void)s.read_view(0); });
+    std::string e = error_of([&] {
+      DfmfSource s(p);
+      (void)s.read_view(0);
+    });
     INFO(e);
     CHECK(e.rfind(p.string() + ": ", 0) == 0);
     return e.substr(std::min(e.size(), p.string().size() + 2));
@@ -175,7 +182,7 @@ TEST_CASE("dfmf: signatures, absurd sizes, wrong counts, NaN: each a clear error
   spec = hand_spec();
   spec.width = spec.height = 31623;  // 10^9 texels: refused from the header, nothing allocated
   CHECK(error_for("huge.btf", test::build_dfmf(spec)) == "image size 31623x31623 is absurd (more than 2^28 texels)");
-  spec.width = spec.height = 8192;   // within the limits, but the factors cannot fit in the file
+  spec.width = spec.height = 8192;  // within the limits, but the factors cannot fit in the file
   for (auto& c : spec.channels) c.cols = 8192 * 8192;
   CHECK(error_for("big.btf", test::build_dfmf(spec)).rfind("truncated: channel 0 declares", 0) == 0);
 
@@ -190,7 +197,8 @@ TEST_CASE("dfmf: signatures, absurd sizes, wrong counts, NaN: each a clear error
   spec = hand_spec();
   spec.width = 4, spec.height = 1;
   spec.channels[0].rows = 4, spec.channels[0].cols = 2;
-  CHECK(error_for("trans2.btf", test::build_dfmf(spec)) == "channel 0 stores its factors transposed (older layout, not supported)");
+  CHECK(error_for("trans2.btf", test::build_dfmf(spec)) ==
+        "channel 0 stores its factors transposed (older layout, not supported)");
   spec = hand_spec();
   spec.color_model = 5;
   CHECK(error_for("model.btf", test::build_dfmf(spec)).find("colour model 5 is not supported") == 0);
@@ -227,7 +235,9 @@ TEST_CASE("open_btf: folders, DFMF files, other Bonn formats, unknown and missin
   CHECK(error_of([&] { (void)open_btf(dir / "legacy.pvf"); }) ==
         (dir / "legacy.pvf").string() + ": is a legacy PVF file (301074); reading it is not supported yet");
   test::write_bytes(dir / "x.btf", {'h', 'e', 'l', 'l', 'o'});
-  CHECK(error_of([&] { (void)open_btf(dir / "x.btf"); }).find((dir / "x.btf").string() + ": unknown signature 'hello'") == 0);
+  CHECK(error_of([&] {
+          (void)open_btf(dir / "x.btf");
+        }).find((dir / "x.btf").string() + ": unknown signature 'hello'") == 0);
   CHECK(error_of([&] { (void)open_btf(dir / "gone"); }) == (dir / "gone").string() + ": no such file or folder");
   fs::create_directories(dir / "folder");
   CHECK(error_of([&] { (void)open_btf(dir / "folder"); }).find((dir / "folder").string() + ": no images named") == 0);

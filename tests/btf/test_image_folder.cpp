@@ -87,10 +87,12 @@ TEST_CASE("image folder: EXR writer -> reader is exact, with the names of docs/i
   CHECK(std::memcmp(one.rgb.data(), view_images(info, 7)[3].rgb.data(), one.rgb.size() * sizeof(float)) == 0);
 }
 
-TEST_CASE("image folder: PNG 8/16-bit round trips within quantisation, a rewrite replaces the folder", "[btf][folder]") {
+TEST_CASE("image folder: PNG 8/16-bit round trips within quantisation, a rewrite replaces the folder",
+          "[btf][folder]") {
   test::ScratchDir dir("folderpng");
   const BtfInfo info = small_info(4, 3, test13(), test13());
-  for (auto [format, step] : {std::pair{ImageFolderFormat::Png8, 255.0f}, std::pair{ImageFolderFormat::Png16, 65535.0f}}) {
+  for (auto [format, step] :
+       {std::pair{ImageFolderFormat::Png8, 255.0f}, std::pair{ImageFolderFormat::Png16, 65535.0f}}) {
     fs::create_directories(dir / "btf" / "stale");
     write_folder(dir / "btf", info, format);
     CHECK(!fs::exists(dir / "btf" / "stale"));
@@ -166,8 +168,10 @@ TEST_CASE("image folder: missing, duplicate, wrong-size, corrupt and NaN images 
         missing.string() + ": missing image for view (θ 30, φ 60) light (θ 0, φ 0)");
 
   const fs::path dup = fresh("dup");
-  fs::copy_file(dup / "tv030_pv060" / "tl000_pl000_tv030_pv060.png", dup / "tv030_pv060" / "copy tl000 pl000 tv030 pv060.png");
-  CHECK(error_of([&] { read_all(dup); }).find(dup.string() + ": two images for view (θ 30, φ 60) light (θ 0, φ 0)") == 0);
+  fs::copy_file(dup / "tv030_pv060" / "tl000_pl000_tv030_pv060.png",
+                dup / "tv030_pv060" / "copy tl000 pl000 tv030 pv060.png");
+  CHECK(error_of([&] { read_all(dup); }).find(dup.string() + ": two images for view (θ 30, φ 60) light (θ 0, φ 0)") ==
+        0);
 
   const fs::path size = fresh("size");
   const fs::path odd = size / "tv060_pv120" / "tl030_pl000_tv060_pv120.png";
@@ -190,20 +194,23 @@ TEST_CASE("image folder: missing, duplicate, wrong-size, corrupt and NaN images 
 
   fs::create_directories(dir / "empty");
   std::ofstream(dir / "empty" / "notes.txt") << "x";
-  CHECK(error_of([&] { ImageFolderSource s(dir / "empty"); }).find((dir / "empty").string() + ": no images named") == 0);
+  CHECK(error_of([&] { ImageFolderSource s(dir / "empty"); }).find((dir / "empty").string() + ": no images named") ==
+        0);
   CHECK(error_of([&] { ImageFolderSource s(dir / "nothere"); }) == (dir / "nothere").string() + ": no such folder");
 }
 
 TEST_CASE("image folder writer: refuses non-integer angles, incomplete BTFs leave nothing behind", "[btf][folder]") {
   test::ScratchDir dir("folderwriter");
-  CHECK(error_of([&] { ImageFolderWriter w(dir / "u", small_info(2, 2, ubo151(), test13()), ImageFolderFormat::Png8); })
-            .find("non-integer angles") != std::string::npos);
+  CHECK(error_of([&] {
+          ImageFolderWriter w(dir / "u", small_info(2, 2, ubo151(), test13()), ImageFolderFormat::Png8);
+        }).find("non-integer angles") != std::string::npos);
   const BtfInfo info = small_info(2, 2, test13(), test13());
   {
     ImageFolderWriter w(dir / "part", info, ImageFolderFormat::Png8);
     w.write_view(0, view_images(info, 0));
     CHECK(error_of([&] { w.finish(); }).find("view 1 (θ 30, φ 0) was never written") != std::string::npos);
-    CHECK(error_of([&] { w.write_view(2, std::vector<Image>(13, Image(3, 2))); }).find("is 3x2, expected 2x2") != std::string::npos);
+    CHECK(error_of([&] { w.write_view(2, std::vector<Image>(13, Image(3, 2))); }).find("is 3x2, expected 2x2") !=
+          std::string::npos);
     auto bad = view_images(info, 3);
     bad[5].at(1, 1)[2] = INFINITY;
     CHECK(error_of([&] { w.write_view(3, bad); }) == (dir / "part").string() + ": view 3 light 5 has NaN/Inf at (1,1)");

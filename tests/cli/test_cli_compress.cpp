@@ -73,7 +73,8 @@ TEST_CASE("cli compress: C = L-1 in float storage reconstructs every image exact
   require_ok(run_cli({"decompress", file.string(), "--view", "30,60", "--light", "60,300", "--out", one.string()}));
   const auto v = original.info().views.find(30, 60).value(), l = original.info().lights.find(60, 300).value();
   CHECK(max_abs_diff(read_image_file(one), original.read_image(v, l)) < 1e-5);
-  const auto bad = run_cli({"decompress", file.string(), "--view", "31,60", "--light", "60,300", "--out", one.string()});
+  const auto bad =
+      run_cli({"decompress", file.string(), "--view", "31,60", "--light", "60,300", "--out", one.string()});
   CHECK(bad.exit_code == 1);
   CHECK_THAT(bad.err, Catch::Contains("31,60") && Catch::Contains("nearest is 30,60"));
 }
@@ -101,8 +102,8 @@ TEST_CASE("cli compress: a DFMF file with 151 x 151 directions compresses and de
   require_ok(run_cli({"-q", "generate", "--material", "pebbles", "--size", "16", "--sampling", "ubo151", "--format",
                       "btf", "--backend", "cpu", "--out", btf.string()}));
   const fs::path file = dir / "pebbles.exr";
-  require_ok(run_cli({"-q", "compress", btf.string(), "-c", "150", "--storage", "float", "--backend", "cpu", "--out",
-                      file.string()}));
+  require_ok(run_cli(
+      {"-q", "compress", btf.string(), "-c", "150", "--storage", "float", "--backend", "cpu", "--out", file.string()}));
   DfmfSource dfmf(btf);
   CompressedBtf compressed(file);
   REQUIRE(compressed.info().views == ubo151());
@@ -131,12 +132,14 @@ TEST_CASE("cli convert: vkbtf -> PVF -> vkbtf is lossless, and PVF compresses li
     CHECK(va.mean.rgb == vb.mean.rgb);
     for (int k = 0; k < 4; ++k) CHECK(va.eigen[k].rgb == vb.eigen[k].rgb);
   }
-  require_ok(run_cli({"-q", "compress", pvf.string(), "-c", "3", "--backend", "cpu", "--out", (dir / "c.exr").string()}));
+  require_ok(
+      run_cli({"-q", "compress", pvf.string(), "-c", "3", "--backend", "cpu", "--out", (dir / "c.exr").string()}));
   require_ok(run_cli({"-q", "convert", pvf.string(), (dir / "folder").string(), "--format", "exr"}));
   CHECK(ImageFolderSource(dir / "folder").info().image_count() == 169);
 }
 
-TEST_CASE("cli compress: bad inputs are clear errors that leave no output and keep an existing one", "[cli][compress]") {
+TEST_CASE("cli compress: bad inputs are clear errors that leave no output and keep an existing one",
+          "[cli][compress]") {
   test::ScratchDir dir("cc-bad");
   const fs::path in = generated_folder(dir, "knit", 8);
   const fs::path good = dir / "good.exr";
@@ -153,7 +156,8 @@ TEST_CASE("cli compress: bad inputs are clear errors that leave no output and ke
   for (const char* name : {"truncated.exr", "corrupt.exr"}) {
     const auto path = (dir / name).string();
     for (const auto& args : std::vector<std::vector<std::string>>{
-             {"info", path}, {"decompress", path, "--view", "0,0", "--light", "0,0", "--out", (dir / "x.png").string()}}) {
+             {"info", path},
+             {"decompress", path, "--view", "0,0", "--light", "0,0", "--out", (dir / "x.png").string()}}) {
       const auto r = run_cli(args);
       INFO(args[0] << " " << name << ": " << r.err);
       CHECK(r.signal == 0);
@@ -177,11 +181,15 @@ TEST_CASE("cli compress: bad inputs are clear errors that leave no output and ke
   const std::string out = good.string();  // every failing run targets the existing good file
   const std::vector<Case> cases = {
       {{"compress", in.string(), "-c", "0", "--out", out}, 2, "--components"},
-      {{"compress", in.string(), "-c", "13", "--backend", "cpu", "--out", out}, 1, "components must be in 1..12 (L = 13)"},
+      {{"compress", in.string(), "-c", "13", "--backend", "cpu", "--out", out},
+       1,
+       "components must be in 1..12 (L = 13)"},
       {{"compress", missing.string(), "-c", "3", "--backend", "cpu", "--out", out}, 1, "missing image"},
       {{"compress", wrong.string(), "-c", "3", "--backend", "cpu", "--out", out}, 1, "is 7x8, expected 8x8"},
       {{"compress", (dir / "nothing").string(), "-c", "3", "--out", out}, 1, "nothing"},
-      {{"compress", in.string(), "-c", "3", "--backend", "cpu", "--out", (dir / "no" / "x.exr").string()}, 1, "does not exist"},
+      {{"compress", in.string(), "-c", "3", "--backend", "cpu", "--out", (dir / "no" / "x.exr").string()},
+       1,
+       "does not exist"},
   };
   for (const auto& c : cases) {
     const auto r = run_cli(c.args);

@@ -18,13 +18,17 @@ TEST_CASE("cli decompress --size: a tile set's tiling at one pair equals the mat
                     "--tries", "8", "--backend", "cpu"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  REQUIRE(run_cli({"-q", "tile", tiles.string(), "--size", "40x24", "--seed", "9", "--out", tiled.string()}).exit_code == 0);
+  REQUIRE(
+      run_cli({"-q", "tile", tiles.string(), "--size", "40x24", "--seed", "9", "--out", tiled.string()}).exit_code ==
+      0);
   const fs::path a = dir / "a.exr", b = dir / "b.exr";
   r = run_cli({"decompress", tiles.string(), "--size", "40x24", "--seed", "9", "--view", "30,60", "--light", "60,0",
                "--out", a.string()});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  REQUIRE(run_cli({"decompress", tiled.string(), "--view", "30,60", "--light", "60,0", "--out", b.string()}).exit_code == 0);
+  REQUIRE(
+      run_cli({"decompress", tiled.string(), "--view", "30,60", "--light", "60,0", "--out", b.string()}).exit_code ==
+      0);
   const Image ia = read_image_file(a), ib = read_image_file(b);
   CHECK(ia.width == 40);
   CHECK(ia.height == 24);

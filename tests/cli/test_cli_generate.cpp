@@ -114,9 +114,11 @@ TEST_CASE("cli generate: ubo151 goes to a DFMF file with its sidecars, folders r
   DfmfSource back(out);
   CHECK(back.info().views == ubo151());
   GeneratedBtf expected(MaterialParams{"leather", 1, 4}, ubo151(), ubo151(), GeneratorBackend::Cpu);
-  for (std::size_t v : {std::size_t{0}, std::size_t{150}}) CHECK(back.read_view(v)[5].rgb == expected.read_view(v)[5].rgb);
+  for (std::size_t v : {std::size_t{0}, std::size_t{150}})
+    CHECK(back.read_view(v)[5].rgb == expected.read_view(v)[5].rgb);
 
-  r = run_cli({"generate", "--material", "leather", "--size", "8", "--sampling", "ubo151", "--out", (dir / "f").string()});
+  r = run_cli(
+      {"generate", "--material", "leather", "--size", "8", "--sampling", "ubo151", "--out", (dir / "f").string()});
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains("non-integer") && Catch::Contains("--format btf"));
   CHECK_FALSE(fs::exists(dir / "f"));
@@ -125,8 +127,8 @@ TEST_CASE("cli generate: ubo151 goes to a DFMF file with its sidecars, folders r
 TEST_CASE("cli generate: an unwritable output is an exit-1 error and leaves nothing behind", "[cli][generator]") {
   test::ScratchDir dir("gen-bad");
   const fs::path out = dir / "missing-parent" / "x";
-  const auto r = run_cli({"-q", "generate", "--material", "weave", "--size", "8", "--sampling", "test13",
-                          "--backend", "cpu", "--out", out.string()});
+  const auto r = run_cli({"-q", "generate", "--material", "weave", "--size", "8", "--sampling", "test13", "--backend",
+                          "cpu", "--out", out.string()});
   CHECK(r.signal == 0);
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains(out.string()));
@@ -166,8 +168,8 @@ TEST_CASE("cli generate: --lighting direct gives the direct model, the sidecar r
 
 TEST_CASE("cli generate: a bad --lighting or --camera-blur is a usage error naming the option", "[cli][generator]") {
   test::ScratchDir dir("gen-bad-lighting");
-  auto r = run_cli({"generate", "--material", "knit", "--size", "8", "--lighting", "ambient", "--out",
-                    (dir / "a").string()});
+  auto r = run_cli(
+      {"generate", "--material", "knit", "--size", "8", "--lighting", "ambient", "--out", (dir / "a").string()});
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("--lighting") && Catch::Contains("ambient"));
   r = run_cli({"generate", "--material", "knit", "--size", "8", "--camera-blur", "0.9", "--out", (dir / "b").string()});

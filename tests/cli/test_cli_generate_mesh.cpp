@@ -40,13 +40,15 @@ TEST_CASE("cli generate-mesh: a vase .glb that loads, bad output names are refus
 TEST_CASE("cli render: a generated .glb with its UVs and box-mapped, and a glTF without UVs", "[cli][render][gpu]") {
   test::ScratchDir dir("cli-render-gltf");
   const auto mat = test::make_compressed_material(dir / "m.exr", "knit", 16, test13(), 4, Storage::Half);
-  REQUIRE(run_cli({"generate-mesh", "--out", (dir / "vase.glb").string(), "--around", "64", "--along", "48"}).exit_code == 0);
+  REQUIRE(
+      run_cli({"generate-mesh", "--out", (dir / "vase.glb").string(), "--around", "64", "--along", "48"}).exit_code ==
+      0);
   std::vector<Image> images;
   for (const std::string mapping : {"auto", "triplanar"}) {
     const fs::path out = dir / (mapping + ".exr");
-    const auto r = run_cli({"--quiet", "render", "--material", mat.string(), "--mesh", (dir / "vase.glb").string(),
-                            "--mapping", mapping, "--size", "48x48", "--camera", "30,20,0.7", "--uv-scale", "20",
-                            "--out", out.string()});
+    const auto r =
+        run_cli({"--quiet", "render", "--material", mat.string(), "--mesh", (dir / "vase.glb").string(), "--mapping",
+                 mapping, "--size", "48x48", "--camera", "30,20,0.7", "--uv-scale", "20", "--out", out.string()});
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     images.push_back(read_image_file(out));
@@ -60,9 +62,9 @@ TEST_CASE("cli render: a generated .glb with its UVs and box-mapped, and a glTF 
   g.node({{"mesh", 0}});
   g.scene({0});
   g.write_gltf(dir / "square.gltf");
-  const auto r = run_cli({"--quiet", "render", "--material", mat.string(), "--mesh", (dir / "square.gltf").string(),
-                          "--size", "32x32", "--camera", "270,10,3", "--light", "dir:270,30", "--out",
-                          (dir / "square.exr").string()});
+  const auto r =
+      run_cli({"--quiet", "render", "--material", mat.string(), "--mesh", (dir / "square.gltf").string(), "--size",
+               "32x32", "--camera", "270,10,3", "--light", "dir:270,30", "--out", (dir / "square.exr").string()});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(covered(read_image_file(dir / "square.exr")) > 50);

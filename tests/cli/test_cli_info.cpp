@@ -69,16 +69,19 @@ TEST_CASE("cli info: a tile set is described (tiles, colours, atlas, components,
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
   const auto bytes = std::filesystem::file_size(tiles);
-  CHECK_THAT(r.out, Catch::Contains(tiles.string() + ": vkbtf tile set, format version " +
-                                      std::to_string(vkbtf::kTileSetFormatVersion) + ", tile hash version " +
-                                      std::to_string(vkbtf::synth::kTileHashVersion)) &&
-                        Catch::Contains("T = 4, overlap 0, 2 colours per edge (16 Wang tiles), epsilon 0.25, seed 7") &&
-                        Catch::Contains("atlas       16 x 16 texels, 1 views (one) x 2 lights (two)") &&
-                        Catch::Contains("components  1, storage float") &&
-                        Catch::Contains("6144 of atlas layers (1 views x 2 layers x 3072), file " + std::to_string(bytes)) &&
-                        Catch::Contains("exemplar    6 x 6 texels; diamonds (x, y): horizontal (2, 2) (3, 4), vertical (4, 3) (2, 4)") &&
-                        Catch::Contains("texel size  0.25 mm (atlas side 4 mm)") && Catch::Contains("source      exemplar.exr") &&
-                        Catch::Contains("source BTF  exemplar.btf") && Catch::Contains("settings    {\"tile_size\": 4}"));
+  CHECK_THAT(r.out,
+             Catch::Contains(tiles.string() + ": vkbtf tile set, format version " +
+                             std::to_string(vkbtf::kTileSetFormatVersion) + ", tile hash version " +
+                             std::to_string(vkbtf::synth::kTileHashVersion)) &&
+                 Catch::Contains("T = 4, overlap 0, 2 colours per edge (16 Wang tiles), epsilon 0.25, seed 7") &&
+                 Catch::Contains("atlas       16 x 16 texels, 1 views (one) x 2 lights (two)") &&
+                 Catch::Contains("components  1, storage float") &&
+                 Catch::Contains("6144 of atlas layers (1 views x 2 layers x 3072), file " + std::to_string(bytes)) &&
+                 Catch::Contains(
+                     "exemplar    6 x 6 texels; diamonds (x, y): horizontal (2, 2) (3, 4), vertical (4, 3) (2, 4)") &&
+                 Catch::Contains("texel size  0.25 mm (atlas side 4 mm)") &&
+                 Catch::Contains("source      exemplar.exr") && Catch::Contains("source BTF  exemplar.btf") &&
+                 Catch::Contains("settings    {\"tile_size\": 4}"));
   const auto unknown = dir / "unknown.exr";
   write_small_tile_set(unknown, 0.0);
   const auto u = run_cli({"info", unknown.string()});

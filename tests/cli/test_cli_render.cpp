@@ -41,9 +41,10 @@ TEST_CASE("cli render: a built-in mesh under two lights as PNG and EXR", "[cli][
   const auto mat = test::make_compressed_material(dir / "m.exr", "knit", 16, test13(), 4, Storage::Half);
   for (const std::string name : {"a.png", "a.exr"}) {
     const fs::path out = dir / name;
-    const auto r = run_cli({"--quiet", "render", "--material", mat.string(), "--mesh", "builtin:sphere", "--size",
-                            "64x48", "--camera", "20,30,3.5", "--light", "dir:40,50", "--light", "point:2,2,1,4",
-                            "--uv-scale", "2", "--uv-rotate", "30", "--out", out.string()});
+    const auto r =
+        run_cli({"--quiet",    "render",   "--material",  mat.string(), "--mesh",    "builtin:sphere", "--size",
+                 "64x48",      "--camera", "20,30,3.5",   "--light",    "dir:40,50", "--light",        "point:2,2,1,4",
+                 "--uv-scale", "2",        "--uv-rotate", "30",         "--out",     out.string()});
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     const Image img = read_image_file(out);
@@ -62,9 +63,10 @@ TEST_CASE("cli render: --shading forward and deferred write the same image", "[c
   std::vector<Image> images;
   for (const std::string shading : {"forward", "deferred"}) {
     const fs::path out = dir / (shading + ".exr");
-    const auto r = run_cli({"--quiet", "render", "--material", mat.string(), "--mesh", "builtin:plane", "--size",
-                            "48x40", "--camera", "-90,70,2.5", "--light", "dir:40,50", "--light", "point:1,2,1,3",
-                            "--uv-scale", "0.5", "--shading", shading, "--out", out.string()});
+    const auto r =
+        run_cli({"--quiet",    "render",   "--material", mat.string(), "--mesh",    "builtin:plane", "--size",
+                 "48x40",      "--camera", "-90,70,2.5", "--light",    "dir:40,50", "--light",       "point:1,2,1,3",
+                 "--uv-scale", "0.5",      "--shading",  shading,      "--out",     out.string()});
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     images.push_back(read_image_file(out));

@@ -19,7 +19,8 @@ using vkbtf::test::run_cli;
 TEST_CASE("cli generate-env: sky and studio maps, bad names refused", "[cli]") {
   test::ScratchDir dir("cli-generate-env");
   for (const std::string kind : {"sky", "studio"}) {
-    const auto r = run_cli({"generate-env", "--kind", kind, "--width", "64", "--out", (dir / (kind + ".exr")).string()});
+    const auto r =
+        run_cli({"generate-env", "--kind", kind, "--width", "64", "--out", (dir / (kind + ".exr")).string()});
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     const render::EnvironmentMap map = render::load_environment(dir / (kind + ".exr"));
@@ -37,8 +38,8 @@ TEST_CASE("cli render --env: lit by the environment alone, a bad map writes noth
   const auto mat = test::make_compressed_material(dir / "m.exr", "knit", 16, test13(), 4, Storage::Half);
   REQUIRE(run_cli({"generate-env", "--kind", "studio", "--width", "64", "--out", (dir / "studio.exr").string()})
               .exit_code == 0);
-  const auto r = run_cli({"--quiet", "render", "--material", mat.string(), "--mesh", "builtin:sphere", "--size", "32x32",
-                          "--env", (dir / "studio.exr").string(), "--env-rotate", "30", "--env-lights", "8",
+  const auto r = run_cli({"--quiet", "render", "--material", mat.string(), "--mesh", "builtin:sphere", "--size",
+                          "32x32", "--env", (dir / "studio.exr").string(), "--env-rotate", "30", "--env-lights", "8",
                           "--report", (dir / "r.json").string(), "--out", (dir / "sphere.exr").string()});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);

@@ -58,7 +58,11 @@ void write_quads_gltf(const fs::path& path, const std::vector<std::array<glm::ve
         {{"buffer", 0}, {"byteOffset", positions_bytes}, {"byteLength", n * 8}},
         {{"buffer", 0}, {"byteOffset", data.size() * 4}, {"byteLength", indices.size() * 4}}}},
       {"accessors",
-       {{{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}, {"min", {lo.x, lo.y, lo.z}},
+       {{{"bufferView", 0},
+         {"componentType", 5126},
+         {"count", n},
+         {"type", "VEC3"},
+         {"min", {lo.x, lo.y, lo.z}},
          {"max", {hi.x, hi.y, hi.z}}},
         {{"bufferView", 1}, {"componentType", 5126}, {"count", n}, {"type", "VEC2"}},
         {{"bufferView", 2}, {"componentType", 5125}, {"count", indices.size()}, {"type", "SCALAR"}}}}};
@@ -119,8 +123,8 @@ TEST_CASE("cli render: the default camera frames a mesh of any size and place", 
     double scale;
     glm::dvec3 offset;
   };
-  for (const Case& c : {Case{0.1, {0, 0, 0}}, Case{1.0, {3, -2, 7}}, Case{1000.0, {0, 0, 0}},
-                        Case{0.17, {-40, 12, 3}}}) {
+  for (const Case& c :
+       {Case{0.1, {0, 0, 0}}, Case{1.0, {3, -2, 7}}, Case{1000.0, {0, 0, 0}}, Case{0.17, {-40, 12, 3}}}) {
     const fs::path mesh = dir / "cube.gltf", out = dir / "cube.exr", report = dir / "cube.json";
     write_quads_gltf(mesh, cube_faces(), c.scale, c.offset);
     const auto r = run_cli({"render", "--material", mat.string(), "--mesh", mesh.string(), "--size", "160x120",
@@ -192,8 +196,9 @@ TEST_CASE("cli render: warnings when the mesh covers no pixel, under 1 % or the 
   test::ScratchDir dir("cli-render-warn");
   const auto mat = test::make_compressed_material(dir / "m.exr", "knit", 16, test13(), 3, Storage::Half);
   const auto render = [&](std::vector<std::string> extra) {
-    std::vector<std::string> args = {"render", "--material", mat.string(), "--mesh", "builtin:sphere", "--size", "64x64",
-                                     "--out", (dir / "w.exr").string()};
+    std::vector<std::string> args = {"render", "--material",     mat.string(),
+                                     "--mesh", "builtin:sphere", "--size",
+                                     "64x64",  "--out",          (dir / "w.exr").string()};
     args.insert(args.end(), extra.begin(), extra.end());
     return run_cli(args);
   };

@@ -23,9 +23,9 @@ TEST_CASE("cli synthesize: tile set, JSON report, pictures, tile writes a compre
   test::ScratchDir dir("cli-synth");
   const fs::path tiles = dir / "tiles.exr", report = dir / "report.json";
   const auto started = std::chrono::steady_clock::now();
-  const auto r = run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "16", "--overlap", "2",
-                          "--tries", "32", "--seed", "5", "--backend", "cpu", "--view-weights", "solid-angle", "--report",
-                          report.string()});
+  const auto r = run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "16",
+                          "--overlap", "2", "--tries", "32", "--seed", "5", "--backend", "cpu", "--view-weights",
+                          "solid-angle", "--report", report.string()});
   const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
@@ -133,8 +133,9 @@ TEST_CASE("cli synthesize: T = 8 on a 32^2 exemplar keeps the tile set and says 
   const fs::path input = test::compressed_material("leather", 32);
   test::ScratchDir dir("cli-synth-t8");
   const fs::path tiles = dir / "tiles.exr", report = dir / "report.json";
-  const auto r = run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "8", "--overlap", "1",
-                          "--tries", "8", "--seed", "2", "--backend", "cpu", "--report", report.string()});
+  const auto r =
+      run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "8", "--overlap", "1",
+               "--tries", "8", "--seed", "2", "--backend", "cpu", "--report", report.string()});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
   const synth::TileSet set(tiles);
@@ -165,13 +166,14 @@ TEST_CASE("cli synthesize: T = 8 on a 32^2 exemplar keeps the tile set and says 
   CHECK(q["autocorrelation_lag_T"]["mean"].is_number());
 }
 
-TEST_CASE("cli synthesize and tile: file names that are not UTF-8 reach the JSON report and settings as U+FFFD", "[cli][synth]") {
+TEST_CASE("cli synthesize and tile: file names that are not UTF-8 reach the JSON report and settings as U+FFFD",
+          "[cli][synth]") {
   test::ScratchDir dir("cli-synth-utf8");
   const fs::path input = dir / std::string("leather-\xfd.exr");
   fs::copy_file(test::compressed_material("leather", 32), input);
   const fs::path tiles = dir / std::string("tiles-\xff.exr"), report = dir / "report.json";
-  const auto r = run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "8", "--overlap", "1",
-                          "--tries", "4", "--backend", "cpu", "--report", report.string()});
+  const auto r = run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "8",
+                          "--overlap", "1", "--tries", "4", "--backend", "cpu", "--report", report.string()});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
   std::ifstream in(report);
@@ -190,9 +192,10 @@ TEST_CASE("cli synthesize and tile: file names that are not UTF-8 reach the JSON
   CHECK(nlohmann::json::parse(file.summary_json())["path"] == (dir / "tiled-\xef\xbf\xbd.exr").string());
 }
 
-TEST_CASE("cli synthesize: a failure after the atlas is written (a picture cannot be written) leaves no tile set and no "
-          "picture",
-          "[cli][synth]") {
+TEST_CASE(
+    "cli synthesize: a failure after the atlas is written (a picture cannot be written) leaves no tile set and no "
+    "picture",
+    "[cli][synth]") {
   const fs::path input = test::compressed_material("leather");
   test::ScratchDir dir("cli-synth-late-failure");
   const fs::path tiles = dir / "tiles.exr";
@@ -209,7 +212,8 @@ TEST_CASE("cli synthesize: a failure after the atlas is written (a picture canno
   CHECK_FALSE(fs::exists(dir / "tiles.seams.png"));
   CHECK(fs::is_directory(dir / "tiles.preview.png" / "inside"));  // untouched
   std::size_t entries = 0;
-  for (const auto& e : fs::directory_iterator(dir.path())) entries += e.path().filename() == "tiles.preview.png" ? 0 : 1;
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    entries += e.path().filename() == "tiles.preview.png" ? 0 : 1;
   CHECK(entries == 0);  // no temporary left either
 }
 
@@ -260,12 +264,13 @@ TEST_CASE("cli synthesize: with no options every built-in material at 64^2 and 1
     }
 }
 
-TEST_CASE("cli synthesize: a tile size alone takes the overlap T/8, and a given epsilon is used as given", "[cli][synth]") {
+TEST_CASE("cli synthesize: a tile size alone takes the overlap T/8, and a given epsilon is used as given",
+          "[cli][synth]") {
   const fs::path input = test::compressed_material("pebbles");
   test::ScratchDir dir("cli-synth-given");
   const fs::path tiles = dir / "tiles.exr", report = dir / "report.json";
-  const auto r = run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "32", "--epsilon", "2.5",
-                          "--tries", "16", "--backend", "cpu", "--report", report.string()});
+  const auto r = run_cli({"--quiet", "synthesize", input.string(), "--out", tiles.string(), "--tile-size", "32",
+                          "--epsilon", "2.5", "--tries", "16", "--backend", "cpu", "--report", report.string()});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
   std::ifstream in(report);
@@ -277,7 +282,8 @@ TEST_CASE("cli synthesize: a tile size alone takes the overlap T/8, and a given 
   CHECK(j["epsilon"]["quantile"].is_null());
   CHECK(synth::TileSet(tiles).header().epsilon == 2.5);
   CHECK(r.out.find("epsilon 2.5 (given)") != std::string::npos);
-  const auto bad = run_cli({"--quiet", "synthesize", input.string(), "--out", (dir / "x.exr").string(), "--epsilon", "often"});
+  const auto bad =
+      run_cli({"--quiet", "synthesize", input.string(), "--out", (dir / "x.exr").string(), "--epsilon", "often"});
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("epsilon often is neither auto nor a number") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "x.exr"));

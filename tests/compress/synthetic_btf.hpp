@@ -18,7 +18,8 @@ namespace vkbtf::test {
 
 // Deterministic uniform numbers in [0, 1) from a 64-bit hash (same on every standard library).
 inline double hash_uniform(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-  std::uint64_t x = a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^ (c + 17) * 0x94D049BB133111EBull;
+  std::uint64_t x = a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^
+                    (c + 17) * 0x94D049BB133111EBull;
   x ^= x >> 30;
   x *= 0xBF58476D1CE4E5B9ull;
   x ^= x >> 27;
@@ -31,8 +32,8 @@ struct SyntheticOptions {
   int width = 16, height = 12;
   DirectionSet views = make_ring_set("test3", {{0, 1}, {45, 2}});
   DirectionSet lights = test13();
-  int textures = 4;      // rank of the noise-free centred data is ≤ textures
-  double noise = 0.01;   // amplitude of per-value noise (0: exactly low rank)
+  int textures = 4;     // rank of the noise-free centred data is ≤ textures
+  double noise = 0.01;  // amplitude of per-value noise (0: exactly low rank)
   std::uint64_t seed = 1;
 };
 

@@ -30,7 +30,8 @@ TEST_CASE("compress backend: the choice without a device, and what is asked for"
   CHECK_THROWS_AS(backend_from_string("fast"), Error);
 }
 
-TEST_CASE("compress backend: auto on a software device runs the CPU kernels, gpu still runs and agrees", "[compress][gpu]") {
+TEST_CASE("compress backend: auto on a software device runs the CPU kernels, gpu still runs and agrees",
+          "[compress][gpu]") {
   auto& ctx = vkbtf::test::gpu_context();
   const bool software = ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
   const BackendChoice choice = choose_backend(Backend::Auto, &ctx);
@@ -66,7 +67,8 @@ TEST_CASE("compress backend: auto on a software device runs the CPU kernels, gpu
   CHECK_FALSE(cpu.verified);
 }
 
-TEST_CASE("compress report: the per-image error from the Gram equals the rebuilt one, and --verify agrees", "[compress]") {
+TEST_CASE("compress report: the per-image error from the Gram equals the rebuilt one, and --verify agrees",
+          "[compress]") {
   SyntheticOptions so;
   so.noise = 0.05;
   so.views = make_ring_set("test5", {{0, 1}, {30, 2}, {60, 2}});

@@ -101,7 +101,8 @@ TEST_CASE("compressed file: write then read gives identical arrays and attribute
       for (std::size_t l = 0; l < images.size(); ++l) {
         CHECK(rec[l].rgb == direct.reconstruct(static_cast<int>(l)).rgb);
         double sq = 0;
-        for (std::size_t i = 0; i < images[l].rgb.size(); ++i) sq += std::pow(double(images[l].rgb[i]) - rec[l].rgb[i], 2);
+        for (std::size_t i = 0; i < images[l].rgb.size(); ++i)
+          sq += std::pow(double(images[l].rgb[i]) - rec[l].rgb[i], 2);
         const double rmse = std::sqrt(sq / static_cast<double>(images[l].rgb.size()));
         sum_rmse += rmse;
         max_rmse = std::max(max_rmse, rmse);
@@ -117,7 +118,7 @@ TEST_CASE("compressed file: write then read gives identical arrays and attribute
     const std::string summary = f.summary_text();
     CHECK(summary.find("10 x 7 texels, 3 views") != std::string::npos);
     CHECK(summary.find("components  4, storage " + to_string(storage)) != std::string::npos);
-    CHECK(f.summary_json().find("\"relative_error\": " ) != std::string::npos);
+    CHECK(f.summary_json().find("\"relative_error\": ") != std::string::npos);
   }
 }
 
@@ -130,7 +131,8 @@ TEST_CASE("compressed file: truncated and corrupt files give a clear error namin
   REQUIRE_NOTHROW(open_and_read_all(good));
   const fs::path bad = dir / "bad.exr";
 
-  auto expect_error = [&](const std::vector<unsigned char>& b, const std::string& what, const std::string& phrase = "") {
+  auto expect_error = [&](const std::vector<unsigned char>& b, const std::string& what,
+                          const std::string& phrase = "") {
     vkbtf::test::write_bytes(bad, b);
     INFO(what);
     try {

@@ -162,8 +162,9 @@ TEST_CASE("pca: the report's sizes, ratios and JSON", "[compress]") {
   CHECK(r.psnr_srgb_min <= r.psnr_srgb_mean);
   CHECK(r.psnr_srgb_mean > 20);
   const std::string json = r.to_json();
-  for (const char* key : {"\"components\"", "\"relative_error\"", "\"predicted_relative_error\"", "\"rmse_linear_mean\"",
-                          "\"psnr_srgb_min\"", "\"stored_bytes\"", "\"ratio\"", "\"dropped_components\"", "\"project\""})
+  for (const char* key :
+       {"\"components\"", "\"relative_error\"", "\"predicted_relative_error\"", "\"rmse_linear_mean\"",
+        "\"psnr_srgb_min\"", "\"stored_bytes\"", "\"ratio\"", "\"dropped_components\"", "\"project\""})
     CHECK(json.find(key) != std::string::npos);
   CHECK(r.to_table().find("relative error") != std::string::npos);
 }
@@ -201,7 +202,8 @@ TEST_CASE("pca: reading ahead gives the same file and report, and a failed read 
   for (int fail : {0, 2, 4}) {
     btf.fail_at_view(fail);
     const auto out = dir / "failed.exr";
-    CHECK_THROWS_WITH(compress_btf_to_file(btf, o, out), Catch::Contains("simulated read failure at view " + std::to_string(fail)));
+    CHECK_THROWS_WITH(compress_btf_to_file(btf, o, out),
+                      Catch::Contains("simulated read failure at view " + std::to_string(fail)));
     CHECK(!std::filesystem::exists(out));
   }
 }

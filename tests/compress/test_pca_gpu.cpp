@@ -37,8 +37,8 @@ double frobenius_sq(const std::vector<Image>& a) {
 // so its Gram matrix carries relative errors of order 1e-6 of ‖G‖; eigenvalues are compared
 // against λ_1, the subspace of the C leading components (well separated from the rest) and the
 // reconstructions relative to ‖X‖.
-constexpr double kEigenvalueTol = 1e-5;   // |λ_gpu − λ_cpu| / λ_1
-constexpr double kSubspaceTol = 5e-4;     // ‖P_gpu − P_cpu‖_F, P = projector onto span(E)
+constexpr double kEigenvalueTol = 1e-5;      // |λ_gpu − λ_cpu| / λ_1
+constexpr double kSubspaceTol = 5e-4;        // ‖P_gpu − P_cpu‖_F, P = projector onto span(E)
 constexpr double kReconstructionTol = 1e-5;  // ‖X̂_gpu − X̂_cpu‖_F / ‖X‖_F
 
 void compare_view(const std::vector<Image>& images, int c) {
@@ -102,7 +102,8 @@ TEST_CASE("pca gpu: C = L-1 is exact and the error matches the eigenvalue tail o
   SyntheticOptions so;
   so.noise = 0.05;
   SyntheticBtf btf(so);
-  const CompressReport exact = compress_btf_to_file(btf, options_for(Backend::Gpu, 12, Storage::Float), dir / "exact.exr");
+  const CompressReport exact =
+      compress_btf_to_file(btf, options_for(Backend::Gpu, 12, Storage::Float), dir / "exact.exr");
   CHECK(exact.backend == "gpu");
   CHECK(exact.relative_error < 1e-6);
   for (int c : {2, 4, 8, 11}) {

@@ -22,8 +22,9 @@ ViewMatrix random_columns(Eigen::Index p, Eigen::Index n, std::uint64_t seed) {
   ViewMatrix m(p, n);
   for (Eigen::Index c = 0; c < n; ++c)
     for (Eigen::Index i = 0; i < p; ++i)
-      m(i, c) = static_cast<float>(2.0 * hash_uniform(seed, static_cast<std::uint64_t>(c), static_cast<std::uint64_t>(i)) -
-                                   1.0 + 0.3 * std::sin(0.01 * static_cast<double>(i) + static_cast<double>(c)));
+      m(i, c) =
+          static_cast<float>(2.0 * hash_uniform(seed, static_cast<std::uint64_t>(c), static_cast<std::uint64_t>(i)) -
+                             1.0 + 0.3 * std::sin(0.01 * static_cast<double>(i) + static_cast<double>(c)));
   return m;
 }
 

@@ -94,8 +94,14 @@ TEST_CASE("atomic output: temporaries of living processes and other hidden files
   const fs::path of_child = dir / (".busy.exr.tmp-" + std::to_string(child));
   const fs::path of_parent = dir / (".busy2.exr.tmp-" + std::to_string(::getppid()));
   const fs::path of_self = dir / (".busy3.exr.tmp-" + std::to_string(::getpid()));
-  const std::vector<fs::path> kept = {of_child, of_parent, of_self, dir / ".hidden", dir / ".x.tmp-",
-                                      dir / ".x.tmp-12a", dir / ".tmp-999999999", dir / "x.tmp-999999999"};
+  const std::vector<fs::path> kept = {of_child,
+                                      of_parent,
+                                      of_self,
+                                      dir / ".hidden",
+                                      dir / ".x.tmp-",
+                                      dir / ".x.tmp-12a",
+                                      dir / ".tmp-999999999",
+                                      dir / "x.tmp-999999999"};
   for (const fs::path& p : kept) std::ofstream(p) << "in use";
   vkbtf::write_file_atomically(dir / "out.bin", "abc", 3);
   for (const fs::path& p : kept) {

@@ -50,14 +50,16 @@ float lerp_row(const Image& im, int col, double r, int channel) {
 TEST_CASE("generator: a bump lit from φ = 0 is bright on its right flank, from φ = 90 on its top flank",
           "[generator]") {
   const ProceduralMaterial bump({"bump", 1, 32});
-  const double c = 16;  // the cap's centre in (u, r)
+  const double c = 16;                                       // the cap's centre in (u, r)
   auto flank = [&](const Image& im, double du, double dr) {  // mean over the flank towards (du, dr)
     return mean_where(im, [&](double u, double r) {
       const double along = (u - c) * du + (r - c) * dr, across = (u - c) * dr - (r - c) * du;
       return along > 2 && along < 7 && std::fabs(across) < 3;
     });
   };
-  struct Case { double phi, du, dr; };  // light azimuth and the image direction it should light
+  struct Case {
+    double phi, du, dr;
+  };  // light azimuth and the image direction it should light
   for (const Case k : {Case{0, 1, 0}, Case{90, 0, -1}, Case{180, -1, 0}, Case{270, 0, 1}}) {
     INFO("light φ = " << k.phi);
     const Image im = bump.evaluate({0, 0}, {60, k.phi});
@@ -119,8 +121,7 @@ TEST_CASE("generator: a step casts a shadow of length h·tanθ onto ground that 
   }
 }
 
-TEST_CASE("generator: a view at θ = 75 shows the plateau displaced by h·tanθ along the view azimuth",
-          "[generator]") {
+TEST_CASE("generator: a view at θ = 75 shows the plateau displaced by h·tanθ along the view azimuth", "[generator]") {
   const ProceduralMaterial step({"step", 5, 48});
   const Direction overhead_light{0, 0};
   const Image top = step.evaluate({0, 0}, overhead_light);

@@ -33,8 +33,7 @@ TEST_CASE("generator: material names and parameter validation", "[generator]") {
   CHECK_THROWS_AS(btf.read_view(13), Error);
 }
 
-TEST_CASE("generator: heights stay in [0, max_height] with relief, values are finite and non-negative",
-          "[generator]") {
+TEST_CASE("generator: heights stay in [0, max_height] with relief, values are finite and non-negative", "[generator]") {
   for (const auto& name : generator_material_names()) {
     INFO(name);
     const ProceduralMaterial m({name, 3, 32});
@@ -43,8 +42,8 @@ TEST_CASE("generator: heights stay in [0, max_height] with relief, values are fi
     CHECK(*lo >= 0.0f);
     CHECK(*hi <= m.max_height());
     CHECK(*hi - *lo > 1.0f);  // at least a texel of relief
-    for (const auto& [view, light] : std::vector<std::pair<Direction, Direction>>{
-             {{0, 0}, {0, 0}}, {{90, 10}, {45, 200}}, {{30, 60}, {90, 300}}}) {
+    for (const auto& [view, light] :
+         std::vector<std::pair<Direction, Direction>>{{{0, 0}, {0, 0}}, {{90, 10}, {45, 200}}, {{30, 60}, {90, 300}}}) {
       const Image im = m.evaluate(view, light);
       for (float v : im.rgb) {
         REQUIRE(std::isfinite(v));

@@ -34,8 +34,8 @@ struct StagingChunkGuard {
 }  // namespace vkbtf::test
 
 // Every GPU test ends with this.
-#define REQUIRE_NO_VALIDATION_MESSAGES(ctx)                \
-  do {                                                     \
-    INFO(::vkbtf::test::validation_report(ctx));           \
-    REQUIRE((ctx).validation_message_count() == 0);        \
+#define REQUIRE_NO_VALIDATION_MESSAGES(ctx)         \
+  do {                                              \
+    INFO(::vkbtf::test::validation_report(ctx));    \
+    REQUIRE((ctx).validation_message_count() == 0); \
   } while (0)

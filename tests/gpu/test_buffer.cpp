@@ -104,8 +104,8 @@ TEST_CASE("gpu buffer: a compute shader reads an RGBA32F texel buffer", "[gpu]")
   const std::uint32_t count = 300;
   std::vector<float> texels(count * 4);
   for (std::size_t i = 0; i < texels.size(); ++i) texels[i] = static_cast<float>(i % 97) * 0.5f - 11.0f;
-  Buffer input = create_buffer_with_data(ctx, std::span<const float>(texels), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
-                                         "texels");
+  Buffer input =
+      create_buffer_with_data(ctx, std::span<const float>(texels), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, "texels");
   BufferView view(ctx, input, VK_FORMAT_R32G32B32A32_SFLOAT, 0, VK_WHOLE_SIZE, "texels view");
   CHECK(view.elements() == count);
   Buffer out(ctx, count * 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::GpuOnly, "texel out");
@@ -144,9 +144,10 @@ TEST_CASE("gpu descriptors: buffer ranges and offsets are checked against the de
   set.storage_buffer(1, big, 0, VK_WHOLE_SIZE, 1);
   const VkDeviceSize align = ctx.limits().minStorageBufferOffsetAlignment;
   if (align > 1) CHECK_THROWS_WITH(set.storage_buffer(1, big, align / 2), Catch::Contains("not a multiple"));
-  CHECK_THROWS_WITH(DescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}},
-                                        VK_SHADER_STAGE_COMPUTE_BIT),
-                    Catch::Contains("binding 0 is listed twice"));
+  CHECK_THROWS_WITH(
+      DescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}},
+                          VK_SHADER_STAGE_COMPUTE_BIT),
+      Catch::Contains("binding 0 is listed twice"));
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
 

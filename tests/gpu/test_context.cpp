@@ -38,8 +38,8 @@ TEST_CASE("gpu context: device report names the device and the engine's limits",
   CHECK(report.find(ctx.device_name()) != std::string::npos);
   for (const char* key : {"maxImageArrayLayers", "maxImageDimension2D", "maxTexelBufferElements",
                           "maxStorageBufferRange", "maxComputeSharedMemorySize", "maxComputeWorkGroupCount",
-                          "maxComputeWorkGroupInvocations", "maxPushConstantsSize", "subgroupSize",
-                          "timestampPeriod", "maxMemoryAllocationSize", "heap 0", "driverID", "apiVersion: 1.3"})
+                          "maxComputeWorkGroupInvocations", "maxPushConstantsSize", "subgroupSize", "timestampPeriod",
+                          "maxMemoryAllocationSize", "heap 0", "driverID", "apiVersion: 1.3"})
     CHECK(report.find(key) != std::string::npos);
   CHECK(report.find("maxImageArrayLayers: " + std::to_string(ctx.limits().maxImageArrayLayers)) != std::string::npos);
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
@@ -134,8 +134,8 @@ TEST_CASE("gpu device choice: discrete before integrated before CPU, overrides b
   CHECK(choose_device(devices, "1") == 1);
   CHECK_THROWS_WITH(choose_device(devices, "5"), Catch::Contains("VKBTF_DEVICE=5: no device with that index"));
   CHECK_THROWS_WITH(choose_device(devices, "99999999999999999999"), Catch::Contains("no device with that index"));
-  CHECK_THROWS_WITH(choose_device(devices, "old"), Catch::Contains("Old Discrete cannot be used") &&
-                                                       Catch::Contains("too old"));
+  CHECK_THROWS_WITH(choose_device(devices, "old"),
+                    Catch::Contains("Old Discrete cannot be used") && Catch::Contains("too old"));
   CHECK_THROWS_WITH(choose_device(devices, "radeon"),
                     Catch::Contains("VKBTF_DEVICE=radeon: no device name contains it") && Catch::Contains("RTX 3070"));
   CHECK_THROWS_WITH(choose_device({devices[3]}, ""), Catch::Contains("Vulkan 1.3 is required"));

@@ -49,7 +49,8 @@ TEST_CASE("gpu context adopt: a host's device is used and not destroyed, bad han
 
   gpu::ExternalDevice none = external_of(ctx);
   none.device = VK_NULL_HANDLE;
-  CHECK_THROWS_WITH(gpu::Context::adopt(none), Catch::Contains("instance, physical device and device must all be given"));
+  CHECK_THROWS_WITH(gpu::Context::adopt(none),
+                    Catch::Contains("instance, physical device and device must all be given"));
   gpu::ExternalDevice no_rendering = external_of(ctx);
   no_rendering.enabled_features13.dynamicRendering = VK_FALSE;
   CHECK_THROWS_WITH(gpu::Context::adopt(no_rendering), Catch::Contains("must enable dynamicRendering"));

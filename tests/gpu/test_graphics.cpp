@@ -32,8 +32,8 @@ TEST_CASE("gpu graphics: a triangle covers the pixels inside it, colour and dept
   const std::uint32_t w = 64, h = 48;
   // Clip space: y = -0.6 is near the top of the image (Vulkan's y points down).
   const std::vector<float> vertices = {-0.7f, -0.6f, 0.5f, -0.6f, 0.1f, 0.8f};
-  Buffer vertex_buffer = create_buffer_with_data(ctx, std::span<const float>(vertices), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                                 "triangle vertices");
+  Buffer vertex_buffer = create_buffer_with_data(ctx, std::span<const float>(vertices),
+                                                 VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "triangle vertices");
   RenderTarget target(ctx, w, h, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_D32_SFLOAT, "triangle");
 
   GraphicsPipelineDesc desc;
@@ -65,7 +65,8 @@ TEST_CASE("gpu graphics: a triangle covers the pixels inside it, colour and dept
     target.end(cmd);
     timer.end(cmd);
   });
-  const double submit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submitted).count();
+  const double submit_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submitted).count();
 
   const auto color = target.readback_color(ctx);
   const auto depth_bytes = target.readback_depth(ctx);
@@ -187,7 +188,8 @@ TEST_CASE("gpu timestamps: passes are timed in order, inside the submission's wa
     timer.end(cmd);
     CHECK_THROWS_WITH(timer.end(cmd), Catch::Contains("without begin"));
   });
-  const double submit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submitted).count();
+  const double submit_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submitted).count();
   const auto times = timer.results();
   if (timer.supported()) {
     REQUIRE(times.size() == 2);

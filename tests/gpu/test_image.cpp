@@ -42,7 +42,7 @@ TEST_CASE("gpu image: upload and readback round-trip every layer exactly", "[gpu
     for (float& f : rgba) f = format == VK_FORMAT_R8G8B8A8_UNORM ? (value(rng) + 4.0f) / 8.0f : value(rng);
     const std::vector<std::byte> data = encode_rgba(format, rgba);
     REQUIRE(data.size() == layer_bytes * 3);
-    upload_image(ctx, image, data.data(), 2 * layer_bytes, 0, 2);  // layers 0 and 1 at once
+    upload_image(ctx, image, data.data(), 2 * layer_bytes, 0, 2);                // layers 0 and 1 at once
     upload_image(ctx, image, data.data() + 2 * layer_bytes, layer_bytes, 2, 1);  // then layer 2
     CHECK(image.layout() == VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     for (std::uint32_t layer = 0; layer < 3; ++layer) {
@@ -186,7 +186,9 @@ TEST_CASE("gpu image: a compute shader samples a mip level and writes a storage 
                             {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
                            sizeof(vkbtf::gpu_interface::GpuTestSamplePush), "sample test");
   DescriptorSet set = pipeline.make_descriptor_set(ctx);
-  set.combined_image_sampler(0, texture.view(), sampler.handle()).storage_buffer(1, out).storage_image(2, target.view());
+  set.combined_image_sampler(0, texture.view(), sampler.handle())
+      .storage_buffer(1, out)
+      .storage_image(2, target.view());
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     target.transition(cmd, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
@@ -254,7 +256,8 @@ TEST_CASE("gpu image: BC-compressed blocks upload and read back bit for bit", "[
   }
   REQUIRE(levels.size() == 4);
   CHECK(levels[1].size() == 8);
-  for (std::uint32_t level = 0; level < mipped.mip_levels(); ++level) REQUIRE(readback_image(ctx, mipped, 0, level) == levels[level]);
+  for (std::uint32_t level = 0; level < mipped.mip_levels(); ++level)
+    REQUIRE(readback_image(ctx, mipped, 0, level) == levels[level]);
   CHECK_THROWS_WITH(upload_image_level(ctx, mipped, 4, levels[0].data(), 8), Catch::Contains("no mip level 4"));
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }

@@ -32,8 +32,11 @@ struct GltfWriter {
   static constexpr int kByte = 5120, kUByte = 5121, kShort = 5122, kUShort = 5123, kUInt = 5125, kFloat = 5126;
 
   std::vector<unsigned char> bin;
-  json doc = {{"asset", {{"version", "2.0"}}}, {"bufferViews", json::array()}, {"accessors", json::array()},
-              {"meshes", json::array()}, {"nodes", json::array()}};
+  json doc = {{"asset", {{"version", "2.0"}}},
+              {"bufferViews", json::array()},
+              {"accessors", json::array()},
+              {"meshes", json::array()},
+              {"nodes", json::array()}};
 
   // Raw bytes as a new buffer view (4-byte aligned) of buffer 0; returns its index.
   int view(const void* data, std::size_t bytes, std::size_t stride = 0) {
@@ -47,7 +50,9 @@ struct GltfWriter {
     return static_cast<int>(doc["bufferViews"].size() - 1);
   }
   template <typename T>
-  int view(const std::vector<T>& values) { return view(values.data(), values.size() * sizeof(T)); }
+  int view(const std::vector<T>& values) {
+    return view(values.data(), values.size() * sizeof(T));
+  }
 
   int accessor(int view_index, int component_type, const char* type, std::size_t count, bool normalized = false) {
     json a = {{"componentType", component_type}, {"count", count}, {"type", type}};
@@ -57,7 +62,8 @@ struct GltfWriter {
     return static_cast<int>(doc["accessors"].size() - 1);
   }
   template <typename T>
-  int add(const std::vector<T>& values, int component_type, const char* type, std::size_t count, bool normalized = false) {
+  int add(const std::vector<T>& values, int component_type, const char* type, std::size_t count,
+          bool normalized = false) {
     return accessor(view(values), component_type, type, count, normalized);
   }
   int vec3(const std::vector<float>& v) { return add(v, kFloat, "VEC3", v.size() / 3); }
@@ -100,14 +106,17 @@ struct GltfWriter {
   }
   std::string gltf_text() const {
     const auto b = padded_bin();
-    return with_buffer({{"byteLength", b.size()}, {"uri", "data:application/octet-stream;base64," + base64(b)}}).dump(1);
+    return with_buffer({{"byteLength", b.size()}, {"uri", "data:application/octet-stream;base64," + base64(b)}})
+        .dump(1);
   }
   std::vector<unsigned char> glb() const {
     const auto b = padded_bin();
     std::string text = with_buffer({{"byteLength", b.size()}}).dump();
     while (text.size() % 4) text += ' ';
     std::vector<unsigned char> out;
-    auto w32 = [&](std::size_t v) { for (int i = 0; i < 4; ++i) out.push_back(static_cast<unsigned char>(v >> (8 * i))); };
+    auto w32 = [&](std::size_t v) {
+      for (int i = 0; i < 4; ++i) out.push_back(static_cast<unsigned char>(v >> (8 * i)));
+    };
     w32(0x46546C67), w32(2), w32(12 + 8 + text.size() + 8 + b.size());
     w32(text.size()), w32(0x4E4F534A);
     out.insert(out.end(), text.begin(), text.end());
@@ -119,10 +128,12 @@ struct GltfWriter {
   void write_gltf(const std::filesystem::path& p) const { std::ofstream(p, std::ios::binary) << gltf_text(); }
   void write_glb(const std::filesystem::path& p) const {
     const auto bytes = glb();
-    std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(p, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   }
   // `p` (.gltf) referring to `bin_name` (a relative URI, may need percent-encoding) written beside it.
-  void write_gltf_external(const std::filesystem::path& p, const std::string& bin_uri, const std::string& bin_file) const {
+  void write_gltf_external(const std::filesystem::path& p, const std::string& bin_uri,
+                           const std::string& bin_file) const {
     const auto b = padded_bin();
     std::ofstream(p, std::ios::binary) << with_buffer({{"byteLength", b.size()}, {"uri", bin_uri}}).dump(1);
     std::ofstream(p.parent_path() / bin_file, std::ios::binary)

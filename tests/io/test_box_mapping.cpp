@@ -26,8 +26,8 @@ namespace {
 GltfWriter cube(const nlohmann::json& node) {
   GltfWriter g;
   const int pos = g.vec3({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1});
-  const int idx = g.u16({0, 2, 1, 0, 3, 2,  4, 5, 6, 4, 6, 7,  0, 1, 5, 0, 5, 4,
-                         3, 6, 2, 3, 7, 6,  0, 4, 7, 0, 7, 3,  1, 2, 6, 1, 6, 5});
+  const int idx = g.u16(
+      {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 3, 6, 2, 3, 7, 6, 0, 4, 7, 0, 7, 3, 1, 2, 6, 1, 6, 5});
   g.mesh({{"POSITION", pos}}, idx);
   nlohmann::json n = node;
   n["mesh"] = 0;

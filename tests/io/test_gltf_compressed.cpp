@@ -75,11 +75,14 @@ TEST_CASE("glTF: a Draco-compressed file (KHR_draco_mesh_compression) decodes to
   const int pa = g.accessor(-1, GltfWriter::kFloat, "VEC3", dm->num_points());
   const int ua = g.accessor(-1, GltfWriter::kFloat, "VEC2", dm->num_points());
   const int ia = g.accessor(-1, GltfWriter::kUInt, "SCALAR", std::size_t{dm->num_faces()} * 3);
-  json prim = {{"attributes", {{"POSITION", pa}, {"TEXCOORD_0", ua}}}, {"indices", ia},
-               {"extensions", {{"KHR_draco_mesh_compression",
-                                {{"bufferView", view},
-                                 {"attributes", {{"POSITION", dm->attribute(pos_att)->unique_id()},
-                                                 {"TEXCOORD_0", dm->attribute(uv_att)->unique_id()}}}}}}}};
+  json prim = {{"attributes", {{"POSITION", pa}, {"TEXCOORD_0", ua}}},
+               {"indices", ia},
+               {"extensions",
+                {{"KHR_draco_mesh_compression",
+                  {{"bufferView", view},
+                   {"attributes",
+                    {{"POSITION", dm->attribute(pos_att)->unique_id()},
+                     {"TEXCOORD_0", dm->attribute(uv_att)->unique_id()}}}}}}}};
   g.doc["meshes"].push_back({{"primitives", {prim}}});
   g.node({{"mesh", 0}});
   g.scene({0});
@@ -91,22 +94,27 @@ TEST_CASE("glTF: a Draco-compressed file (KHR_draco_mesh_compression) decodes to
   // Corrupt the compressed bytes: an error naming the extension, not a crash.
   GltfWriter bad = g;
   const auto off = bad.doc["bufferViews"][static_cast<std::size_t>(view)]["byteOffset"].get<std::size_t>();
-  std::fill(bad.bin.begin() + static_cast<std::ptrdiff_t>(off), bad.bin.begin() + static_cast<std::ptrdiff_t>(off + 12), 0xAB);
+  std::fill(bad.bin.begin() + static_cast<std::ptrdiff_t>(off), bad.bin.begin() + static_cast<std::ptrdiff_t>(off + 12),
+            0xAB);
   bad.write_glb(dir / "bad.glb");
-  CHECK_THROWS_WITH(load_gltf_mesh(dir / "bad.glb"),
-                    Catch::Contains("meshes[0].primitives[0].extensions.KHR_draco_mesh_compression: the Draco data does not decode"));
+  CHECK_THROWS_WITH(
+      load_gltf_mesh(dir / "bad.glb"),
+      Catch::Contains("meshes[0].primitives[0].extensions.KHR_draco_mesh_compression: the Draco data does not decode"));
   // A Draco attribute id the data does not have.
   GltfWriter wrong = g;
   wrong.doc["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["attributes"]["POSITION"] = 9;
   wrong.write_glb(dir / "wrong.glb");
-  CHECK_THROWS_WITH(load_gltf_mesh(dir / "wrong.glb"), Catch::Contains("attributes.POSITION: the Draco data has no attribute with id 9"));
+  CHECK_THROWS_WITH(load_gltf_mesh(dir / "wrong.glb"),
+                    Catch::Contains("attributes.POSITION: the Draco data has no attribute with id 9"));
 }
 
 TEST_CASE("glTF: a meshopt-compressed file (EXT_meshopt_compression) decodes exactly", "[io]") {
   test::ScratchDir dir("gltf_meshopt");
   const Mesh src = source();
   const std::size_t n = src.vertex_count();
-  struct Vertex { float p[3], uv[2]; };
+  struct Vertex {
+    float p[3], uv[2];
+  };
   std::vector<Vertex> vertices(n);
   for (std::size_t i = 0; i < n; ++i)
     vertices[i] = {{src.positions[i].x, src.positions[i].y, src.positions[i].z}, {src.uvs[i].x, src.uvs[i].y}};
@@ -122,14 +130,27 @@ TEST_CASE("glTF: a meshopt-compressed file (EXT_meshopt_compression) decodes exa
   const std::size_t voff = g.doc["bufferViews"][static_cast<std::size_t>(vsrc)]["byteOffset"];
   const std::size_t ioff = g.doc["bufferViews"][static_cast<std::size_t>(isrc)]["byteOffset"];
   // The decoded views live in buffer 1, a fallback placeholder without data.
-  g.doc["bufferViews"].push_back({{"buffer", 1}, {"byteLength", n * sizeof(Vertex)}, {"byteStride", sizeof(Vertex)},
-                                  {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0}, {"byteOffset", voff},
-                                                   {"byteLength", vbuf.size()}, {"byteStride", sizeof(Vertex)},
-                                                   {"count", n}, {"mode", "ATTRIBUTES"}}}}}});
-  g.doc["bufferViews"].push_back({{"buffer", 1}, {"byteLength", src.indices.size() * 4},
-                                  {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0}, {"byteOffset", ioff},
-                                                   {"byteLength", ibuf.size()}, {"byteStride", 4},
-                                                   {"count", src.indices.size()}, {"mode", "TRIANGLES"}}}}}});
+  g.doc["bufferViews"].push_back({{"buffer", 1},
+                                  {"byteLength", n * sizeof(Vertex)},
+                                  {"byteStride", sizeof(Vertex)},
+                                  {"extensions",
+                                   {{"EXT_meshopt_compression",
+                                     {{"buffer", 0},
+                                      {"byteOffset", voff},
+                                      {"byteLength", vbuf.size()},
+                                      {"byteStride", sizeof(Vertex)},
+                                      {"count", n},
+                                      {"mode", "ATTRIBUTES"}}}}}});
+  g.doc["bufferViews"].push_back({{"buffer", 1},
+                                  {"byteLength", src.indices.size() * 4},
+                                  {"extensions",
+                                   {{"EXT_meshopt_compression",
+                                     {{"buffer", 0},
+                                      {"byteOffset", ioff},
+                                      {"byteLength", ibuf.size()},
+                                      {"byteStride", 4},
+                                      {"count", src.indices.size()},
+                                      {"mode", "TRIANGLES"}}}}}});
   const int vview = static_cast<int>(g.doc["bufferViews"].size() - 2), iview = vview + 1;
   const int pa = g.accessor(vview, GltfWriter::kFloat, "VEC3", n);
   const int ua = g.accessor(vview, GltfWriter::kFloat, "VEC2", n);
@@ -158,11 +179,19 @@ TEST_CASE("glTF: a meshopt-compressed file (EXT_meshopt_compression) decodes exa
   nbuf.resize(meshopt_encodeVertexBuffer(nbuf.data(), nbuf.size(), oct.data(), n, 4));
   GltfWriter gn = g;
   const int nsrc = gn.view(nbuf.data(), nbuf.size());
-  gn.doc["bufferViews"].push_back({{"buffer", 1}, {"byteLength", n * 4}, {"byteStride", 4},
-                                   {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0},
-                                    {"byteOffset", gn.doc["bufferViews"][static_cast<std::size_t>(nsrc)]["byteOffset"]},
-                                    {"byteLength", nbuf.size()}, {"byteStride", 4}, {"count", n}, {"mode", "ATTRIBUTES"},
-                                    {"filter", "OCTAHEDRAL"}}}}}});
+  gn.doc["bufferViews"].push_back(
+      {{"buffer", 1},
+       {"byteLength", n * 4},
+       {"byteStride", 4},
+       {"extensions",
+        {{"EXT_meshopt_compression",
+          {{"buffer", 0},
+           {"byteOffset", gn.doc["bufferViews"][static_cast<std::size_t>(nsrc)]["byteOffset"]},
+           {"byteLength", nbuf.size()},
+           {"byteStride", 4},
+           {"count", n},
+           {"mode", "ATTRIBUTES"},
+           {"filter", "OCTAHEDRAL"}}}}}});
   gn.doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] =
       gn.accessor(static_cast<int>(gn.doc["bufferViews"].size() - 1), GltfWriter::kByte, "VEC3", n, true);
   gn.doc["buffers"][1]["byteLength"] = n * sizeof(Vertex) + src.indices.size() * 4 + n * 4;
@@ -176,8 +205,9 @@ TEST_CASE("glTF: a meshopt-compressed file (EXT_meshopt_compression) decodes exa
   GltfWriter bad = g;
   bad.bin[voff] = 0x00;  // the vertex stream's header byte
   bad.write_glb(dir / "bad.glb");
-  CHECK_THROWS_WITH(load_gltf_mesh(dir / "bad.glb"),
-                    Catch::Contains("bufferViews[2].extensions.EXT_meshopt_compression: the compressed data does not decode"));
+  CHECK_THROWS_WITH(
+      load_gltf_mesh(dir / "bad.glb"),
+      Catch::Contains("bufferViews[2].extensions.EXT_meshopt_compression: the compressed data does not decode"));
   GltfWriter length = g;
   length.doc["bufferViews"][2]["byteLength"] = 4;
   length.write_glb(dir / "length.glb");
@@ -185,5 +215,6 @@ TEST_CASE("glTF: a meshopt-compressed file (EXT_meshopt_compression) decodes exa
   GltfWriter mode = g;
   mode.doc["bufferViews"][2]["extensions"]["EXT_meshopt_compression"]["mode"] = "VERTICES";
   mode.write_glb(dir / "mode.glb");
-  CHECK_THROWS_WITH(load_gltf_mesh(dir / "mode.glb"), Catch::Contains("mode: \"VERTICES\" is not ATTRIBUTES, TRIANGLES or INDICES"));
+  CHECK_THROWS_WITH(load_gltf_mesh(dir / "mode.glb"),
+                    Catch::Contains("mode: \"VERTICES\" is not ATTRIBUTES, TRIANGLES or INDICES"));
 }

@@ -50,7 +50,9 @@ std::string error_of(const test::ScratchDir& dir, const GltfWriter& g, const std
 }
 
 template <typename T>
-std::vector<T> raw(std::initializer_list<T> v) { return std::vector<T>(v); }
+std::vector<T> raw(std::initializer_list<T> v) {
+  return std::vector<T>(v);
+}
 
 }  // namespace
 
@@ -73,7 +75,11 @@ TEST_CASE("glTF: .glb, .gltf with an external .bin and a data URI give the same 
 
 TEST_CASE("glTF: KHR_mesh_quantization, every allowed position and UV storage", "[io]") {
   test::ScratchDir dir("gltf_quant");
-  struct Type { int ctype; double max; bool is_signed; };
+  struct Type {
+    int ctype;
+    double max;
+    bool is_signed;
+  };
   for (const Type t : {Type{GltfWriter::kByte, 127, true}, Type{GltfWriter::kUByte, 255, false},
                        Type{GltfWriter::kShort, 32767, true}, Type{GltfWriter::kUShort, 65535, false}})
     for (const bool normalized : {false, true}) {
@@ -111,9 +117,10 @@ TEST_CASE("glTF: KHR_mesh_quantization, every allowed position and UV storage", 
                        : g.add(raw<int16_t>({0, 0, 32767, 0, 0, 0, 32767, 0, 0, 0, 32767, 0}), ctype, "VEC3", 3, true);
     if (ctype == GltfWriter::kByte) g.doc["bufferViews"][1]["byteStride"] = 4;
     else g.doc["bufferViews"][1]["byteStride"] = 8;
-    const int ta = ctype == GltfWriter::kByte
-                       ? g.add(raw<int8_t>({127, 0, 0, 127, 127, 0, 0, 127, 127, 0, 0, 127}), ctype, "VEC4", 3, true)
-                       : g.add(raw<int16_t>({32767, 0, 0, 32767, 32767, 0, 0, 32767, 32767, 0, 0, 32767}), ctype, "VEC4", 3, true);
+    const int ta =
+        ctype == GltfWriter::kByte
+            ? g.add(raw<int8_t>({127, 0, 0, 127, 127, 0, 0, 127, 127, 0, 0, 127}), ctype, "VEC4", 3, true)
+            : g.add(raw<int16_t>({32767, 0, 0, 32767, 32767, 0, 0, 32767, 32767, 0, 0, 32767}), ctype, "VEC4", 3, true);
     const int ua = g.add(raw<uint16_t>({0, 65535, 65535, 65535, 0, 0}), GltfWriter::kUShort, "VEC2", 3, true);
     g.mesh({{"POSITION", pa}, {"NORMAL", na}, {"TANGENT", ta}, {"TEXCOORD_0", ua}});
     g.node({{"mesh", 0}, {"scale", {0.01, 0.01, 0.01}}});
@@ -132,7 +139,8 @@ TEST_CASE("glTF: KHR_mesh_quantization, every allowed position and UV storage", 
     g.doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] =
         g.add(raw<uint8_t>({0, 0, 255, 0, 0, 0, 255, 0, 0, 0, 255, 0}), GltfWriter::kUByte, "VEC3", 3, true);
     CHECK_THAT(error_of(dir, g, "bad.gltf"),
-               Catch::Contains("meshes[0].primitives[0].attributes.NORMAL (accessors[3]) is stored as normalised unsigned byte"));
+               Catch::Contains(
+                   "meshes[0].primitives[0].attributes.NORMAL (accessors[3]) is stored as normalised unsigned byte"));
   }
 }
 
@@ -141,9 +149,9 @@ TEST_CASE("glTF: strips and fans, indexed or not, give the right triangles", "[i
   GltfWriter g;
   const int pos = g.vec3({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0.5f, 2, 0});
   const int uv = g.vec2({0, 0, 1, 0, 0, 1, 1, 1, 2, 0.5f});
-  g.mesh({{"POSITION", pos}, {"TEXCOORD_0", uv}}, -1, 5);                                    // strip of 5: 3 triangles
-  g.mesh({{"POSITION", pos}, {"TEXCOORD_0", uv}}, g.u16({0, 1, 3, 2}), 6);                    // fan of 4: 2 triangles
-  g.mesh({{"POSITION", pos}, {"TEXCOORD_0", uv}}, -1, 1);                                    // lines: skipped
+  g.mesh({{"POSITION", pos}, {"TEXCOORD_0", uv}}, -1, 5);                   // strip of 5: 3 triangles
+  g.mesh({{"POSITION", pos}, {"TEXCOORD_0", uv}}, g.u16({0, 1, 3, 2}), 6);  // fan of 4: 2 triangles
+  g.mesh({{"POSITION", pos}, {"TEXCOORD_0", uv}}, -1, 1);                   // lines: skipped
   g.node({{"mesh", 0}}), g.node({{"mesh", 1}}), g.node({{"mesh", 2}});
   g.scene({0, 1, 2});
   const Mesh m = load(dir, g, "modes.gltf");
@@ -173,8 +181,9 @@ TEST_CASE("glTF: missing normals are angle-weighted, NaN and out-of-range values
   GltfWriter nan = triangle();
   const float inf = std::numeric_limits<float>::infinity();
   nan.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = nan.vec3({0, 0, 0, 1, inf, 0, 0, 1, 0});
-  CHECK_THAT(error_of(dir, nan, "inf.gltf"),
-             Catch::Contains("meshes[0].primitives[0].attributes.POSITION (accessors[3]): element 1 is NaN or infinite"));
+  CHECK_THAT(
+      error_of(dir, nan, "inf.gltf"),
+      Catch::Contains("meshes[0].primitives[0].attributes.POSITION (accessors[3]): element 1 is NaN or infinite"));
   GltfWriter range = triangle();
   range.doc["meshes"][0]["primitives"][0]["indices"] = range.u16({0, 1, 3});
   CHECK_THAT(error_of(dir, range, "range.gltf"),
@@ -186,7 +195,10 @@ TEST_CASE("glTF: a node hierarchy with translation, rotation, scale and a matrix
   GltfWriter g = triangle();
   const double s = std::sqrt(0.5);
   g.doc["nodes"] = json::array({
-      {{"translation", {1, 0, 0}}, {"rotation", {0, 0, s, s}}, {"scale", {2, 2, 2}}, {"children", {1}}},  // 90° about +Z
+      {{"translation", {1, 0, 0}},
+       {"rotation", {0, 0, s, s}},
+       {"scale", {2, 2, 2}},
+       {"children", {1}}},  // 90° about +Z
       {{"translation", {0, 1, 0}}, {"children", {2}}},
       {{"mesh", 0}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 3, 1}}},
   });
@@ -219,22 +231,23 @@ TEST_CASE("glTF: a skinned mesh is drawn in its joints' pose, its node's transfo
   const int joints = g.add(raw<uint8_t>({0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0}), GltfWriter::kUByte, "VEC4", 3);
   const int weights = g.vec4({1, 0, 0, 0, 1, 0, 0, 0, 0.5f, 0.5f, 0, 0});
   // Inverse bind matrices: identity, and a translation by (0, −1, 0).
-  const int ibm = g.add(std::vector<float>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,  //
+  const int ibm = g.add(std::vector<float>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0,  0, 1,  //
                                            1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1},
                         GltfWriter::kFloat, "MAT4", 2);
   g.mesh({{"POSITION", pos}, {"TEXCOORD_0", uv}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}});
   g.node({{"mesh", 0}, {"skin", 0}, {"translation", {100, 0, 0}}});  // ignored
-  g.node({{"children", {2}}});                                          // joint 0
-  g.node({{"translation", {0, 5, 0}}});                                 // joint 1
+  g.node({{"children", {2}}});                                       // joint 0
+  g.node({{"translation", {0, 5, 0}}});                              // joint 1
   g.doc["skins"] = json::array({{{"joints", {1, 2}}, {"inverseBindMatrices", ibm}}});
   g.scene({0, 1});
   const Mesh m = load(dir, g, "skin.gltf");
-  CHECK(m.positions[0] == glm::vec3(0, 0, 0));     // joint 0 only
-  CHECK(m.positions[1] == glm::vec3(1, 4, 0));     // joint 1: +5 −1
-  CHECK(m.positions[2] == glm::vec3(0, 3, 0));     // half and half: +2
+  CHECK(m.positions[0] == glm::vec3(0, 0, 0));  // joint 0 only
+  CHECK(m.positions[1] == glm::vec3(1, 4, 0));  // joint 1: +5 −1
+  CHECK(m.positions[2] == glm::vec3(0, 3, 0));  // half and half: +2
   g.doc["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] =
       g.add(raw<uint8_t>({0, 0, 0, 0, 7, 0, 0, 0, 0, 1, 0, 0}), GltfWriter::kUByte, "VEC4", 3);
-  CHECK_THAT(error_of(dir, g, "badjoint.gltf"), Catch::Contains("JOINTS_0: vertex 1 names joint 7 of a skin with 2 joints"));
+  CHECK_THAT(error_of(dir, g, "badjoint.gltf"),
+             Catch::Contains("JOINTS_0: vertex 1 names joint 7 of a skin with 2 joints"));
 }
 
 TEST_CASE("glTF: morph targets at the mesh's default weights, a node's weights overriding", "[io]") {
@@ -246,20 +259,22 @@ TEST_CASE("glTF: morph targets at the mesh's default weights, a node's weights o
   const int val = g.view(std::vector<float>{2, 0, 0});
   const int d1 = g.accessor(-1, GltfWriter::kFloat, "VEC3", 3);
   g.doc["accessors"][static_cast<std::size_t>(d1)]["sparse"] = {
-      {"count", 1}, {"indices", {{"bufferView", idx}, {"componentType", GltfWriter::kUShort}}}, {"values", {{"bufferView", val}}}};
+      {"count", 1},
+      {"indices", {{"bufferView", idx}, {"componentType", GltfWriter::kUShort}}},
+      {"values", {{"bufferView", val}}}};
   g.doc["meshes"][0]["primitives"][0]["targets"] = json::array({{{"POSITION", d0}}, {{"POSITION", d1}}});
   g.doc["meshes"][0]["weights"] = {0.5, 0.25};
   g.node({{"mesh", 0}, {"weights", {0, 1}}, {"translation", {10, 0, 0}}});
   g.scene({0, 1});
   const Mesh m = load(dir, g, "morph.gltf");
   REQUIRE(m.vertex_count() == 6);
-  CHECK(m.positions[0] == glm::vec3(0.5f, 0, 1));   // 0.5·(0,0,2) + 0.25·(2,0,0)
+  CHECK(m.positions[0] == glm::vec3(0.5f, 0, 1));  // 0.5·(0,0,2) + 0.25·(2,0,0)
   CHECK(m.positions[1] == glm::vec3(1, 0, 1));
-  CHECK(m.positions[3] == glm::vec3(12, 0, 0));     // node weights (0, 1), translated
+  CHECK(m.positions[3] == glm::vec3(12, 0, 0));  // node weights (0, 1), translated
   CHECK(m.positions[4] == glm::vec3(11, 0, 0));
   g.doc["meshes"][0]["weights"] = {0.5};
-  CHECK_THAT(error_of(dir, g, "weights.gltf"), Catch::Contains("meshes[0].weights has 1 weights but") &&
-                                                   Catch::Contains("has 2 morph targets"));
+  CHECK_THAT(error_of(dir, g, "weights.gltf"),
+             Catch::Contains("meshes[0].weights has 1 weights but") && Catch::Contains("has 2 morph targets"));
 }
 
 TEST_CASE("glTF: a sparse accessor substitutes its values over the buffer view's", "[io]") {
@@ -267,12 +282,14 @@ TEST_CASE("glTF: a sparse accessor substitutes its values over the buffer view's
   GltfWriter g = triangle();
   const int idx = g.view(raw<uint8_t>({2}));
   const int val = g.view(std::vector<float>{0, 7, 0});
-  g.doc["accessors"][0]["sparse"] = {
-      {"count", 1}, {"indices", {{"bufferView", idx}, {"componentType", GltfWriter::kUByte}}}, {"values", {{"bufferView", val}}}};
+  g.doc["accessors"][0]["sparse"] = {{"count", 1},
+                                     {"indices", {{"bufferView", idx}, {"componentType", GltfWriter::kUByte}}},
+                                     {"values", {{"bufferView", val}}}};
   const Mesh m = load(dir, g, "sparse.gltf");
   CHECK(m.positions == std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 7, 0}});
   g.bin[g.doc["bufferViews"][static_cast<std::size_t>(idx)]["byteOffset"].get<std::size_t>()] = 9;
-  CHECK_THAT(error_of(dir, g, "sparse_bad.gltf"), Catch::Contains("accessors[0].sparse.indices: sparse index 9 at position 0 is out of range (3 elements)"));
+  CHECK_THAT(error_of(dir, g, "sparse_bad.gltf"),
+             Catch::Contains("accessors[0].sparse.indices: sparse index 9 at position 0 is out of range (3 elements)"));
 }
 
 TEST_CASE("glTF: extensionsRequired: unknown ones refused by name, texture-only ones noted", "[io]") {
@@ -283,7 +300,8 @@ TEST_CASE("glTF: extensionsRequired: unknown ones refused by name, texture-only 
              Catch::Contains("requires the extension EXT_mesh_gpu_instancing, which vkbtf does not support"));
   GltfWriter k = triangle();
   k.require("KHR_meshopt_compression");
-  CHECK_THAT(error_of(dir, k, "khrmeshopt.gltf"), Catch::Contains("KHR_meshopt_compression") && Catch::Contains("0.18"));
+  CHECK_THAT(error_of(dir, k, "khrmeshopt.gltf"),
+             Catch::Contains("KHR_meshopt_compression") && Catch::Contains("0.18"));
   GltfWriter t = triangle();
   t.require("KHR_texture_transform");
   t.require("KHR_materials_clearcoat");
@@ -296,25 +314,54 @@ TEST_CASE("glTF: extensionsRequired: unknown ones refused by name, texture-only 
 
 TEST_CASE("glTF: schema errors name the field, never 'no triangles'", "[io]") {
   test::ScratchDir dir("gltf_schema");
-  struct Case { const char* what; std::function<void(json&)> edit; const char* message; };
+  struct Case {
+    const char* what;
+    std::function<void(json&)> edit;
+    const char* message;
+  };
   const std::vector<Case> cases = {
-      {"count as a string", [](json& d) { d["accessors"][0]["count"] = "3"; }, "accessors[0].count: expected an integer, found string"},
-      {"primitives not an array", [](json& d) { d["meshes"][0]["primitives"] = 3; }, "meshes[0].primitives: expected an array, found number"},
-      {"mesh index out of range", [](json& d) { d["nodes"][0]["mesh"] = 4; }, "nodes[0].mesh: meshes[4] does not exist (1 meshes)"},
-      {"mesh index wrongly typed", [](json& d) { d["nodes"][0]["mesh"] = "0"; }, "nodes[0].mesh: expected an integer, found string"},
-      {"scene nodes not indices", [](json& d) { d["scenes"][0]["nodes"] = {"a"}; }, "scenes[0].nodes[0]: \"a\" is not a node index"},
+      {"count as a string", [](json& d) { d["accessors"][0]["count"] = "3"; },
+       "accessors[0].count: expected an integer, found string"},
+      {"primitives not an array", [](json& d) { d["meshes"][0]["primitives"] = 3; },
+       "meshes[0].primitives: expected an array, found number"},
+      {"mesh index out of range", [](json& d) { d["nodes"][0]["mesh"] = 4; },
+       "nodes[0].mesh: meshes[4] does not exist (1 meshes)"},
+      {"mesh index wrongly typed", [](json& d) { d["nodes"][0]["mesh"] = "0"; },
+       "nodes[0].mesh: expected an integer, found string"},
+      {"scene nodes not indices", [](json& d) { d["scenes"][0]["nodes"] = {"a"}; },
+       "scenes[0].nodes[0]: \"a\" is not a node index"},
       {"default scene missing", [](json& d) { d["scene"] = 3; }, "scene: scenes[3] does not exist (1 scenes)"},
-      {"component type unknown", [](json& d) { d["accessors"][1]["componentType"] = 5130; }, "accessors[1].componentType: 5130 is not a glTF component type"},
-      {"accessor type unknown", [](json& d) { d["accessors"][1]["type"] = "VEC5"; }, "accessors[1].type: \"VEC5\" is not a glTF accessor type"},
-      {"buffer view without length", [](json& d) { d["bufferViews"][0].erase("byteLength"); }, "bufferViews[0].byteLength is missing"},
-      {"attributes not an object", [](json& d) { d["meshes"][0]["primitives"][0]["attributes"] = json::array(); }, "meshes[0].primitives[0].attributes: expected an object, found array"},
-      {"translation of 2 numbers", [](json& d) { d["nodes"][0]["translation"] = {1, 2}; }, "nodes[0].translation: expected 3 numbers, found 2"},
-      {"mode out of range", [](json& d) { d["meshes"][0]["primitives"][0]["mode"] = 9; }, "meshes[0].primitives[0].mode: 9 is outside [0, 6]"},
-      {"two parents", [](json& d) { d["nodes"].push_back({{"children", {0}}}); d["nodes"].push_back({{"children", {0}}}); }, "nodes[0] is already a child of nodes[1]"},
-      {"version 1", [](json& d) { d["asset"]["version"] = "1.0"; }, "asset.version is \"1.0\"; only glTF 2.x is supported"},
-      {"a count alone asking for gigabytes", [](json& d) { d["accessors"][0].erase("bufferView"); d["accessors"][0]["count"] = 200000000; },
+      {"component type unknown", [](json& d) { d["accessors"][1]["componentType"] = 5130; },
+       "accessors[1].componentType: 5130 is not a glTF component type"},
+      {"accessor type unknown", [](json& d) { d["accessors"][1]["type"] = "VEC5"; },
+       "accessors[1].type: \"VEC5\" is not a glTF accessor type"},
+      {"buffer view without length", [](json& d) { d["bufferViews"][0].erase("byteLength"); },
+       "bufferViews[0].byteLength is missing"},
+      {"attributes not an object", [](json& d) { d["meshes"][0]["primitives"][0]["attributes"] = json::array(); },
+       "meshes[0].primitives[0].attributes: expected an object, found array"},
+      {"translation of 2 numbers",
+       [](json& d) {
+         d["nodes"][0]["translation"] = {1, 2};
+       },
+       "nodes[0].translation: expected 3 numbers, found 2"},
+      {"mode out of range", [](json& d) { d["meshes"][0]["primitives"][0]["mode"] = 9; },
+       "meshes[0].primitives[0].mode: 9 is outside [0, 6]"},
+      {"two parents",
+       [](json& d) {
+         d["nodes"].push_back({{"children", {0}}});
+         d["nodes"].push_back({{"children", {0}}});
+       },
+       "nodes[0] is already a child of nodes[1]"},
+      {"version 1", [](json& d) { d["asset"]["version"] = "1.0"; },
+       "asset.version is \"1.0\"; only glTF 2.x is supported"},
+      {"a count alone asking for gigabytes",
+       [](json& d) {
+         d["accessors"][0].erase("bufferView");
+         d["accessors"][0]["count"] = 200000000;
+       },
        "accessors[0]: 200000000 elements without a buffer view exceed the 1024 MiB limit"},
-      {"position as VEC2", [](json& d) { d["accessors"][0]["type"] = "VEC2"; }, "attributes.POSITION (accessors[0]) has 2 components, expected 3"},
+      {"position as VEC2", [](json& d) { d["accessors"][0]["type"] = "VEC2"; },
+       "attributes.POSITION (accessors[0]) has 2 components, expected 3"},
   };
   for (const Case& c : cases) {
     CAPTURE(c.what);
@@ -325,5 +372,6 @@ TEST_CASE("glTF: schema errors name the field, never 'no triangles'", "[io]") {
   }
   GltfWriter lines = triangle();
   lines.doc["meshes"][0]["primitives"][0]["mode"] = 1;
-  CHECK_THAT(error_of(dir, lines, "lines.gltf"), Catch::Contains("no triangles in the default scene (1 point or line primitives skipped)"));
+  CHECK_THAT(error_of(dir, lines, "lines.gltf"),
+             Catch::Contains("no triangles in the default scene (1 point or line primitives skipped)"));
 }

@@ -34,5 +34,7 @@ TEST_CASE("jpeg: flat colour decodes (sRGB) within one code, truncation is an er
       for (int c = 0; c < 3; ++c) CHECK(std::abs(linear_to_srgb8(img.at(x, y)[c]) - expect[c]) <= 1);
   const auto bytes = test::read_bytes(p);
   test::write_bytes(dir / "cut.jpg", {bytes.begin(), bytes.begin() + 30});
-  CHECK(test::error_text([&] { (void)read_image_file(dir / "cut.jpg"); }).find((dir / "cut.jpg").string() + ": corrupt JPEG") == 0);
+  CHECK(test::error_text([&] {
+          (void)read_image_file(dir / "cut.jpg");
+        }).find((dir / "cut.jpg").string() + ": corrupt JPEG") == 0);
 }

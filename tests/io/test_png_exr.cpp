@@ -101,7 +101,9 @@ TEST_CASE("png: truncated, corrupt and absurd files are clear errors naming the 
   auto flipped = bytes;
   flipped[bytes.size() / 2] ^= 0xff;  // breaks the IDAT CRC
   test::write_bytes(dir / "flip.png", flipped);
-  CHECK(error_text([&] { (void)read_image_file(dir / "flip.png"); }).find((dir / "flip.png").string() + ": corrupt PNG") == 0);
+  CHECK(error_text([&] {
+          (void)read_image_file(dir / "flip.png");
+        }).find((dir / "flip.png").string() + ": corrupt PNG") == 0);
 
   // A valid IHDR claiming 100000 x 100000: refused before any pixel buffer exists.
   std::vector<std::uint8_t> huge(bytes.begin(), bytes.begin() + 8);
@@ -132,8 +134,9 @@ TEST_CASE("png: truncated, corrupt and absurd files are clear errors naming the 
   CHECK(error_text([&] { (void)read_image_file(dir / "none.png"); }) == (dir / "none.png").string() + ": no such file");
   test::write_bytes(dir / "junk.png", {'h', 'e', 'l', 'l', 'o'});
   CHECK(error_text([&] { (void)read_image_file(dir / "junk.png"); }).find("unknown image format") != std::string::npos);
-  CHECK(error_text([&] { write_png(dir / "no" / "dir.png", random_image(2, 2, 1), 8, 1); })
-            .find((dir / "no" / "dir.png").string() + ": cannot create") == 0);
+  CHECK(error_text([&] {
+          write_png(dir / "no" / "dir.png", random_image(2, 2, 1), 8, 1);
+        }).find((dir / "no" / "dir.png").string() + ": cannot create") == 0);
 }
 
 TEST_CASE("exr: float write/read is bit-exact, half within half precision, HDR values kept", "[io]") {
@@ -149,7 +152,8 @@ TEST_CASE("exr: float write/read is bit-exact, half within half precision, HDR v
   for (std::size_t i = 0; i < src.rgb.size(); ++i) CHECK(h.rgb[i] == Approx(src.rgb[i]).epsilon(1.0 / 1024));
 }
 
-static void write_exr_channels(const fs::path& p, const char* const names[3], std::vector<float> interleaved, int w, int h) {
+static void write_exr_channels(const fs::path& p, const char* const names[3], std::vector<float> interleaved, int w,
+                               int h) {
   Imf::Header header(w, h);
   for (int c = 0; c < 3; ++c) header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
   Imf::FrameBuffer fb;
@@ -178,11 +182,13 @@ TEST_CASE("exr: NaN or Inf pixels, truncation and missing channels are clear err
   Image src = random_image(4, 3, 5);
   src.at(2, 1)[1] = std::nanf("");
   write_exr(dir / "nan.exr", src);
-  CHECK(error_text([&] { (void)read_image_file(dir / "nan.exr"); }) == (dir / "nan.exr").string() + ": contains NaN/Inf at (2,1)");
+  CHECK(error_text([&] { (void)read_image_file(dir / "nan.exr"); }) ==
+        (dir / "nan.exr").string() + ": contains NaN/Inf at (2,1)");
   src.at(2, 1)[1] = 0.5f;
   src.at(3, 2)[0] = INFINITY;
   write_exr(dir / "inf.exr", src);
-  CHECK(error_text([&] { (void)read_image_file(dir / "inf.exr"); }) == (dir / "inf.exr").string() + ": contains NaN/Inf at (3,2)");
+  CHECK(error_text([&] { (void)read_image_file(dir / "inf.exr"); }) ==
+        (dir / "inf.exr").string() + ": contains NaN/Inf at (3,2)");
 
   write_exr(dir / "good.exr", random_image(32, 32, 6));
   const auto bytes = test::read_bytes(dir / "good.exr");

@@ -103,14 +103,17 @@ TEST_CASE("rgbe: new-style run-length scanlines (runs and literals per channel)"
   auto bad = d;
   bad[4] = 128 + 12;
   test::write_bytes(dir / "bad.hdr", hdr_bytes("-Y 2 +X 9", bad));
-  CHECK(error_text([&] { (void)read_image_file(dir / "bad.hdr"); }).find((dir / "bad.hdr").string() + ": corrupt run-length") == 0);
+  CHECK(error_text([&] {
+          (void)read_image_file(dir / "bad.hdr");
+        }).find((dir / "bad.hdr").string() + ": corrupt run-length") == 0);
 }
 
 TEST_CASE("rgbe: writer round trip within RGBE precision, run-length and flat widths", "[io]") {
   test::ScratchDir dir("hdrwrite");
   for (int w : {5, 40}) {
     Image src(w, 3);
-    for (std::size_t i = 0; i < src.rgb.size(); ++i) src.rgb[i] = (i % 7 == 0) ? 2.0f : 0.001f * static_cast<float>(i * i + 1);
+    for (std::size_t i = 0; i < src.rgb.size(); ++i)
+      src.rgb[i] = (i % 7 == 0) ? 2.0f : 0.001f * static_cast<float>(i * i + 1);
     const fs::path p = dir / ("w" + std::to_string(w) + ".hdr");
     write_rgbe(p, src);
     const Image got = read_image_file(p);
@@ -139,8 +142,10 @@ TEST_CASE("rgbe: bad header, resolution line, absurd size, truncation, infinite 
   expect_error("res.hdr", hdr_bytes("-Y 2 -Y 3", d), "bad resolution line");
   expect_error("res2.hdr", hdr_bytes("Y 2 X 3", d), "bad resolution line");
   expect_error("huge.hdr", hdr_bytes("-Y 100000 +X 3", d), "image size 3x100000 is absurd");
-  expect_error("many.hdr", hdr_bytes("-Y 40000 +X 40000", d), "image size 40000x40000 is absurd (more than 2^28 texels)");
-  expect_error("big.hdr", hdr_bytes("-Y 16000 +X 16000", d), "truncated (24 bytes of pixels cannot hold 16000x16000 texels)");
+  expect_error("many.hdr", hdr_bytes("-Y 40000 +X 40000", d),
+               "image size 40000x40000 is absurd (more than 2^28 texels)");
+  expect_error("big.hdr", hdr_bytes("-Y 16000 +X 16000", d),
+               "truncated (24 bytes of pixels cannot hold 16000x16000 texels)");
   expect_error("short.hdr", hdr_bytes("-Y 2 +X 3", {d.begin(), d.end() - 5}), "truncated");
   const std::string head = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n";
   expect_error("nohead.hdr", {head.begin(), head.end()}, "truncated");

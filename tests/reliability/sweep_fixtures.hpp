@@ -86,7 +86,9 @@ inline std::uint32_t u32_at(const std::vector<unsigned char>& b, std::size_t at)
   std::memcpy(&v, b.data() + at, 4);
   return v;
 }
-inline void put_u32(std::vector<unsigned char>& b, std::size_t at, std::uint32_t v) { std::memcpy(b.data() + at, &v, 4); }
+inline void put_u32(std::vector<unsigned char>& b, std::size_t at, std::uint32_t v) {
+  std::memcpy(b.data() + at, &v, 4);
+}
 inline void put_f32(std::vector<unsigned char>& b, std::size_t at, float v) { std::memcpy(b.data() + at, &v, 4); }
 
 // Offsets inside tiny_dfmf's bytes (signature "!DFMF08FC", no rotations), counted back from the
@@ -95,7 +97,7 @@ inline void put_f32(std::vector<unsigned char>& b, std::size_t at, float v) { st
 // width and height, before them the directions (nViews, then 2 x (θ, φ, nLights, 2 x (θ, φ))).
 struct DfmfLayout {
   std::size_t meta_size = 9, version = 13, views_count = 0, width = 0, height = 0, components = 0;
-  std::size_t channel[3] = {0, 0, 0};  // each channel's scalar-size byte
+  std::size_t channel[3] = {0, 0, 0};                      // each channel's scalar-size byte
   std::size_t s_values = 0, u_values = 0, sxv_values = 0;  // channel 0's first S, U and SxV values
 };
 

@@ -51,7 +51,8 @@ std::vector<unsigned char> png_declaring_width(const fs::path& scratch, std::uin
 
 }  // namespace
 
-TEST_CASE("sweep: broken inputs to every subcommand exit 1 or 2 with a message and leave nothing behind", "[sweep][cli]") {
+TEST_CASE("sweep: broken inputs to every subcommand exit 1 or 2 with a message and leave nothing behind",
+          "[sweep][cli]") {
   ScratchDir scratch("sweep");
   const fs::path in = scratch / "in", out = scratch / "out";
   fs::create_directories(in);
@@ -98,7 +99,8 @@ TEST_CASE("sweep: broken inputs to every subcommand exit 1 or 2 with a message a
   dfmf_case("meta size huge", patched([&](auto& b) { put_u32(b, L.meta_size, 0xfffffff0u); }), {"meta block"});
   dfmf_case("view count huge", patched([&](auto& b) { put_u32(b, L.views_count, 0xffffffffu); }), {"view count"});
   dfmf_case("view count zero", patched([&](auto& b) { put_u32(b, L.views_count, 0); }), {"view count 0"});
-  dfmf_case("light count huge", patched([&](auto& b) { put_u32(b, L.views_count + 12, 0x40000000u); }), {"light count"});
+  dfmf_case("light count huge", patched([&](auto& b) { put_u32(b, L.views_count + 12, 0x40000000u); }),
+            {"light count"});
   dfmf_case("width zero", patched([&](auto& b) { put_u32(b, L.width, 0); }), {"empty size 0x4"});
   dfmf_case("width huge", patched([&](auto& b) { put_u32(b, L.width, 0x10000000u); }), {"268435456"});
   dfmf_case("height huge", patched([&](auto& b) { put_u32(b, L.height, 0xffffffffu); }), {"4294967295"});
@@ -106,16 +108,19 @@ TEST_CASE("sweep: broken inputs to every subcommand exit 1 or 2 with a message a
   dfmf_case("k zero", patched([&](auto& b) { put_u32(b, L.channel[1] + 1, 0); }), {"no components"});
   dfmf_case("k huge", patched([&](auto& b) { put_u32(b, L.channel[0] + 1, 0x7fffffffu); }), {"channel 0"});
   dfmf_case("rows huge", patched([&](auto& b) { put_u32(b, L.channel[2] + 5, 0xffffffffu); }), {"channel 2"});
-  dfmf_case("rows and cols swapped", patched([&](auto& b) { put_u32(b, L.channel[0] + 5, 16), put_u32(b, L.channel[0] + 9, 4); }),
+  dfmf_case("rows and cols swapped",
+            patched([&](auto& b) { put_u32(b, L.channel[0] + 5, 16), put_u32(b, L.channel[0] + 9, 4); }),
             {"transposed"});
   dfmf_case("theta beyond 90", patched([&](auto& b) { put_f32(b, L.views_count + 4, 2.0f); }), {"outside [0, 90]"});
   dfmf_case("theta NaN", patched([&](auto& b) { put_f32(b, L.views_count + 4, std::nanf("")); }), {"NaN"});
   dfmf_case("S is Inf", patched([&](auto& b) { put_f32(b, L.s_values + 4, std::numeric_limits<float>::infinity()); }),
             {"S contains NaN/Inf"});
-  dfmf_case("SxV is NaN", patched([&](auto& b) { put_f32(b, L.sxv_values + 8, std::nanf("")); }), {"SxV contains NaN/Inf"});
+  dfmf_case("SxV is NaN", patched([&](auto& b) { put_f32(b, L.sxv_values + 8, std::nanf("")); }),
+            {"SxV contains NaN/Inf"});
 
   // Image folders (info reads the names and the first image).
-  auto folder_case = [&](const std::string& name, const fs::path& dir, const fs::path& named, std::vector<std::string> problem) {
+  auto folder_case = [&](const std::string& name, const fs::path& dir, const fs::path& named,
+                         std::vector<std::string> problem) {
     problem.insert(problem.begin(), P(named) + ": ");
     rows.push_back({"folder " + name, {"info", P(dir)}, 1, problem});
   };
@@ -126,7 +131,8 @@ TEST_CASE("sweep: broken inputs to every subcommand exit 1 or 2 with a message a
   write_bytes(in / "f_other" / "picture.png", png_declaring_width(scratch.path(), 4));
   folder_case("no BTF names", in / "f_other", in / "f_other", {"no images named"});
   fs::remove(image_folder(in / "f_missing") / (std::string(kNames[3]) + ".png"));
-  folder_case("missing image", in / "f_missing", in / "f_missing", {"missing image for view (θ 30, φ 90) light (θ 45, φ 180)"});
+  folder_case("missing image", in / "f_missing", in / "f_missing",
+              {"missing image for view (θ 30, φ 90) light (θ 45, φ 180)"});
   fs::copy_file(first_image(image_folder(in / "f_dup")), in / "f_dup" / "copy_tl0_pl0_tv0_pv0.png");
   folder_case("duplicate image", in / "f_dup", in / "f_dup", {"two images for view (θ 0, φ 0) light (θ 0, φ 0)"});
   image_folder(in / "f_theta");
@@ -175,11 +181,13 @@ TEST_CASE("sweep: broken inputs to every subcommand exit 1 or 2 with a message a
     write_bytes(first_image(d), text_bytes("plain text with a .png name\n"));
     folder_case("text named .png", d, first_image(d), {"unknown image format"});
   }
-  rows.push_back({"info: missing path", {"info", P(in / "nothing-here")}, 1, {P(in / "nothing-here") + ": ", "no such file"}});
+  rows.push_back(
+      {"info: missing path", {"info", P(in / "nothing-here")}, 1, {P(in / "nothing-here") + ": ", "no such file"}});
 
   // generate: zero, negative and absurd parameters (usage errors), and unwritable outputs.
   const std::vector<std::string> gen = {"generate", "--material", "knit", "--sampling", "test13", "--backend", "cpu"};
-  auto gen_case = [&](const std::string& name, std::vector<std::string> extra, int code, std::vector<std::string> message) {
+  auto gen_case = [&](const std::string& name, std::vector<std::string> extra, int code,
+                      std::vector<std::string> message) {
     std::vector<std::string> args = gen;
     args.insert(args.end(), extra.begin(), extra.end());
     rows.push_back({"generate " + name, args, code, message});
@@ -196,7 +204,8 @@ TEST_CASE("sweep: broken inputs to every subcommand exit 1 or 2 with a message a
   gen_case("no --out", {"--size", "8"}, 2, {"--out"});
   gen_case("btf to a .png name", {"--size", "8", "--format", "btf", "--out", P(out / "x.png")}, 1,
            {P(out / "x.png") + ": ", "FILE.btf"});
-  gen_case("into a missing folder", {"--size", "8", "--out", P(out / "no" / "such" / "dir")}, 1, {P(out / "no" / "such")});
+  gen_case("into a missing folder", {"--size", "8", "--out", P(out / "no" / "such" / "dir")}, 1,
+           {P(out / "no" / "such")});
   gen_case("under a regular file", {"--size", "8", "--format", "btf", "--out", P(out / "a_file.txt" / "x.btf")}, 1,
            {P(out / "a_file.txt")});
   gen_case("folder over a regular file", {"--size", "8", "--out", P(out / "a_file.txt")}, 1, {P(out / "a_file.txt")});
@@ -247,7 +256,8 @@ TEST_CASE("sweep: broken data that info does not read is refused by the readers,
     text.insert(text.find("\n\n"), "\nEXPOSURE=0.001");
     const fs::path p = scratch / "bright.hdr";
     write_bytes(p, text_bytes(text));
-    CHECK_THAT(error_of([&] { (void)read_image_file(p); }), Catch::StartsWith(p.string() + ": ") && Catch::Contains("NaN/Inf"));
+    CHECK_THAT(error_of([&] { (void)read_image_file(p); }),
+               Catch::StartsWith(p.string() + ": ") && Catch::Contains("NaN/Inf"));
   }
   SECTION("a NaN in the U rows of one view of a DFMF") {
     auto bytes = tiny_dfmf(scratch.path());
@@ -257,6 +267,7 @@ TEST_CASE("sweep: broken data that info does not read is refused by the readers,
     write_bytes(p, bytes);
     DfmfSource src(p);
     (void)src.read_view(0);
-    CHECK_THAT(error_of([&] { (void)src.read_view(1); }), Catch::StartsWith(p.string() + ": channel 0: U contains NaN/Inf"));
+    CHECK_THAT(error_of([&] { (void)src.read_view(1); }),
+               Catch::StartsWith(p.string() + ": channel 0: U contains NaN/Inf"));
   }
 }

@@ -62,7 +62,8 @@ std::vector<unsigned char> with_exr_int(std::vector<unsigned char> b, const std:
   return b;
 }
 
-std::vector<unsigned char> with_text_replaced(std::vector<unsigned char> b, const std::string& from, const std::string& to) {
+std::vector<unsigned char> with_text_replaced(std::vector<unsigned char> b, const std::string& from,
+                                              const std::string& to) {
   REQUIRE(from.size() == to.size());
   std::memcpy(b.data() + find_text(b, from), to.data(), to.size());
   return b;
@@ -94,15 +95,17 @@ std::string gltf_triangle(bool with_uvs, std::vector<std::uint16_t> indices) {
   add(indices.data(), indices.size() * 2);
   const std::string attrs = with_uvs ? R"({"POSITION": 0, "TEXCOORD_0": 1})" : R"({"POSITION": 0})";
   return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
- "meshes": [{"primitives": [{"attributes": )" + attrs + R"(, "indices": 2}]}],
- "buffers": [{"byteLength": )" + std::to_string(bin.size()) + R"(, "uri": "data:application/octet-stream;base64,)" +
-         base64(bin) + R"("}],
+ "meshes": [{"primitives": [{"attributes": )" +
+         attrs + R"(, "indices": 2}]}],
+ "buffers": [{"byteLength": )" +
+         std::to_string(bin.size()) + R"(, "uri": "data:application/octet-stream;base64,)" + base64(bin) + R"("}],
  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 24},
-                 {"buffer": 0, "byteOffset": )" + std::to_string(index_offset) + R"(, "byteLength": )" +
-         std::to_string(indices.size() * 2) + R"(}],
+                 {"buffer": 0, "byteOffset": )" +
+         std::to_string(index_offset) + R"(, "byteLength": )" + std::to_string(indices.size() * 2) + R"(}],
  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 0, 1]},
                {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"},
-               {"bufferView": 2, "componentType": 5123, "count": )" + std::to_string(indices.size()) + R"(, "type": "SCALAR"}]})";
+               {"bufferView": 2, "componentType": 5123, "count": )" +
+         std::to_string(indices.size()) + R"(, "type": "SCALAR"}]})";
 }
 
 }  // namespace
@@ -147,7 +150,8 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
   const std::string exr_cut_middle =
       broken("cut-middle.exr", {compressed.begin(), compressed.begin() + static_cast<long>(compressed.size() / 2)});
   const std::string exr_cut_end = broken("cut-end.exr", {compressed.begin(), compressed.end() - 1});
-  const std::string exr_bad_magic = broken("bad-magic.exr", with_text_replaced(compressed, "\x76\x2f\x31\x01", "\x76\x2f\x31\x02"));
+  const std::string exr_bad_magic =
+      broken("bad-magic.exr", with_text_replaced(compressed, "\x76\x2f\x31\x01", "\x76\x2f\x31\x02"));
   const std::string exr_kind = broken("kind.exr", with_text_replaced(compressed, "compressed", "compresseX"));
   const std::string exr_width = broken("width.exr", with_exr_int(compressed, "vkbtf.width", 0x7fffffff));
   const std::string exr_views = broken("views.exr", with_exr_int(compressed, "vkbtf.view_count", 0x40000000));
@@ -158,7 +162,8 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
   // weight-row value (the dropped-count row's third column, always 0).
   put_f32(nan_weights, nan_weights.size() - 4, std::numeric_limits<float>::quiet_NaN());
   const std::string exr_nan = broken("nan-weights.exr", nan_weights);
-  const std::string tiles_cut = broken("tiles-cut.exr", {tile_bytes.begin(), tile_bytes.begin() + static_cast<long>(tile_bytes.size() / 3)});
+  const std::string tiles_cut =
+      broken("tiles-cut.exr", {tile_bytes.begin(), tile_bytes.begin() + static_cast<long>(tile_bytes.size() / 3)});
   const std::string tiles_size = broken("tiles-size.exr", with_exr_int(tile_bytes, "vkbtf.tile_size", 6));
   const std::string btf_cut = broken("cut.btf", {dfmf.begin(), dfmf.begin() + static_cast<long>(L.u_values + 10)});
   auto u_nan = dfmf;
@@ -176,13 +181,16 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
   const std::string gltf_no_uv = P(in / "no-uv.gltf"), gltf_bad_index = P(in / "bad-index.gltf");
   write_bytes(gltf_no_uv, text_bytes(gltf_triangle(false, {0, 1, 2})));
   write_bytes(gltf_bad_index, text_bytes(gltf_triangle(true, {0, 1, 7})));
-  const std::string gltf_not_json = broken("broken.gltf", text_bytes("{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [ "));
+  const std::string gltf_not_json =
+      broken("broken.gltf", text_bytes("{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [ "));
 
   std::vector<SweepRow> rows;
   auto row = [&](const std::string& name, std::vector<std::string> args, int code, std::vector<std::string> message) {
     rows.push_back({name, std::move(args), code, std::move(message)});
   };
-  auto named = [](const std::string& path, const std::string& problem) { return std::vector<std::string>{path + ": ", problem}; };
+  auto named = [](const std::string& path, const std::string& problem) {
+    return std::vector<std::string>{path + ": ", problem};
+  };
 
   // compress
   const std::vector<std::string> cpu = {"--backend", "cpu"};
@@ -191,7 +199,8 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
     a.insert(a.end(), cpu.begin(), cpu.end());
     return a;
   };
-  row("compress: missing input", compress({missing, "-c", "1", "--out", P(old_exr)}), 1, named(missing, "no such file"));
+  row("compress: missing input", compress({missing, "-c", "1", "--out", P(old_exr)}), 1,
+      named(missing, "no such file"));
   row("compress: truncated DFMF", compress({btf_cut, "-c", "1", "--out", P(old_exr)}), 1, named(btf_cut, "truncated"));
   row("compress: NaN in a later view's U rows", compress({btf_u_nan, "-c", "1", "--out", P(old_exr)}), 1,
       named(btf_u_nan, "U contains NaN/Inf"));
@@ -202,17 +211,22 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
   row("compress: components -3", compress({P(good_btf), "-c", "-3", "--out", P(old_exr)}), 2, {"--components"});
   row("compress: components beyond L - 1", compress({P(good_btf), "-c", "5", "--out", P(old_exr)}), 1,
       named(P(good_btf), "components must be in 1..1"));
-  row("compress: output not .exr", compress({P(good_btf), "-c", "1", "--out", P(old_png)}), 1, named(P(old_png), ".exr"));
+  row("compress: output not .exr", compress({P(good_btf), "-c", "1", "--out", P(old_png)}), 1,
+      named(P(old_png), ".exr"));
   row("compress: output in a missing folder", compress({P(good_btf), "-c", "1", "--out", P(out / "no" / "x.exr")}), 1,
       named(P(out / "no" / "x.exr"), "does not exist"));
   row("compress: output over a folder", compress({P(good_btf), "-c", "1", "--out", P(out / "existing_folder.exr")}), 1,
       named(P(out / "existing_folder.exr"), "it is a folder"));
-  row("compress: report under a regular file", compress({P(good_btf), "-c", "1", "--out", P(out / "new.exr"), "--report", P(a_file / "r.json")}),
-      1, named(P(a_file / "r.json"), "cannot write"));
-  row("compress: report not .json", compress({P(good_btf), "-c", "1", "--out", P(out / "new.exr"), "--report", P(old_png)}), 1,
+  row("compress: report under a regular file",
+      compress({P(good_btf), "-c", "1", "--out", P(out / "new.exr"), "--report", P(a_file / "r.json")}), 1,
+      named(P(a_file / "r.json"), "cannot write"));
+  row("compress: report not .json",
+      compress({P(good_btf), "-c", "1", "--out", P(out / "new.exr"), "--report", P(old_png)}), 1,
       named(P(old_png), "JSON"));
-  row("compress: unknown backend", {"compress", P(good_btf), "--out", P(out / "new.exr"), "--backend", "tpu"}, 2, {"--backend"});
-  row("compress: unknown storage", compress({P(good_btf), "--out", P(out / "new.exr"), "--storage", "double"}), 2, {"--storage"});
+  row("compress: unknown backend", {"compress", P(good_btf), "--out", P(out / "new.exr"), "--backend", "tpu"}, 2,
+      {"--backend"});
+  row("compress: unknown storage", compress({P(good_btf), "--out", P(out / "new.exr"), "--storage", "double"}), 2,
+      {"--storage"});
   fs::create_directories(out / "existing_folder.exr");
 
   // decompress and info of compressed files
@@ -220,36 +234,49 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
     return std::vector<std::string>{"decompress", file, "--view", "0,0", "--light", "0,0", "--out", to};
   };
   row("decompress: missing file", decompress(missing, P(old_png)), 1, named(missing, "does not exist"));
-  row("decompress: truncated in the header", decompress(exr_cut_header, P(old_png)), 1, named(exr_cut_header, "OpenEXR header"));
-  row("decompress: truncated in the middle", decompress(exr_cut_middle, P(old_png)), 1, named(exr_cut_middle, "OpenEXR header"));
-  row("decompress: one byte short", decompress(exr_cut_end, P(old_png)), 1, named(exr_cut_end, "weights part: cannot read (truncated or corrupt file?)"));
-  row("decompress: wrong EXR version byte", decompress(exr_bad_magic, P(old_png)), 1, named(exr_bad_magic, "not an OpenEXR file"));
+  row("decompress: truncated in the header", decompress(exr_cut_header, P(old_png)), 1,
+      named(exr_cut_header, "OpenEXR header"));
+  row("decompress: truncated in the middle", decompress(exr_cut_middle, P(old_png)), 1,
+      named(exr_cut_middle, "OpenEXR header"));
+  row("decompress: one byte short", decompress(exr_cut_end, P(old_png)), 1,
+      named(exr_cut_end, "weights part: cannot read (truncated or corrupt file?)"));
+  row("decompress: wrong EXR version byte", decompress(exr_bad_magic, P(old_png)), 1,
+      named(exr_bad_magic, "not an OpenEXR file"));
   row("decompress: vkbtf.kind flipped", decompress(exr_kind, P(old_png)), 1, named(exr_kind, "kind"));
-  row("decompress: huge declared width", decompress(exr_width, P(old_png)), 1, named(exr_width, "image size 2147483647x4 is out of range"));
-  row("decompress: huge declared view count", decompress(exr_views, P(old_png)), 1, named(exr_views, "view or light count out of range (1073741824 views"));
-  row("decompress: huge declared components", decompress(exr_components, P(old_png)), 1, named(exr_components, "component count 2147483647 is not in 1..L-1"));
+  row("decompress: huge declared width", decompress(exr_width, P(old_png)), 1,
+      named(exr_width, "image size 2147483647x4 is out of range"));
+  row("decompress: huge declared view count", decompress(exr_views, P(old_png)), 1,
+      named(exr_views, "view or light count out of range (1073741824 views"));
+  row("decompress: huge declared components", decompress(exr_components, P(old_png)), 1,
+      named(exr_components, "component count 2147483647 is not in 1..L-1"));
   row("decompress: newer version", decompress(exr_version, P(old_png)), 1, named(exr_version, "999"));
   row("decompress: NaN in the weights", decompress(exr_nan, P(old_png)), 1, named(exr_nan, "non-finite"));
   row("decompress: a text file", decompress(text_file, P(old_png)), 1, named(text_file, "not an OpenEXR file"));
   row("decompress: direction not sampled",
       {"decompress", P(good_exr), "--view", "60,0", "--light", "0,0", "--out", P(old_png)}, 1,
       named(P(good_exr), "has no sampled view direction at 60,0"));
-  row("decompress: direction not numbers", {"decompress", P(good_exr), "--view", "up", "--light", "0,0", "--out", P(old_png)}, 1,
-      {"--view 'up'"});
-  row("decompress: unknown image extension", decompress(P(good_exr), P(out / "x.jpg")), 1, named(P(out / "x.jpg"), "extension"));
-  row("decompress: image under a regular file", decompress(P(good_exr), P(a_file / "x.png")), 1, named(P(a_file / "x.png"), "cannot write"));
+  row("decompress: direction not numbers",
+      {"decompress", P(good_exr), "--view", "up", "--light", "0,0", "--out", P(old_png)}, 1, {"--view 'up'"});
+  row("decompress: unknown image extension", decompress(P(good_exr), P(out / "x.jpg")), 1,
+      named(P(out / "x.jpg"), "extension"));
+  row("decompress: image under a regular file", decompress(P(good_exr), P(a_file / "x.png")), 1,
+      named(P(a_file / "x.png"), "cannot write"));
   row("decompress: tile set without --size", decompress(P(tiles), P(old_png)), 1, named(P(tiles), "--size"));
   row("decompress: --size on a compressed file",
       {"decompress", P(good_exr), "--size", "8x8", "--view", "0,0", "--light", "0,0", "--out", P(old_png)}, 1,
       named(P(good_exr), "tile sets only"));
-  row("decompress: --all over a regular file", {"decompress", P(good_exr), "--all", "--out", P(a_file)}, 1, named(P(a_file), "cannot write a folder: a file of that name exists"));
-  row("decompress: neither --all nor directions", {"decompress", P(good_exr), "--out", P(old_png)}, 2, {"--view and --light"});
+  row("decompress: --all over a regular file", {"decompress", P(good_exr), "--all", "--out", P(a_file)}, 1,
+      named(P(a_file), "cannot write a folder: a file of that name exists"));
+  row("decompress: neither --all nor directions", {"decompress", P(good_exr), "--out", P(old_png)}, 2,
+      {"--view and --light"});
   row("info: compressed file with a huge declared width", {"info", exr_width}, 1, named(exr_width, "2147483647"));
 
   // convert
   row("convert: missing input", {"convert", missing, P(out / "new.btf")}, 1, named(missing, "no such file"));
-  row("convert: unknown output extension", {"convert", P(good_btf), P(out / "x.xyz")}, 1, named(P(out / "x.xyz"), "extension"));
-  row("convert: PVF from a DFMF", {"convert", P(good_btf), P(out / "x.btf"), "--to", "pvf"}, 1, named(P(good_btf), "compressed input"));
+  row("convert: unknown output extension", {"convert", P(good_btf), P(out / "x.xyz")}, 1,
+      named(P(out / "x.xyz"), "extension"));
+  row("convert: PVF from a DFMF", {"convert", P(good_btf), P(out / "x.btf"), "--to", "pvf"}, 1,
+      named(P(good_btf), "compressed input"));
   row("convert: truncated DFMF to a folder", {"convert", btf_cut, P(out / "folder")}, 1, named(btf_cut, "truncated"));
   row("convert: NaN U rows to DFMF over an existing file", {"convert", btf_u_nan, P(out / "existing-copy.btf")}, 1,
       named(btf_u_nan, "U contains NaN/Inf"));
@@ -267,7 +294,8 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
   row("synthesize: missing file", synthesize(missing, {}), 1, named(missing, "does not exist"));
   row("synthesize: a tile set as input", synthesize(P(tiles), {"--tile-size", "8", "--overlap", "1"}), 1,
       named(P(tiles), "is a tile set"));
-  row("synthesize: a DFMF as input", synthesize(P(good_btf), {"--tile-size", "8", "--overlap", "1"}), 1, named(P(good_btf), "not an OpenEXR file"));
+  row("synthesize: a DFMF as input", synthesize(P(good_btf), {"--tile-size", "8", "--overlap", "1"}), 1,
+      named(P(good_btf), "not an OpenEXR file"));
   row("synthesize: truncated compressed file", synthesize(exr_cut_middle, {"--tile-size", "8", "--overlap", "1"}), 1,
       named(exr_cut_middle, "OpenEXR header"));
   row("synthesize: tile size beyond the exemplar", synthesize(P(good_exr), {"--tile-size", "8", "--overlap", "1"}), 1,
@@ -281,11 +309,12 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
   row("synthesize: epsilon 0", synthesize(P(big_exr), {"--tile-size", "8", "--epsilon", "0"}), 2, {"--epsilon"});
   row("synthesize: tries 0", synthesize(P(big_exr), {"--tile-size", "8", "--tries", "0"}), 2, {"--tries"});
   row("synthesize: output in a missing folder",
-      {"synthesize", P(big_exr), "--out", P(out / "no" / "t.exr"), "--backend", "cpu", "--tile-size", "8", "--overlap", "1", "--tries", "2"},
+      {"synthesize", P(big_exr), "--out", P(out / "no" / "t.exr"), "--backend", "cpu", "--tile-size", "8", "--overlap",
+       "1", "--tries", "2"},
       1, named(P(out / "no" / "t.exr"), "does not exist"));
   row("synthesize: report under a regular file",
-      {"synthesize", P(big_exr), "--out", P(out / "new-tiles.exr"), "--backend", "cpu", "--tile-size", "8", "--overlap", "1",
-       "--tries", "2", "--report", P(a_file / "r.json")},
+      {"synthesize", P(big_exr), "--out", P(out / "new-tiles.exr"), "--backend", "cpu", "--tile-size", "8", "--overlap",
+       "1", "--tries", "2", "--report", P(a_file / "r.json")},
       1, named(P(a_file / "r.json"), "cannot write"));
 
   // tile
@@ -295,8 +324,10 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
   row("tile: missing file", tile(missing, "16x16"), 1, named(missing, "does not exist"));
   row("tile: a compressed file (wrong kind)", tile(P(good_exr), "16x16"), 1, named(P(good_exr), "tile set"));
   row("tile: a PNG (wrong kind)", tile(png_file, "16x16"), 1, named(png_file, "not an OpenEXR file"));
-  row("tile: truncated tile set", tile(tiles_cut, "16x16"), 1, named(tiles_cut, "cannot read (truncated or corrupt file?)"));
-  row("tile: tile size not a power of two", tile(tiles_size, "16x16"), 1, named(tiles_size, "tile size 6 is not a power of two"));
+  row("tile: truncated tile set", tile(tiles_cut, "16x16"), 1,
+      named(tiles_cut, "cannot read (truncated or corrupt file?)"));
+  row("tile: tile size not a power of two", tile(tiles_size, "16x16"), 1,
+      named(tiles_size, "tile size 6 is not a power of two"));
   row("tile: size 0x0", tile(P(tiles), "0x0"), 1, named(P(old_exr), "out of range"));
   row("tile: size -16x16", tile(P(tiles), "-16x16"), 1, named(P(old_exr), "out of range"));
   row("tile: size 100000x100000", tile(P(tiles), "100000x100000"), 1, named(P(old_exr), "out of range"));
@@ -311,8 +342,10 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
     return a;
   };
   row("render: missing material", render(missing, {}), 1, named(missing, "not found"));
-  row("render: a DFMF material (wrong kind)", render(P(good_btf), {}), 1, named(P(good_btf), "not a vkbtf compressed BTF or tile set"));
-  row("render: a PNG material (wrong kind)", render(png_file, {}), 1, named(png_file, "not a vkbtf compressed BTF or tile set"));
+  row("render: a DFMF material (wrong kind)", render(P(good_btf), {}), 1,
+      named(P(good_btf), "not a vkbtf compressed BTF or tile set"));
+  row("render: a PNG material (wrong kind)", render(png_file, {}), 1,
+      named(png_file, "not a vkbtf compressed BTF or tile set"));
   row("render: truncated material", render(exr_cut_middle, {}), 1, named(exr_cut_middle, "OpenEXR header"));
   row("render: material one byte short", render(exr_cut_end, {}), 1,
       named(exr_cut_end, "weights part: cannot read (truncated or corrupt file?)"));
@@ -320,24 +353,31 @@ TEST_CASE("sweep: broken inputs to compress, decompress, convert, synthesize, ti
   row("render: NaN weights", render(exr_nan, {}), 1, named(exr_nan, "non-finite"));
   row("render: a material of 2 views (cannot be triangulated)", render(P(good_exr), {}), 1,
       named(P(good_exr), "2 directions cannot be triangulated"));
-  row("render: glTF without UVs, --mapping uv", render(P(big_exr), {"--mesh", gltf_no_uv, "--mapping", "uv"}), 1, named(gltf_no_uv, "TEXCOORD_0"));
+  row("render: glTF without UVs, --mapping uv", render(P(big_exr), {"--mesh", gltf_no_uv, "--mapping", "uv"}), 1,
+      named(gltf_no_uv, "TEXCOORD_0"));
   row("render: glTF with an index out of range", render(P(big_exr), {"--mesh", gltf_bad_index}), 1,
       named(gltf_bad_index, "index 7 at position 2 is out of range (3 vertices)"));
-  row("render: glTF that is not JSON", render(P(big_exr), {"--mesh", gltf_not_json}), 1, named(gltf_not_json, "not a valid glTF"));
-  row("render: missing glTF", render(P(big_exr), {"--mesh", P(in / "none.gltf")}), 1, named(P(in / "none.gltf"), "cannot open the mesh file"));
+  row("render: glTF that is not JSON", render(P(big_exr), {"--mesh", gltf_not_json}), 1,
+      named(gltf_not_json, "not a valid glTF"));
+  row("render: missing glTF", render(P(big_exr), {"--mesh", P(in / "none.gltf")}), 1,
+      named(P(in / "none.gltf"), "cannot open the mesh file"));
   row("render: unknown built-in mesh", render(P(big_exr), {"--mesh", "builtin:teapot"}), 1, {"teapot"});
   row("render: size 0x0", render(P(big_exr), {"--size", "0x0"}), 2, {"--size"});
   row("render: size -4x4", render(P(big_exr), {"--size", "-4x4"}), 2, {"--size"});
   row("render: camera distance 0", render(P(big_exr), {"--camera", "0,30,0"}), 1, {"camera distance"});
   row("render: light not numbers", render(P(big_exr), {"--light", "dir:up,high"}), 2, {"--light"});
   row("render: uv-scale 0", render(P(big_exr), {"--uv-scale", "0"}), 2, {"--uv-scale"});
-  row("render: unknown output extension", {"render", "--material", P(big_exr), "--out", P(out / "x.jpg")}, 1, {P(out / "x.jpg")});
-  row("render: output under a regular file", {"render", "--material", P(big_exr), "--size", "16x16", "--out", P(a_file / "x.png")}, 1,
+  row("render: unknown output extension", {"render", "--material", P(big_exr), "--out", P(out / "x.jpg")}, 1,
+      {P(out / "x.jpg")});
+  row("render: output under a regular file",
+      {"render", "--material", P(big_exr), "--size", "16x16", "--out", P(a_file / "x.png")}, 1,
       named(P(a_file / "x.png"), "cannot write"));
 
   // bench (the outputs are checked before the work)
-  row("bench: table size 4", {"bench", "--compression-table", P(out / "t.md"), "--table-size", "4"}, 2, {"--table-size"});
-  row("bench: JSON under a regular file", {"bench", "--quick", "--json", P(a_file / "b.json")}, 1, named(P(a_file / "b.json"), "cannot write"));
+  row("bench: table size 4", {"bench", "--compression-table", P(out / "t.md"), "--table-size", "4"}, 2,
+      {"--table-size"});
+  row("bench: JSON under a regular file", {"bench", "--quick", "--json", P(a_file / "b.json")}, 1,
+      named(P(a_file / "b.json"), "cannot write"));
   row("bench: table in a missing folder", {"bench", "--compression-table", P(out / "no" / "t.md")}, 1,
       named(P(out / "no" / "t.md"), "does not exist"));
   row("bench: unknown option", {"bench", "--fast"}, 2, {"--fast"});

@@ -89,7 +89,8 @@ std::size_t attribute_size_at(const std::vector<unsigned char>& b, const std::st
 
 }  // namespace
 
-TEST_CASE("fuzz regression: a JPEG Huffman table of more than 256 codes is refused before stb_image overruns", "[fuzz][io]") {
+TEST_CASE("fuzz regression: a JPEG Huffman table of more than 256 codes is refused before stb_image overruns",
+          "[fuzz][io]") {
   ScratchDir dir("fuzz-jpeg");
   std::vector<unsigned char> px(8 * 8 * 3, 90);
   const fs::path p = dir / "many-codes.jpg";
@@ -103,7 +104,8 @@ TEST_CASE("fuzz regression: a JPEG Huffman table of more than 256 codes is refus
   CHECK_THAT(error_of(p), Catch::StartsWith(p.string() + ": corrupt JPEG (a Huffman table declares"));
 }
 
-TEST_CASE("fuzz regression: an OpenEXR attribute declaring gigabytes is refused before the library allocates them", "[fuzz][io]") {
+TEST_CASE("fuzz regression: an OpenEXR attribute declaring gigabytes is refused before the library allocates them",
+          "[fuzz][io]") {
   ScratchDir dir("fuzz-exr");
   const fs::path p = dir / "huge-attribute.exr";
   write_exr(p, ramp_image(3, 2, 1.0f));
@@ -111,7 +113,9 @@ TEST_CASE("fuzz regression: an OpenEXR attribute declaring gigabytes is refused 
   const std::size_t size_at = find_bytes(b, std::string("channels\0chlist\0", 16)) + 16;
   put_u32(b, size_at, 0x6f000000u);
   write_bytes(p, b);
-  CHECK(error_of(p) == p.string() + ": corrupt OpenEXR header (attribute 'channels' declares 1862270976 bytes, past the end of the file)");
+  CHECK(error_of(p) ==
+        p.string() +
+            ": corrupt OpenEXR header (attribute 'channels' declares 1862270976 bytes, past the end of the file)");
 }
 
 TEST_CASE("fuzz regression: an OpenEXR data window past the size limits is refused by the header check", "[fuzz][io]") {
@@ -125,7 +129,8 @@ TEST_CASE("fuzz regression: an OpenEXR data window past the size limits is refus
   CHECK_THAT(error_of(p), Catch::StartsWith(p.string() + ": "));
 }
 
-TEST_CASE("fuzz regression: a compressed file's attribute declaring gigabytes is refused before OpenEXR allocates them", "[fuzz][compress]") {
+TEST_CASE("fuzz regression: a compressed file's attribute declaring gigabytes is refused before OpenEXR allocates them",
+          "[fuzz][compress]") {
   ScratchDir dir("fuzz-compressed-size");
   const fs::path p = dir / "huge-attribute.exr";
   write_compressed(dir, p);
@@ -134,10 +139,12 @@ TEST_CASE("fuzz regression: a compressed file's attribute declaring gigabytes is
   put_u32(b, attribute_size_at(b, "vkbtf.storage", "string"), 1634692198u);  // the size fuzz_compressed found
   write_bytes(p, b);
   CHECK(open_error<CompressedBtf>(p) ==
-        p.string() + ": corrupt OpenEXR header (attribute 'vkbtf.storage' declares 1634692198 bytes, past the end of the file)");
+        p.string() +
+            ": corrupt OpenEXR header (attribute 'vkbtf.storage' declares 1634692198 bytes, past the end of the file)");
 }
 
-TEST_CASE("fuzz regression: a channel list shorter than its declared size is refused (OpenEXR reads it by its layout)", "[fuzz][synth]") {
+TEST_CASE("fuzz regression: a channel list shorter than its declared size is refused (OpenEXR reads it by its layout)",
+          "[fuzz][synth]") {
   ScratchDir dir("fuzz-tileset-chlist");
   const fs::path p = dir / "short-chlist.exr";
   write_tile_set(p);
@@ -151,7 +158,8 @@ TEST_CASE("fuzz regression: a channel list shorter than its declared size is ref
   b[size_at + 4 + 22] = 0;
   write_bytes(p, b);
   CHECK(open_error<synth::TileSet>(p) ==
-        p.string() + ": corrupt OpenEXR header (attribute 'channels' declares 136 bytes, but its chlist value takes 23)");
+        p.string() +
+            ": corrupt OpenEXR header (attribute 'channels' declares 136 bytes, but its chlist value takes 23)");
 }
 
 TEST_CASE("fuzz regression: a fixed-size OpenEXR attribute with another declared size is refused", "[fuzz][io]") {
@@ -161,10 +169,14 @@ TEST_CASE("fuzz regression: a fixed-size OpenEXR attribute with another declared
   auto b = read_bytes(p);
   put_u32(b, attribute_size_at(b, "lineOrder", "lineOrder"), 9);
   write_bytes(p, b);
-  CHECK(error_of(p) == p.string() + ": corrupt OpenEXR header (attribute 'lineOrder' declares 9 bytes, but its lineOrder value takes 1)");
+  CHECK(error_of(p) ==
+        p.string() +
+            ": corrupt OpenEXR header (attribute 'lineOrder' declares 9 bytes, but its lineOrder value takes 1)");
 }
 
-TEST_CASE("fuzz regression: a compressed file's text attribute that is not UTF-8 is refused at open, before it reaches JSON", "[fuzz][compress]") {
+TEST_CASE(
+    "fuzz regression: a compressed file's text attribute that is not UTF-8 is refused at open, before it reaches JSON",
+    "[fuzz][compress]") {
   ScratchDir dir("fuzz-compressed-utf8");
   const fs::path p = dir / "latin1.exr";
   write_compressed(dir, p);
@@ -182,7 +194,8 @@ TEST_CASE("fuzz regression: a compressed file's text attribute that is not UTF-8
   CHECK(open_error<synth::TileSet>(t) == t.string() + ": attribute vkbtf.source is not UTF-8 text");
 }
 
-TEST_CASE("fuzz regression: the command line refuses NaN and Inf numbers and checks --tile-size on the value it gets", "[fuzz][cli]") {
+TEST_CASE("fuzz regression: the command line refuses NaN and Inf numbers and checks --tile-size on the value it gets",
+          "[fuzz][cli]") {
   ScratchDir dir("fuzz-cli");
   const std::string in = (dir / "c.exr").string(), out = (dir / "out.exr").string();
   struct Row {
@@ -192,9 +205,15 @@ TEST_CASE("fuzz regression: the command line refuses NaN and Inf numbers and che
   const std::vector<Row> rows = {
       {{"synthesize", in, "--out", out, "--epsilon", "nan"}, "--epsilon", "value nan is not a finite number"},
       {{"synthesize", in, "--out", out, "--epsilon", "inf"}, "--epsilon", "value inf is not a finite number"},
-      {{"render", "--material", in, "--out", out, "--exposure", "-inf"}, "--exposure", "value -inf is not a finite number"},
-      {{"render", "--material", in, "--out", out, "--uv-rotate", "nan"}, "--uv-rotate", "value nan is not a finite number"},
-      {{"render", "--material", in, "--out", out, "--uv-scale", "nan"}, "--uv-scale", "value nan is not a finite number"},
+      {{"render", "--material", in, "--out", out, "--exposure", "-inf"},
+       "--exposure",
+       "value -inf is not a finite number"},
+      {{"render", "--material", in, "--out", out, "--uv-rotate", "nan"},
+       "--uv-rotate",
+       "value nan is not a finite number"},
+      {{"render", "--material", in, "--out", out, "--uv-scale", "nan"},
+       "--uv-scale",
+       "value nan is not a finite number"},
       // 0x18 is 24 to CLI11 but 0 to std::stol, which called it a power of two.
       {{"synthesize", in, "--out", out, "--tile-size", "0x18"}, "--tile-size", "tile size 0x18 is not a power of two"},
   };
@@ -205,7 +224,8 @@ TEST_CASE("fuzz regression: the command line refuses NaN and Inf numbers and che
     CHECK_THAT(r.err, Catch::Contains(row.option) && Catch::Contains(row.problem));
   }
   // Accepted (16, a finite epsilon): the command runs and fails on the missing input instead.
-  const CliResult ok = run_cli({"synthesize", in, "--out", out, "--tile-size", "0x10", "--overlap", "2", "--epsilon", "1e-3", "--backend", "cpu"});
+  const CliResult ok = run_cli({"synthesize", in, "--out", out, "--tile-size", "0x10", "--overlap", "2", "--epsilon",
+                                "1e-3", "--backend", "cpu"});
   CHECK(ok.exit_code == 1);
   CHECK_THAT(ok.err, Catch::Contains(in));
   CHECK(std::filesystem::is_empty(dir.path()));

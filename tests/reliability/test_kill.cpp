@@ -212,24 +212,32 @@ void kill_at_every_moment(const KillCase& c) {
 TEST_CASE("kill -9 during generate of an image folder keeps the old folder and the next run cleans up", "[kill][cli]") {
   ScratchDir dir("kill-folder");
   const std::string out = (dir / "material").string();
-  const std::vector<std::string> base = {"generate", "--material", "weave", "--backend", "cpu", "--format", "png", "--out", out};
+  const std::vector<std::string> base = {"generate", "--material", "weave", "--backend", "cpu",
+                                         "--format", "png",        "--out", out};
   auto with = [&](std::vector<std::string> extra) {
     extra.insert(extra.begin(), base.begin(), base.end());
     return extra;
   };
-  kill_at_every_moment({dir.path(), "material", {}, with({"--sampling", "test13", "--size", "8", "--seed", "7"}),
+  kill_at_every_moment({dir.path(),
+                        "material",
+                        {},
+                        with({"--sampling", "test13", "--size", "8", "--seed", "7"}),
                         with({"--sampling", "bonn81", "--size", "16", "--seed", "8"})});
 }
 
 TEST_CASE("kill -9 during generate of a .btf keeps the old file and the next run cleans up", "[kill][cli]") {
   ScratchDir dir("kill-btf");
   const std::string out = (dir / "material.btf").string();
-  const std::vector<std::string> base = {"generate", "--material", "weave", "--backend", "cpu", "--format", "btf", "--out", out};
+  const std::vector<std::string> base = {"generate", "--material", "weave", "--backend", "cpu",
+                                         "--format", "btf",        "--out", out};
   auto with = [&](std::vector<std::string> extra) {
     extra.insert(extra.begin(), base.begin(), base.end());
     return extra;
   };
-  kill_at_every_moment({dir.path(), "material.btf", {}, with({"--sampling", "test13", "--size", "8", "--seed", "7"}),
+  kill_at_every_moment({dir.path(),
+                        "material.btf",
+                        {},
+                        with({"--sampling", "test13", "--size", "8", "--seed", "7"}),
                         with({"--sampling", "bonn81", "--size", "32", "--seed", "8"})});
 }
 
@@ -242,11 +250,11 @@ struct KillInputs {
   fs::path btf = scratch / "in.btf", compressed = scratch / "in.exr", tiles = scratch / "tiles.exr";
   KillInputs() {
     for (const auto& args : std::vector<std::vector<std::string>>{
-             {"generate", "--material", "leather", "--sampling", "bonn81", "--size", "32", "--backend", "cpu", "--format",
-              "btf", "--out", btf.string()},
+             {"generate", "--material", "leather", "--sampling", "bonn81", "--size", "32", "--backend", "cpu",
+              "--format", "btf", "--out", btf.string()},
              {"compress", btf.string(), "-c", "4", "--backend", "cpu", "--out", compressed.string()},
-             {"synthesize", compressed.string(), "--tile-size", "16", "--overlap", "2", "--tries", "4", "--backend", "cpu",
-              "--out", tiles.string()}}) {
+             {"synthesize", compressed.string(), "--tile-size", "16", "--overlap", "2", "--tries", "4", "--backend",
+              "cpu", "--out", tiles.string()}}) {
       const CliResult r = run_cli(args);
       INFO(r.err);
       REQUIRE(r.exit_code == 0);
@@ -260,9 +268,13 @@ TEST_CASE("kill -9 during compress keeps the old file (or leaves none) and the n
   const KillInputs inputs;
   ScratchDir dir("kill-compress");
   const std::string out = (dir / "material.exr").string();
-  const std::vector<std::string> args = {"compress", inputs.btf.string(), "-c", "6", "--backend", "cpu", "--storage", "float", "--out", out};
-  kill_at_every_moment({dir.path(), "material.exr", {},
-                        {"compress", inputs.btf.string(), "-c", "2", "--backend", "cpu", "--out", out}, args});
+  const std::vector<std::string> args = {"compress", inputs.btf.string(), "-c",    "6",     "--backend",
+                                         "cpu",      "--storage",         "float", "--out", out};
+  kill_at_every_moment({dir.path(),
+                        "material.exr",
+                        {},
+                        {"compress", inputs.btf.string(), "-c", "2", "--backend", "cpu", "--out", out},
+                        args});
   ScratchDir fresh("kill-compress-fresh");
   std::vector<std::string> fresh_args = args;
   fresh_args.back() = (fresh / "material.exr").string();
@@ -274,18 +286,28 @@ TEST_CASE("kill -9 during synthesize keeps the old tile set and pictures and the
   ScratchDir dir("kill-synthesize");
   const std::string out = (dir / "tiles.exr").string();
   auto synthesize = [&](const char* seed) {
-    return std::vector<std::string>{"synthesize", inputs.compressed.string(), "--tile-size", "16", "--overlap", "2", "--tries",
-                                    "16", "--seed", seed, "--backend", "cpu", "--out", out};
+    return std::vector<std::string>{"synthesize",  inputs.compressed.string(),
+                                    "--tile-size", "16",
+                                    "--overlap",   "2",
+                                    "--tries",     "16",
+                                    "--seed",      seed,
+                                    "--backend",   "cpu",
+                                    "--out",       out};
   };
-  kill_at_every_moment({dir.path(), "tiles.exr", {"tiles.atlas.png", "tiles.seams.png", "tiles.preview.png"},
-                        synthesize("3"), synthesize("4")});
+  kill_at_every_moment({dir.path(),
+                        "tiles.exr",
+                        {"tiles.atlas.png", "tiles.seams.png", "tiles.preview.png"},
+                        synthesize("3"),
+                        synthesize("4")});
 }
 
 TEST_CASE("kill -9 during tile keeps the old file and the next run cleans up", "[kill][cli]") {
   const KillInputs inputs;
   ScratchDir dir("kill-tile");
   const std::string out = (dir / "tiled.exr").string();
-  kill_at_every_moment({dir.path(), "tiled.exr", {},
+  kill_at_every_moment({dir.path(),
+                        "tiled.exr",
+                        {},
                         {"tile", inputs.tiles.string(), "--size", "24x24", "--seed", "5", "--out", out},
                         {"tile", inputs.tiles.string(), "--size", "96x96", "--seed", "6", "--out", out}});
 }

@@ -57,10 +57,8 @@ TEST_CASE("submit_and_wait reuses one command buffer and keeps resident memory f
   CHECK(seen.size() == 1);
   INFO("resident memory " << before_mib << " MiB -> " << after_mib << " MiB");
   CHECK(before_mib > 0);
-  if (vkbtf::kResidentMemoryFollowsFrees)
-    CHECK(after_mib - before_mib < 2.0);
-  else
-    WARN("resident memory not checked: AddressSanitizer's quarantine keeps freed memory resident");
+  if (vkbtf::kResidentMemoryFollowsFrees) CHECK(after_mib - before_mib < 2.0);
+  else WARN("resident memory not checked: AddressSanitizer's quarantine keeps freed memory resident");
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
 

@@ -145,8 +145,7 @@ TEST_CASE("direction lookup: random directions match brute force in double and f
     const DirectionLookup lut(tri);
     const auto dirs = test_directions(tri, 100000, 20261213u);
     double worst_d = 0, worst_f = 0;
-    int wrong_triangle = 0, bad_weights = 0, exhausted = 0, wrong_clamp = 0, max_steps = 0,
-        max_steps_above = 0;
+    int wrong_triangle = 0, bad_weights = 0, exhausted = 0, wrong_clamp = 0, max_steps = 0, max_steps_above = 0;
     for (const auto& d : dirs) {
       const Brute b = brute_force(tri, lookup_point<double>(d));
       const auto r = lut.locate(d);
@@ -155,7 +154,8 @@ TEST_CASE("direction lookup: random directions match brute force in double and f
       worst_f = std::max(worst_f, weight_difference(rf, b.weights));
       max_steps = std::max({max_steps, r.walk_steps, rf.walk_steps});
       if (d.z >= 0) max_steps_above = std::max({max_steps_above, r.walk_steps, rf.walk_steps});
-      if (r.walk_steps >= DirectionLookup::kMaxWalkSteps || rf.walk_steps >= DirectionLookup::kMaxWalkSteps) ++exhausted;
+      if (r.walk_steps >= DirectionLookup::kMaxWalkSteps || rf.walk_steps >= DirectionLookup::kMaxWalkSteps)
+        ++exhausted;
       // The triangle must hold brute force's (clamped) point; near an edge or a vertex either
       // triangle that holds it within 1e-9 is right (the weights agree there).
       const auto wt = tri.weights(r.triangle, b.clamped);
@@ -169,7 +169,8 @@ TEST_CASE("direction lookup: random directions match brute force in double and f
       }
       if (std::fabs(sum - 1) > 1e-12 || std::fabs(sum_f - 1) > 1e-6) ++bad_weights;
     }
-    UNSCOPED_INFO("max walk steps " << max_steps << " (" << max_steps_above << " above the horizon)" << ", worst weight error double " << worst_d << ", float " << worst_f);
+    UNSCOPED_INFO("max walk steps " << max_steps << " (" << max_steps_above << " above the horizon)"
+                                    << ", worst weight error double " << worst_d << ", float " << worst_f);
     CHECK(wrong_triangle == 0);
     CHECK(bad_weights == 0);
     CHECK(exhausted == 0);

@@ -14,9 +14,7 @@ using render::DirectionTriangulation;
 
 namespace {
 
-double cross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
-  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-}
+double cross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
 
 // Convex hull by Andrew's monotone chain (strictly convex corners only), counter-clockwise.
 std::vector<glm::dvec2> convex_hull(std::vector<glm::dvec2> p) {
@@ -68,7 +66,8 @@ int check_triangulation(const DirectionSet& set) {
     area += 0.5 * a2;
     // Empty circumcircle: no other point strictly inside (in-circle determinant).
     for (std::size_t q = 0; q < n; ++q) {
-      if (static_cast<int32_t>(q) == v[0] || static_cast<int32_t>(q) == v[1] || static_cast<int32_t>(q) == v[2]) continue;
+      if (static_cast<int32_t>(q) == v[0] || static_cast<int32_t>(q) == v[1] || static_cast<int32_t>(q) == v[2])
+        continue;
       double m[3][3];
       for (int i = 0; i < 3; ++i) {
         const glm::dvec2 d = pts[v[i]] - pts[q];

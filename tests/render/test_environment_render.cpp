@@ -53,8 +53,8 @@ std::vector<EnvironmentLight> tangent_lights(const Image& map, int count) {
 
 Image reference_image(const gpu::Context& ctx, const MaterialGpu& material, const Direction& view, const Image& map) {
   const DirectionSetGpu& lights = material.light_directions();
-  return render_texture_space_sampled(
-      ctx, material, view, environment_light_weights(map, lights.set, *lights.lookup, LightBlend::Cosine));
+  return render_texture_space_sampled(ctx, material, view,
+                                      environment_light_weights(map, lights.set, *lights.lookup, LightBlend::Cosine));
 }
 
 const std::vector<Direction> kViews = {{0, 0}, {30, 60}, {60, 200}};
@@ -110,8 +110,8 @@ TEST_CASE("environment: a Lambertian BTF under a uniform environment gives albed
   // The brute force sums cos θ at texel centres: Σ Ω cos θ_centre / π, not exactly 1.
   double quadrature = 0;
   for (int r = 0; r < map.height / 2; ++r)
-    quadrature += texel_solid_angle(r, map.width, map.height) * map.width *
-                  std::cos(kPi * (r + 0.5) / map.height) / kPi;
+    quadrature +=
+        texel_solid_angle(r, map.width, map.height) * map.width * std::cos(kPi * (r + 0.5) / map.height) / kPi;
   CHECK(std::abs(quadrature - 1) < 2e-3);
   for (const Direction& view : kViews) {
     const Image fast = render_texture_space_lit(ctx, material, view, tangent_lights(map, 32));
@@ -185,7 +185,8 @@ TEST_CASE("environment: fast path and brute force agree, a zenith cap and a 45 d
   }
 }
 
-TEST_CASE("environment: on a mesh one bright texel equals the matching directional light", "[render][gpu][environment]") {
+TEST_CASE("environment: on a mesh one bright texel equals the matching directional light",
+          "[render][gpu][environment]") {
   gpu::Context& ctx = test::gpu_context();
   test::ScratchDir dir("environment_mesh");
   const MaterialGpu material = generated_material(ctx, dir / "m.exr", test13(), 4);
@@ -213,7 +214,8 @@ TEST_CASE("environment: on a mesh a Lambertian sphere under a uniform environmen
   SceneParams scene = sphere_scene();
   scene.background = {0.0f, 0.0f, 0.0f, 0.0f};
   const float radiance = 2.0f;
-  const Image lit = render_mesh_image_lit(ctx, material, sphere, scene, environment_lights(Image(64, 32, radiance), {}));
+  const Image lit =
+      render_mesh_image_lit(ctx, material, sphere, scene, environment_lights(Image(64, 32, radiance), {}));
   // Every point sees a whole hemisphere of radiance L: exactly albedo × L. The light set's regions
   // that a point's horizon cuts are taken whole or not at all: the fast path's error on a mesh.
   double sum = 0, worst = 0;

@@ -29,22 +29,25 @@ GltfBuilder test_scene() {
   const int quad_nrm = g.vec3({0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0});
   const int quad_uv = g.vec2({0, 0, 1, 0, 1, 1, 0, 1});
   const int quad_idx = g.add(std::vector<uint16_t>{0, 3, 2, 0, 2, 1}, 5123, "SCALAR", 6);
-  g.doc["meshes"].push_back({{"name", "quad"}, {"primitives", {{{"attributes", {{"POSITION", quad_pos}, {"NORMAL", quad_nrm},
-                                                                               {"TEXCOORD_0", quad_uv}}},
-                                                               {"indices", quad_idx}}}}});
+  g.doc["meshes"].push_back({{"name", "quad"},
+                             {"primitives",
+                              {{{"attributes", {{"POSITION", quad_pos}, {"NORMAL", quad_nrm}, {"TEXCOORD_0", quad_uv}}},
+                                {"indices", quad_idx}}}}});
   const int tri_pos = g.vec3({0, 0, 0, 0, 0, 1, 1, 0, 0});
   const int tri_uv = g.vec2({0, 0, 0, 1, 1, 0});
   const int tri_tan = g.vec4({1, 0, 0, -1, 1, 0, 0, -1, 1, 0, 0, -1});  // exporter says w = −1
   const int tri_idx = g.add(std::vector<uint8_t>{0, 1, 2}, 5121, "SCALAR", 3);
-  g.doc["meshes"].push_back({{"name", "tri"}, {"primitives", {{{"attributes", {{"POSITION", tri_pos}, {"TEXCOORD_0", tri_uv},
-                                                                              {"TANGENT", tri_tan}}},
-                                                              {"indices", tri_idx}}}}});
+  g.doc["meshes"].push_back({{"name", "tri"},
+                             {"primitives",
+                              {{{"attributes", {{"POSITION", tri_pos}, {"TEXCOORD_0", tri_uv}, {"TANGENT", tri_tan}}},
+                                {"indices", tri_idx}}}}});
   const int p2 = g.vec3({0, 0, 0, 0, 0, 1, 1, 0, 0});
   const int uv2 = g.vec2({0.5f, 0.5f, 0.5f, 1, 1, 0.5f});
   const int n2 = g.vec3({0, 1, 0, 0, 1, 0, 0, 1, 0});
   const int idx2 = g.add(std::vector<uint32_t>{0, 1, 2}, 5125, "SCALAR", 3);
   json attrs = {{"POSITION", p2}, {"NORMAL", n2}, {"TEXCOORD_0", uv2}};
-  g.doc["meshes"].push_back({{"name", "pair"}, {"primitives", {{{"attributes", attrs}, {"indices", idx2}}, {{"attributes", attrs}}}}});
+  g.doc["meshes"].push_back(
+      {{"name", "pair"}, {"primitives", {{{"attributes", attrs}, {"indices", idx2}}, {{"attributes", attrs}}}}});
   const double s = std::sqrt(0.5);
   g.doc["nodes"] = json::array({
       {{"mesh", 0}, {"translation", {1, 2, 3}}},
@@ -74,9 +77,9 @@ void check_scene(const Mesh& m) {
   // Mesh 1: scaled by 2, then rotated 90° about +Y: local (1, 0, 0) → (0, 0, −2).
   CHECK(m.positions[6].x == Approx(0).margin(1e-6));
   CHECK(m.positions[6].z == Approx(-2));
-  CHECK(m.normals[4].y == Approx(1).margin(1e-6));  // computed from the faces
+  CHECK(m.normals[4].y == Approx(1).margin(1e-6));    // computed from the faces
   CHECK(m.tangents[4].z == Approx(-1).margin(1e-6));  // the file's tangent, rotated
-  CHECK(m.tangents[4].w == 1.0f);  // re-derived from the UVs: u = x, v = z is not mirrored
+  CHECK(m.tangents[4].w == 1.0f);                     // re-derived from the UVs: u = x, v = z is not mirrored
   CHECK(std::vector<uint32_t>(m.indices.begin() + 6, m.indices.begin() + 9) == std::vector<uint32_t>{4, 5, 6});
   // Mesh 2, two primitives (u32 indices, then none), translated by the matrix.
   CHECK(m.positions[9].x == Approx(6));
@@ -108,8 +111,9 @@ TEST_CASE("glTF: bad files give clear errors naming the file", "[render]") {
     g.doc["meshes"][0]["primitives"][0]["attributes"].erase("TEXCOORD_0");
     const auto p = dir / "nouv.gltf";
     write_text(p, g.gltf_text());
-    CHECK_THROWS_WITH(load_gltf_mesh(p, {MeshMapping::Uv}),
-                      p.string() + ": meshes[0].primitives[0]: mesh has no TEXCOORD_0 (UVs), which BTF rendering needs");
+    CHECK_THROWS_WITH(
+        load_gltf_mesh(p, {MeshMapping::Uv}),
+        p.string() + ": meshes[0].primitives[0]: mesh has no TEXCOORD_0 (UVs), which BTF rendering needs");
     CHECK(load_gltf_mesh(p).triangle_count() == 5);  // box-mapped by default
   }
   {  // truncated .glb
@@ -145,8 +149,10 @@ TEST_CASE("glTF: bad files give clear errors naming the file", "[render]") {
     const auto p = dir / "junk.gltf";
     write_text(p, "{ this is not json");
     CHECK_THROWS_WITH(load_gltf_mesh(p), Catch::StartsWith(p.string() + ": not a valid glTF 2.0 JSON"));
-    CHECK_THROWS_WITH(load_gltf_mesh(dir / "missing.glb"), Catch::Contains("missing.glb") && Catch::Contains("cannot open"));
-    CHECK_THROWS_WITH(load_mesh((dir / "mesh.obj").string()), Catch::Contains("mesh.obj") && Catch::Contains("unsupported"));
+    CHECK_THROWS_WITH(load_gltf_mesh(dir / "missing.glb"),
+                      Catch::Contains("missing.glb") && Catch::Contains("cannot open"));
+    CHECK_THROWS_WITH(load_mesh((dir / "mesh.obj").string()),
+                      Catch::Contains("mesh.obj") && Catch::Contains("unsupported"));
     GltfBuilder g = test_scene();
     g.doc["nodes"][2]["children"] = {1};
     const auto c = dir / "cycle.gltf";

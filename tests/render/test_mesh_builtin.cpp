@@ -20,7 +20,8 @@ namespace {
 double signed_volume(const Mesh& m) {
   double v = 0;
   for (std::size_t t = 0; t < m.indices.size(); t += 3) {
-    const glm::dvec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+    const glm::dvec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+                     c = m.positions[m.indices[t + 2]];
     v += glm::dot(a, glm::cross(b, c)) / 6.0;
   }
   return v;
@@ -76,7 +77,8 @@ TEST_CASE("built-in meshes: valid, unit normals, UVs in range, orthonormal frame
       if (m.tangents[i].w != 1.0f) ++mirrored;
     }
     for (std::size_t t = 0; t < m.indices.size(); t += 3) {
-      const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+      const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+                      c = m.positions[m.indices[t + 2]];
       const glm::vec3 fn = glm::cross(b - a, c - a);
       const glm::vec3 vn = m.normals[m.indices[t]] + m.normals[m.indices[t + 1]] + m.normals[m.indices[t + 2]];
       if (glm::dot(fn, vn) <= 0) ++back_faces;

@@ -137,10 +137,10 @@ TEST_CASE("cli render: without --uv-scale the file's texel size sets the scale",
   CHECK(r.out.find(expected) != std::string::npos);
 
   // Unknown texel size: the scale is 1, the same image as --uv-scale 1.
-  const auto a = test::run_cli({"render", "--material", generated.string(), "--mesh", "builtin:plane", "--size", "16x16",
-                                "--out", (dir / "a.exr").string()});
-  const auto b = test::run_cli({"render", "--material", generated.string(), "--mesh", "builtin:plane", "--size", "16x16",
-                                "--uv-scale", "1", "--out", (dir / "b.exr").string()});
+  const auto a = test::run_cli({"render", "--material", generated.string(), "--mesh", "builtin:plane", "--size",
+                                "16x16", "--out", (dir / "a.exr").string()});
+  const auto b = test::run_cli({"render", "--material", generated.string(), "--mesh", "builtin:plane", "--size",
+                                "16x16", "--uv-scale", "1", "--out", (dir / "b.exr").string()});
   REQUIRE(a.exit_code == 0);
   REQUIRE(b.exit_code == 0);
   CHECK(a.out.find("uv scale") == std::string::npos);

@@ -98,8 +98,8 @@ TEST_CASE("render deferred: the same image as the forward pass", "[render][gpu]"
   }
   SECTION("the resolve specialised for C = 1, 2, 4, 7, 8 (every short last group) equals the generic forward pass") {
     for (int C : {1, 2, 4, 7, 8}) {
-      const CompressedBtf f(
-          test::make_compressed_material(dir / ("c" + std::to_string(C) + ".exr"), "pebbles", 16, test13(), C, Storage::Half));
+      const CompressedBtf f(test::make_compressed_material(dir / ("c" + std::to_string(C) + ".exr"), "pebbles", 16,
+                                                           test13(), C, Storage::Half));
       const MaterialGpu m = MaterialGpu::from_compressed(ctx, f);
       SceneParams s;
       s.width = s.height = 40;
@@ -134,7 +134,8 @@ TEST_CASE("render deferred: several draws in one frame, each shaded with its own
   test::ScratchDir dir("render_deferred_draws");
   const CompressedBtf leather_file(
       test::make_compressed_material(dir / "a.exr", "leather", 32, test13(), 3, Storage::Half));
-  const CompressedBtf weave_file(test::make_compressed_material(dir / "b.exr", "weave", 32, test13(), 5, Storage::Half));
+  const CompressedBtf weave_file(
+      test::make_compressed_material(dir / "b.exr", "weave", 32, test13(), 5, Storage::Half));
   const MaterialGpu leather = MaterialGpu::from_compressed(ctx, leather_file);
   const MaterialGpu weave = MaterialGpu::from_compressed(ctx, weave_file);  // C = 5: a second resolve pipeline
   const MeshGpu plane = upload_mesh(ctx, make_builtin_mesh("plane"));
@@ -199,7 +200,8 @@ TEST_CASE("render deferred: several draws in one frame, each shaded with its own
       deferred.end_geometry(cmd);
       target.color().transition(cmd, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                                 VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
-                                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+                                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
       deferred.resolve(cmd, target.color().view(), &background);
     });
     const std::vector<float> got = gpu::decode_rgba(kColor, target.readback_color(ctx));

@@ -49,7 +49,8 @@ Analytic analytic_image(const SceneParams& scene, Intersect intersect, Radiance 
       if (!intersect(from, glm::normalize(to - from), p, n)) continue;
       a.hit[std::size_t(y) * scene.width + x] = true;
       const glm::dvec3 value = radiance(p, n);
-      for (int c = 0; c < 3; ++c) a.image.at(static_cast<int>(x), static_cast<int>(y))[c] = static_cast<float>(value[c]);
+      for (int c = 0; c < 3; ++c)
+        a.image.at(static_cast<int>(x), static_cast<int>(y))[c] = static_cast<float>(value[c]);
     }
   return a;
 }
@@ -117,9 +118,8 @@ TEST_CASE("light blend: a Lambertian plane is exact at every light angle under t
       scene.lights = {Light{LightType::Directional, direction_from_azimuth_elevation(azimuth, 90 - theta),
                             glm::vec3(float(irradiance))}};
       const glm::dvec3 l = glm::dvec3(direction_from_azimuth_elevation(azimuth, 90 - theta));
-      const Analytic want = analytic_image(scene, intersect, [&](glm::dvec3, glm::dvec3 n) {
-        return lambert(n, glm::normalize(l), irradiance);
-      });
+      const Analytic want = analytic_image(
+          scene, intersect, [&](glm::dvec3, glm::dvec3 n) { return lambert(n, glm::normalize(l), irradiance); });
       const Comparison cosine = compare(render_mesh_image(ctx, material, plane, scene), want);
       scene.light_blend = LightBlend::Paper;
       const Comparison paper = compare(render_mesh_image(ctx, material, plane, scene), want);
@@ -155,9 +155,8 @@ TEST_CASE("light blend: a Lambertian sphere follows the cosine down to the termi
     const double irradiance = 1.5;
     const glm::dvec3 l = glm::dvec3(direction_from_azimuth_elevation(120, 15));
     scene.lights = {Light{LightType::Directional, glm::vec3(l), glm::vec3(float(irradiance))}};
-    const Analytic want = analytic_image(scene, intersect, [&](glm::dvec3, glm::dvec3 n) {
-      return lambert(n, l, irradiance);
-    });
+    const Analytic want =
+        analytic_image(scene, intersect, [&](glm::dvec3, glm::dvec3 n) { return lambert(n, l, irradiance); });
     const Image got = render_mesh_image(ctx, material, sphere, scene);
     const Comparison cosine = compare(got, want);
     INFO("cosine blend: mean ratio " << cosine.mean_ratio << ", PSNR " << cosine.psnr << " dB over " << cosine.pixels);
@@ -172,7 +171,7 @@ TEST_CASE("light blend: a Lambertian sphere follows the cosine down to the termi
       for (int x = 0; x < got.width; ++x) {
         if (!want.hit[std::size_t(y) * got.width + x] || got.at(x, y)[0] < 0) continue;
         const double cos_l = want.image.at(x, y)[0] / full;  // n·l of the analytic sphere
-        if (cos_l <= 0 || cos_l > 0.26) continue;           // beyond the outermost ring (75°)
+        if (cos_l <= 0 || cos_l > 0.26) continue;            // beyond the outermost ring (75°)
         ++near_terminator;
         INFO("pixel " << x << ", " << y << ": n·l " << cos_l << " got " << got.at(x, y)[0] / full);
         REQUIRE(std::abs(got.at(x, y)[0] / full - cos_l) <= 0.01);

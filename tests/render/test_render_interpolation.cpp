@@ -50,15 +50,15 @@ TEST_CASE("render interpolation: between samples the render beats nearest-sample
   test::ScratchDir dir("render_interp");
   const int size = 32;
   const MaterialParams params{"leather", 3, size};
-  const auto path = test::make_compressed_material(dir / "m.exr", params.name, size, test13(), 12, Storage::Float,
-                                                   params.seed);
+  const auto path =
+      test::make_compressed_material(dir / "m.exr", params.name, size, test13(), 12, Storage::Float, params.seed);
   CompressedBtf file(path);
   const MaterialGpu material = MaterialGpu::from_compressed(ctx, file);
   const ProceduralMaterial exact(params);
   // Held-out pairs: elevations between the rings (θ = 0, 30, 60) and azimuths between samples.
   const std::vector<std::pair<Direction, Direction>> pairs = {
-      {{15, 20}, {45, 100}}, {{20, 200}, {40, 290}}, {{45, 75}, {15, 10}},  {{40, 140}, {50, 230}},
-      {{10, 300}, {35, 170}}, {{50, 15}, {20, 45}},  {{25, 250}, {55, 330}}, {{35, 330}, {25, 130}}};
+      {{15, 20}, {45, 100}},  {{20, 200}, {40, 290}}, {{45, 75}, {15, 10}},   {{40, 140}, {50, 230}},
+      {{10, 300}, {35, 170}}, {{50, 15}, {20, 45}},   {{25, 250}, {55, 330}}, {{35, 330}, {25, 130}}};
   ErrorSum rendered, nearest_sample;
   for (const auto& [view, light] : pairs) {
     const Image truth = exact.evaluate(view, light);
@@ -67,7 +67,8 @@ TEST_CASE("render interpolation: between samples the render beats nearest-sample
   }
   const double psnr_render = rendered.psnr(), psnr_nearest = nearest_sample.psnr();
   WARN("interpolation over " << pairs.size() << " held-out pairs (leather 32², test13, C = 12, float): render "
-                             << psnr_render << " dB, nearest sample " << psnr_nearest << " dB (linear, peak = max of the exact images)");
+                             << psnr_render << " dB, nearest sample " << psnr_nearest
+                             << " dB (linear, peak = max of the exact images)");
   CHECK(psnr_render > psnr_nearest + 1.0);
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }

@@ -161,8 +161,9 @@ TEST_CASE("render layer split: ubo151 at C = 24 and bonn81 at C = 48 and 80 rend
   };
   for (const Case& c : {Case{"ubo151", ubo151(), 24}, Case{"bonn81", bonn81(), 48}, Case{"bonn81", bonn81(), 80}}) {
     INFO(c.name << " C = " << c.components);
-    const auto path = test::make_compressed_material(dir / (std::string(c.name) + "_" + std::to_string(c.components) + ".exr"), "knit", 8, c.dirs,
-                                                     c.components, Storage::Half);
+    const auto path =
+        test::make_compressed_material(dir / (std::string(c.name) + "_" + std::to_string(c.components) + ".exr"),
+                                       "knit", 8, c.dirs, c.components, Storage::Half);
     CompressedBtf file(path);
     const MaterialGpu material = MaterialGpu::from_compressed(ctx, file);
     const std::size_t V = c.dirs.size();

@@ -39,9 +39,11 @@ TEST_CASE("render lights: sums, horizon, point-light falloff", "[render][gpu]") 
   Light doubled = a;
   doubled.radiance = glm::vec3(2.0f);
   const Image i2 = render({doubled});
-  for (std::size_t i = 0; i < i2.rgb.size(); ++i) REQUIRE(std::abs(i2.rgb[i] - 2.0f * ia.rgb[i]) <= 1e-6f + 1e-6f * ia.rgb[i]);
+  for (std::size_t i = 0; i < i2.rgb.size(); ++i)
+    REQUIRE(std::abs(i2.rgb[i] - 2.0f * ia.rgb[i]) <= 1e-6f + 1e-6f * ia.rgb[i]);
 
-  const Image below = render({Light{LightType::Directional, direction_from_azimuth_elevation(30, -10), glm::vec3(1.0f)}});
+  const Image below =
+      render({Light{LightType::Directional, direction_from_azimuth_elevation(30, -10), glm::vec3(1.0f)}});
   for (float v : below.rgb) REQUIRE(v == 0.0f);
 
   // Straight down view of the plane's centre: the point light at height 200 above it against a
@@ -49,14 +51,16 @@ TEST_CASE("render lights: sums, horizon, point-light falloff", "[render][gpu]") 
   // the same texel with the same view direction in both.
   scene.camera = {0.0, 90.0, 3.0, 40.0, true, 1.0};
   const Image point = render({Light{LightType::Point, glm::vec3(0.0f, 200.0f, 0.0f), glm::vec3(1.0f)}});
-  const Image up = render({Light{LightType::Directional, direction_from_azimuth_elevation(0, 90), glm::vec3(1.0f / 40000.0f)}});
+  const Image up =
+      render({Light{LightType::Directional, direction_from_azimuth_elevation(0, 90), glm::vec3(1.0f / 40000.0f)}});
   for (int y = 15; y <= 16; ++y)
     for (int x = 15; x <= 16; ++x)
       for (int c = 0; c < 3; ++c) {
         // The pixel centres lie 0.03 from the plane's centre: the light's direction there is
         // within 0.01° of straight up (the barycentric weights move by < 1e-3 from the sample).
         const float want = up.at(x, y)[c];
-        INFO("pixel " << x << ", " << y << " channel " << c << ": point " << point.at(x, y)[c] << " directional " << want);
+        INFO("pixel " << x << ", " << y << " channel " << c << ": point " << point.at(x, y)[c] << " directional "
+                      << want);
         CHECK(std::abs(point.at(x, y)[c] - want) <= 0.01f * want + 1e-10f);
       }
   CHECK(test::mean_value(up) > 1e-7);  // lit (the material is about 0.2 at intensity 1)

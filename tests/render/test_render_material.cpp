@@ -25,8 +25,8 @@ using namespace vkbtf;
 using namespace vkbtf::render;
 
 TEST_CASE("render material: layers per view and sizes", "[render]") {
-  CHECK(layers_per_view(1) == 2);   // 6 scalars
-  CHECK(layers_per_view(5) == 5);   // 18 scalars: 5 layers instead of 6
+  CHECK(layers_per_view(1) == 2);  // 6 scalars
+  CHECK(layers_per_view(5) == 5);  // 18 scalars: 5 layers instead of 6
   CHECK(layers_per_view(16) == 13);
   CHECK(weight_texels_per_pair(3) == 1);  // mean + 3 weights, 8 halves a texel
   CHECK(weight_texels_per_pair(7) == 1);
@@ -88,11 +88,13 @@ TEST_CASE("render material: uploaded layers hold mean and eigen-textures packed,
   // Scalar s of the view is layer s / 4, channel s % 4 (mean RGB, e1 RGB, ...): exact in half.
   gpu::Image2D& layers = const_cast<gpu::Image2D&>(material.layers());
   for (std::uint32_t layer = 0; layer < 5; ++layer) {
-    const auto texels = gpu::decode_rgba(VK_FORMAT_R16G16B16A16_SFLOAT, gpu::readback_image(ctx, layers, 7 * 5 + layer, 0));
+    const auto texels =
+        gpu::decode_rgba(VK_FORMAT_R16G16B16A16_SFLOAT, gpu::readback_image(ctx, layers, 7 * 5 + layer, 0));
     for (std::uint32_t c = 0; c < 4; ++c) {
       const std::uint32_t s = 4 * layer + c;
       for (std::size_t t = 0; t < 256; t += 37) {
-        const float expected = s >= 18 ? 0.0f : (s < 3 ? basis.mean.rgb[t * 3 + s] : basis.eigen[s / 3 - 1].rgb[t * 3 + s % 3]);
+        const float expected =
+            s >= 18 ? 0.0f : (s < 3 ? basis.mean.rgb[t * 3 + s] : basis.eigen[s / 3 - 1].rgb[t * 3 + s % 3]);
         INFO("layer " << layer << " channel " << c << " texel " << t);
         REQUIRE(texels[t * 4 + c] == expected);
       }

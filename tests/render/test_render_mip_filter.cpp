@@ -33,8 +33,9 @@ double mean_abs_difference(const Image& a, const Image& b) {
 
 }  // namespace
 
-TEST_CASE("render mip filter: the nearest level equals trilinear when magnified and differs only a little when minified",
-          "[render][gpu]") {
+TEST_CASE(
+    "render mip filter: the nearest level equals trilinear when magnified and differs only a little when minified",
+    "[render][gpu]") {
   gpu::Context& ctx = test::gpu_context();
   test::ScratchDir dir("render_mip");
   const auto path = test::make_compressed_material(dir / "m.exr", "leather", 32, test13(), 3, Storage::Half);

@@ -44,7 +44,8 @@ TEST_CASE("render pipeline cache: save, reload and render identically", "[render
   fresh.save(cache_file);  // over an existing file
   CHECK(test::read_bytes(cache_file).size() == saved.size());
   std::size_t entries = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir.path())) entries += e.path().filename() == "pipelines.bin";
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    entries += e.path().filename() == "pipelines.bin";
   CHECK(entries == 1);
 
   const gpu::PipelineCache reloaded = gpu::PipelineCache::load(ctx, cache_file);

@@ -98,16 +98,18 @@ TEST_CASE("render reference images: sphere, grazing light, minified plane, rotat
       {"sphere_two_lights", "builtin:sphere",
        scene(96, 96, {30, 35, 3.2, 40, false, 1},
              {directional(40, 50), Light{LightType::Point, glm::vec3(-2, 1.5f, 2), glm::vec3(4.0f)}}, 2, 0)},
-      {"plane_grazing_light", "builtin:plane", scene(96, 96, {-90, 45, 3.5, 40, false, 1}, {directional(0, 8, 3)}, 2, 0)},
+      {"plane_grazing_light", "builtin:plane",
+       scene(96, 96, {-90, 45, 3.5, 40, false, 1}, {directional(0, 8, 3)}, 2, 0)},
       {"plane_minified_far", "builtin:plane", scene(64, 64, {-90, 30, 6, 40, false, 1}, {directional(30, 60)}, 16, 0)},
-      {"torus_rotated_uv", "builtin:torus:60", scene(128, 96, {20, 40, 3.2, 40, false, 1},
-                                                      {directional(60, 45), directional(200, 30, 0.5f)}, 1, 30)},
+      {"torus_rotated_uv", "builtin:torus:60",
+       scene(128, 96, {20, 40, 3.2, 40, false, 1}, {directional(60, 45), directional(200, 30, 0.5f)}, 1, 30)},
       {"torus_tile_set", "builtin:torus:60", scene(128, 96, {20, 40, 3.2, 40, false, 1}, {directional(60, 45)}, 2, 0),
        true},
       {"sphere_sky", "builtin:sphere", scene(96, 96, {30, 35, 3.2, 40, false, 1}, {}, 2, 0), false,
        environment_lights(generate_sky(128), EnvironmentLightOptions{32, 0.3, 0.0, false})},
   };
-  const bool update = std::getenv("VKBTF_UPDATE_REFERENCES") && std::string(std::getenv("VKBTF_UPDATE_REFERENCES")) == "1";
+  const bool update =
+      std::getenv("VKBTF_UPDATE_REFERENCES") && std::string(std::getenv("VKBTF_UPDATE_REFERENCES")) == "1";
   const fs::path refs = fs::path(VKBTF_FIXTURES_DIR) / "render";
   const fs::path out = fs::current_path() / "render-reference-output";
   for (const Scene& s : scenes) {

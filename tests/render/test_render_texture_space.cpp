@@ -30,7 +30,8 @@ TEST_CASE("render texture space: sampled directions reproduce the decompressed i
   const auto& views = file.info().views;
   const auto& lights = file.info().lights;
   double worst_ratio = 0;
-  for (const auto& [v, l] : std::vector<std::pair<std::size_t, std::size_t>>{{0, 0}, {0, 7}, {3, 12}, {8, 2}, {12, 9}, {5, 5}}) {
+  for (const auto& [v, l] :
+       std::vector<std::pair<std::size_t, std::size_t>>{{0, 0}, {0, 7}, {3, 12}, {8, 2}, {12, 9}, {5, 5}}) {
     const Image got = render_texture_space_image(ctx, material, views[v], lights[l]);
     const Image want = file.reconstruct(v, l);
     const Image mag = stored_magnitude(file, v, l);
@@ -69,7 +70,8 @@ TEST_CASE("render mesh: an orthographic top view of a flat quad renders the deco
     // View 0 of test13 is straight down (θ = 0).
     REQUIRE(file.info().views[0].theta_deg == 0.0);
     scene.lights = {Light{LightType::Directional,
-                          direction_from_azimuth_elevation(lights[l].phi_deg, 90.0 - lights[l].theta_deg), glm::vec3(1.0f)}};
+                          direction_from_azimuth_elevation(lights[l].phi_deg, 90.0 - lights[l].theta_deg),
+                          glm::vec3(1.0f)}};
     const Image got = render_mesh_image(ctx, material, plane, scene);
     const Image want = file.reconstruct(0, l);
     const double mean = test::mean_value(want);
@@ -80,8 +82,8 @@ TEST_CASE("render mesh: an orthographic top view of a flat quad renders the deco
     for (std::size_t i = 0; i < want.rgb.size(); ++i) {
       const double d = std::abs(double(got.rgb[i]) - double(want.rgb[i]));
       worst = std::max(worst, d / mean);
-      INFO("light " << l << " value " << i << " (pixel " << i / 3 % 32 << ", " << i / 96 << "): " << got.rgb[i] << " vs "
-                    << want.rgb[i]);
+      INFO("light " << l << " value " << i << " (pixel " << i / 3 % 32 << ", " << i / 96 << "): " << got.rgb[i]
+                    << " vs " << want.rgb[i]);
       REQUIRE(d <= 5e-3 * mean + kHalfUnit * mag.rgb[i]);
     }
   }
@@ -101,8 +103,8 @@ TEST_CASE("render texture space: between samples the render equals the CPU blend
   const DirectionLookup& views = *material.view_directions().lookup;
   const DirectionLookup& lights = *material.light_directions().lookup;
   const std::vector<std::pair<Direction, Direction>> pairs = {
-      {{0.09, 90}, {0.0, 0}},   {{0.0, 0}, {0.09, 90}},   {{0.09, 270}, {0.05, 180}}, {{12, 33}, {47, 201}},
-      {{29.9, 0}, {30.1, 60}},  {{44, 359}, {59, 118}},   {{65, 10}, {80, 200}},      {{1, 45}, {89, 300}}};
+      {{0.09, 90}, {0.0, 0}},  {{0.0, 0}, {0.09, 90}}, {{0.09, 270}, {0.05, 180}}, {{12, 33}, {47, 201}},
+      {{29.9, 0}, {30.1, 60}}, {{44, 359}, {59, 118}}, {{65, 10}, {80, 200}},      {{1, 45}, {89, 300}}};
   for (const auto& [v, l] : pairs) {
     const auto wv = views.locate(glm::dvec3(local_direction(v)));
     const auto wl = lights.locate(glm::dvec3(local_direction(l)));
@@ -111,9 +113,9 @@ TEST_CASE("render texture space: between samples the render equals the CPU blend
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         const auto vi = static_cast<std::size_t>(wv.vertex[i]), lj = static_cast<std::size_t>(wl.vertex[j]);
-        const double w = wv.weight[i] * wl.weight[j] *
-                         (blend == LightBlend::Cosine ? cos_light / light_blend_cosine(material.light_directions().set[lj])
-                                                      : 1.0);
+        const double w =
+            wv.weight[i] * wl.weight[j] *
+            (blend == LightBlend::Cosine ? cos_light / light_blend_cosine(material.light_directions().set[lj]) : 1.0);
         if (w == 0) continue;
         const Image img = file.reconstruct(vi, lj);
         const Image m = stored_magnitude(file, vi, lj);

@@ -119,4 +119,3 @@ TEST_CASE("render tile set: a tile-set file uploads and tiles with its own seed"
   check_tiling(ctx, material, kSeed);
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
-

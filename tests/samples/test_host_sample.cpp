@@ -23,12 +23,14 @@ bool near_colour(const float* p, float r, float g, float b) {
 
 }  // namespace
 
-TEST_CASE("host sample: own ground and a BTF object in one pass, validation clean, cached pipelines", "[samples][gpu]") {
+TEST_CASE("host sample: own ground and a BTF object in one pass, validation clean, cached pipelines",
+          "[samples][gpu]") {
   test::ScratchDir dir("host_sample");
   const auto material = test::make_compressed_material(dir / "m.exr", "pebbles", 16, test13(), 3, Storage::Half);
   const std::filesystem::path out = dir / "host.png", cache = dir / "pipelines.bin";
-  const test::CliResult r = test::run_program(VKBTF_HOST_SAMPLE_PATH, {"--material", material.string(), "--out",
-                                                                      out.string(), "--pipeline-cache", cache.string()});
+  const test::CliResult r =
+      test::run_program(VKBTF_HOST_SAMPLE_PATH,
+                        {"--material", material.string(), "--out", out.string(), "--pipeline-cache", cache.string()});
   INFO("stdout:\n" << r.out << "\nstderr:\n" << r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("validation messages: 0") != std::string::npos);
@@ -57,8 +59,9 @@ TEST_CASE("host sample: own ground and a BTF object in one pass, validation clea
   CHECK(r.out.find("no saved pipeline cache yet") != std::string::npos);
 
   const std::filesystem::path again = dir / "host_again.png";
-  const test::CliResult r2 = test::run_program(VKBTF_HOST_SAMPLE_PATH, {"--material", material.string(), "--out",
-                                                                       again.string(), "--pipeline-cache", cache.string()});
+  const test::CliResult r2 =
+      test::run_program(VKBTF_HOST_SAMPLE_PATH,
+                        {"--material", material.string(), "--out", again.string(), "--pipeline-cache", cache.string()});
   INFO("second run stdout:\n" << r2.out << "\nstderr:\n" << r2.err);
   REQUIRE(r2.exit_code == 0);
   CHECK(r2.out.find("pipeline cache loaded") != std::string::npos);

@@ -39,7 +39,8 @@ bool xvfb_required() {
 
 TEST_CASE("viewer: frames under Xvfb with two materials and meshes, screenshot and clean validation", "[viewer][gpu]") {
   if (!on_path("xvfb-run")) {
-    if (xvfb_required()) FAIL("xvfb-run is not installed (Debian package xvfb) and VKBTF_REQUIRE_XVFB=1 requires the viewer test");
+    if (xvfb_required())
+      FAIL("xvfb-run is not installed (Debian package xvfb) and VKBTF_REQUIRE_XVFB=1 requires the viewer test");
     WARN("skipped: xvfb-run is not installed (Debian package xvfb)");
     return;
   }
@@ -47,11 +48,30 @@ TEST_CASE("viewer: frames under Xvfb with two materials and meshes, screenshot a
   const auto a = test::make_compressed_material(dir / "leather.exr", "leather", 16, test13(), 3, Storage::Half);
   const auto b = test::make_compressed_material(dir / "weave.exr", "weave", 16, test13(), 3, Storage::Half);
   const std::filesystem::path shot = dir / "shot.png";
-  const test::CliResult r =
-      test::run_program("xvfb-run", {"-a", "-s", "-screen 0 640x480x24", VKBTF_VIEWER_PATH, "--material", a.string(),
-                                     "--material", b.string(), "--mesh", "builtin:sphere", "--mesh", "builtin:torus",
-                                     "--width", "280", "--height", "200", "--frames", "6", "--cycle", "2",
-                                     "--resize-to", "320x240", "--screenshot", shot.string()});
+  const test::CliResult r = test::run_program("xvfb-run", {"-a",
+                                                           "-s",
+                                                           "-screen 0 640x480x24",
+                                                           VKBTF_VIEWER_PATH,
+                                                           "--material",
+                                                           a.string(),
+                                                           "--material",
+                                                           b.string(),
+                                                           "--mesh",
+                                                           "builtin:sphere",
+                                                           "--mesh",
+                                                           "builtin:torus",
+                                                           "--width",
+                                                           "280",
+                                                           "--height",
+                                                           "200",
+                                                           "--frames",
+                                                           "6",
+                                                           "--cycle",
+                                                           "2",
+                                                           "--resize-to",
+                                                           "320x240",
+                                                           "--screenshot",
+                                                           shot.string()});
   INFO("stdout:\n" << r.out << "\nstderr:\n" << r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.err.find("vkbtf: vulkan") == std::string::npos);
@@ -61,7 +81,9 @@ TEST_CASE("viewer: frames under Xvfb with two materials and meshes, screenshot a
   const Image image = read_image_file(shot);
   REQUIRE(image.width == 320);
   REQUIRE(image.height == 240);
-  auto pixel = [&](int x, int y, int c) { return image.rgb[(std::size_t(y) * 320 + std::size_t(x)) * 3 + std::size_t(c)]; };
+  auto pixel = [&](int x, int y, int c) {
+    return image.rgb[(std::size_t(y) * 320 + std::size_t(x)) * 3 + std::size_t(c)];
+  };
   // The centre: the object (frames 4 and 5 show the first material on the sphere again), not the clear colour.
   int lit = 0, total = 0;
   for (int y = 105; y < 135; ++y)
@@ -83,11 +105,13 @@ TEST_CASE("viewer: without xvfb-run the viewer test is skipped, or fails when VK
   // (the compact reporter: one line per message, unwrapped).
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
   const std::string only = "viewer: frames under Xvfb*";  // the test above (a comma would split the filter)
-  const test::CliResult skipped = test::run_program("env", {"-u", "VKBTF_REQUIRE_XVFB", "PATH=/nonexistent", self, only, "-r", "compact"});
+  const test::CliResult skipped =
+      test::run_program("env", {"-u", "VKBTF_REQUIRE_XVFB", "PATH=/nonexistent", self, only, "-r", "compact"});
   INFO("skipped:\n" << skipped.out << skipped.err);
   CHECK(skipped.exit_code == 0);
   CHECK(skipped.out.find("skipped: xvfb-run is not installed") != std::string::npos);
-  const test::CliResult required = test::run_program("env", {"VKBTF_REQUIRE_XVFB=1", "PATH=/nonexistent", self, only, "-r", "compact"});
+  const test::CliResult required =
+      test::run_program("env", {"VKBTF_REQUIRE_XVFB=1", "PATH=/nonexistent", self, only, "-r", "compact"});
   INFO("required:\n" << required.out << required.err);
   CHECK(required.signal == 0);
   CHECK(required.exit_code != 0);
@@ -100,7 +124,8 @@ TEST_CASE("viewer: usage errors exit 2 before any window or device, --help exits
   CHECK(unknown.exit_code == kExitUsage);
   const test::CliResult bad_value = test::run_program(VKBTF_VIEWER_PATH, {"--shading", "sideways"});
   CHECK(bad_value.exit_code == kExitUsage);
-  const test::CliResult bad_resize = test::run_program(VKBTF_VIEWER_PATH, {"--material", VKBTF_VIEWER_PATH, "--resize-to", "12by7", "--frames", "3"});
+  const test::CliResult bad_resize =
+      test::run_program(VKBTF_VIEWER_PATH, {"--material", VKBTF_VIEWER_PATH, "--resize-to", "12by7", "--frames", "3"});
   CHECK(bad_resize.exit_code == kExitUsage);
   CHECK(bad_resize.err.find("--resize-to") != std::string::npos);
   const test::CliResult help = test::run_program(VKBTF_VIEWER_PATH, {"--help"});

@@ -13,10 +13,10 @@ namespace vkbtf::synth::test {
 
 struct SyntheticBtf {
   int width = 0, height = 0, views = 0, lights = 0, components = 0;
-  std::vector<std::vector<float>> mean;                    // [v] width*height*3
-  std::vector<std::vector<std::vector<float>>> eigen;      // [v][k] width*height*3
-  std::vector<std::vector<float>> eigenvalues;             // [v][k]
-  std::vector<std::vector<std::vector<double>>> weights;   // [v][l][k]
+  std::vector<std::vector<float>> mean;                   // [v] width*height*3
+  std::vector<std::vector<std::vector<float>>> eigen;     // [v][k] width*height*3
+  std::vector<std::vector<float>> eigenvalues;            // [v][k]
+  std::vector<std::vector<std::vector<double>>> weights;  // [v][l][k]
 
   // Reconstructed RGB of texel p for view v, light l.
   [[nodiscard]] std::vector<double> radiance(int v, int l, std::size_t p) const {
@@ -40,8 +40,7 @@ struct SyntheticBtf {
   }
 };
 
-inline SyntheticBtf make_synthetic_btf(int width, int height, int views, int lights, int components,
-                                       unsigned seed) {
+inline SyntheticBtf make_synthetic_btf(int width, int height, int views, int lights, int components, unsigned seed) {
   SyntheticBtf b;
   b.width = width;
   b.height = height;

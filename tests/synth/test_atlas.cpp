@@ -93,7 +93,8 @@ TEST_CASE("synth atlas: neighbouring tiles agree across every edge, bit for bit"
           const float* left = value(t1, T - 1, y);
           const float* right = value(t2, 0, y);
           CHECK(std::memcmp(left, f.values.data() + static_cast<std::size_t>(at(t1, T - 1, y)) * f.dims, 5 * 4) == 0);
-          CHECK(std::memcmp(right, f.values.data() + static_cast<std::size_t>(at(t1, T - 1, y) + 1) * f.dims, 5 * 4) == 0);
+          CHECK(std::memcmp(right, f.values.data() + static_cast<std::size_t>(at(t1, T - 1, y) + 1) * f.dims, 5 * 4) ==
+                0);
           // The same strip whatever the other colours are.
           const TileColours a0{0, a.east, 0, 0}, b0{0, 0, 0, b.west};
           CHECK(std::memcmp(left, value(tile_index(a0), T - 1, y), 5 * 4) == 0);

@@ -97,7 +97,8 @@ TEST_CASE("synth edge strips: direction images are held to their own mean gradie
   int admitted = 0, refused = 0;
   for (int i = 0; i < 40; ++i) {
     const CandidateSet c = draw_candidate(g, 4, i);
-    const double worst = std::max(std::abs(on_a.relative_strip_gradient(c) - 1), std::abs(on_b.relative_strip_gradient(c) - 1));
+    const double worst =
+        std::max(std::abs(on_a.relative_strip_gradient(c) - 1), std::abs(on_b.relative_strip_gradient(c) - 1));
     CHECK(filter.worst_direction_deviation(c) == Approx(worst).epsilon(1e-6));
     CHECK(filter.admits(c) == (worst <= 0.08));
     (worst <= 0.08 ? admitted : refused) += 1;
@@ -105,6 +106,8 @@ TEST_CASE("synth edge strips: direction images are held to their own mean gradie
   CHECK(admitted > 0);
   CHECK(refused > 0);
   CHECK(EdgeStripFilter(a, g, 1.0).worst_direction_deviation(draw_candidate(g, 4, 0)) == 0);
-  CHECK_THROWS_WITH(filter.add_direction_images({ImageView{size / 2, size / 2, 3, std::span<const float>(a.values).first(size * size * 3 / 4)}}, 0.1),
-                    Catch::Contains("does not match"));
+  CHECK_THROWS_WITH(
+      filter.add_direction_images(
+          {ImageView{size / 2, size / 2, 3, std::span<const float>(a.values).first(size * size * 3 / 4)}}, 0.1),
+      Catch::Contains("does not match"));
 }

@@ -38,7 +38,8 @@ double expected_same_source(const TileMap& m) {
   const int t = m.tile_size;
   double same = 0;
   for (int bits = 0; bits < 128; ++bits) {
-    const int b[7] = {bits & 1, bits >> 1 & 1, bits >> 2 & 1, bits >> 3 & 1, bits >> 4 & 1, bits >> 5 & 1, bits >> 6 & 1};
+    const int b[7] = {bits & 1,      bits >> 1 & 1, bits >> 2 & 1, bits >> 3 & 1,
+                      bits >> 4 & 1, bits >> 5 & 1, bits >> 6 & 1};
     const TileColours left{b[0], b[1], b[2], b[3]}, right{b[4], b[5], b[6], b[1]};
     const TileColours upper{b[0], b[1], b[2], b[3]}, lower{b[2], b[4], b[5], b[6]};
     for (int y = 0; y < t; ++y)

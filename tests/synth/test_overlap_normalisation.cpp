@@ -36,7 +36,8 @@ double population_epsilon() {
 
 }  // namespace
 
-TEST_CASE("synth overlap normalisation: a patch against itself has d = 0, a constant exemplar meets any epsilon", "[synth]") {
+TEST_CASE("synth overlap normalisation: a patch against itself has d = 0, a constant exemplar meets any epsilon",
+          "[synth]") {
   const FeatureImage noise = iid_noise(48, 1);
   std::vector<TexelPair> same;
   for (std::uint32_t i = 0; i < 200; ++i) same.push_back({i * 7, i * 7});
@@ -56,7 +57,8 @@ TEST_CASE("synth overlap normalisation: a patch against itself has d = 0, a cons
   CHECK(r.scores.overlaps[0].reference_rms == Approx(std::sqrt(double(kDims)) * 0.75).epsilon(1e-6));
 }
 
-TEST_CASE("synth overlap normalisation: on i.i.d. noise d matches d_max on average at the random-pair epsilon", "[synth]") {
+TEST_CASE("synth overlap normalisation: on i.i.d. noise d matches d_max on average at the random-pair epsilon",
+          "[synth]") {
   const int size = 128;
   const FeatureImage noise = iid_noise(size, 7);
   const double eps_star = population_epsilon();

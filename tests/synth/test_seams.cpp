@@ -42,9 +42,7 @@ double brute_force_min(int w, int h, const std::vector<double>& cost, const std:
   return best;
 }
 
-bool adjacent8(int i, int j, int w) {
-  return i != j && std::abs(i % w - j % w) <= 1 && std::abs(i / w - j / w) <= 1;
-}
+bool adjacent8(int i, int j, int w) { return i != j && std::abs(i % w - j % w) <= 1 && std::abs(i / w - j / w) <= 1; }
 
 bool on_path(const Seam& s, LocalTexel l) {
   for (const LocalTexel& p : s.path)
@@ -150,7 +148,9 @@ TEST_CASE("synth seams: each half-diagonal seam is connected, in its band and sp
   CHECK(compute_seam(g, flat, same, Quadrant::south_west, 1, 0).cost == 0);
 }
 
-TEST_CASE("synth seams: the gradient term adds weight times the squared distance of the mean gradient from the exemplar's", "[synth]") {
+TEST_CASE(
+    "synth seams: the gradient term adds weight times the squared distance of the mean gradient from the exemplar's",
+    "[synth]") {
   const int size = 24;
   const FeatureImage f = noise_features(size, 3, true);
   const TileGeometry g(16, 3, size, size);
@@ -179,7 +179,8 @@ TEST_CASE("synth seams: the gradient term adds weight times the squared distance
     for (int b = 0; b < h; ++b)
       for (int a = 0; a < h; ++a) {
         const Texel p = g.tile_texel(q, {a, b});
-        const std::uint32_t ta = g.source_texel(diamonds, c, p, Side::horizontal), tb = g.source_texel(diamonds, c, p, Side::vertical);
+        const std::uint32_t ta = g.source_texel(diamonds, c, p, Side::horizontal),
+                            tb = g.source_texel(diamonds, c, p, Side::vertical);
         const double m = 0.5 * (grad(int(ta % size), int(ta / size)) + grad(int(tb % size), int(tb / size))) - mean;
         const std::size_t i = static_cast<std::size_t>(b) * h + a;
         CHECK(with[i] - plain[i] == Approx(weight * m * m).margin(1e-12));

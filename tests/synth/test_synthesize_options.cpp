@@ -52,8 +52,9 @@ TEST_CASE("synth options: tile size, overlap and epsilon are auto by default and
 TEST_CASE("synth options: exemplars too small for an automatic tile size are refused clearly", "[synth]") {
   SynthesizeOptions o;
   // With interiors (the default) T = 8 is the least, so 16 × 16 texels.
-  CHECK_THROWS_WITH(resolve_synthesize_options(o, 15, 64),
-                    Catch::Contains("15x64 is too small for an automatic tile size") && Catch::Contains("at least 16x16"));
+  CHECK_THROWS_WITH(
+      resolve_synthesize_options(o, 15, 64),
+      Catch::Contains("15x64 is too small for an automatic tile size") && Catch::Contains("at least 16x16"));
   o.interiors = false;  // then T = 4 will do, from 8 × 8
   const SynthesizeOptions r = resolve_synthesize_options(o, 15, 64);
   CHECK(r.tile_size == 4);

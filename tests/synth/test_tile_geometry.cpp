@@ -13,8 +13,8 @@ using namespace vkbtf::synth;
 TEST_CASE("synth geometry: bad sizes are rejected with the sizes named", "[synth]") {
   CHECK_THROWS_WITH(TileGeometry(48, 4, 128, 128), Catch::Contains("tile size 48 is not a power of two"));
   CHECK_THROWS_WITH(TileGeometry(2, 0, 128, 128), Catch::Contains("tile size 2"));
-  CHECK_THROWS_WITH(TileGeometry(64, 8, 63, 128), Catch::Contains("exemplar of 63x128 cannot hold") &&
-                                                       Catch::Contains("64x64"));
+  CHECK_THROWS_WITH(TileGeometry(64, 8, 63, 128),
+                    Catch::Contains("exemplar of 63x128 cannot hold") && Catch::Contains("64x64"));
   CHECK_THROWS_WITH(TileGeometry(64, 16, 128, 128), Catch::Contains("overlap 16") && Catch::Contains("T/4 = 16"));
   CHECK_THROWS_WITH(TileGeometry(64, -1, 128, 128), Catch::Contains("overlap -1"));
   CHECK_NOTHROW(TileGeometry(64, 15, 64, 64));

@@ -44,7 +44,8 @@ TEST_CASE("synth tile-set file: header round trip, weights copied, validation", 
   CHECK(h.weights == exemplar.weights());
   for (std::size_t v = 0; v < tiles.view_count(); ++v) {
     const std::vector<double> ev = exemplar.eigenvalues(v);
-    for (std::size_t j = 0; j < ev.size(); ++j) CHECK(h.eigenvalues[v * ev.size() + j] == static_cast<double>(static_cast<float>(ev[j])));
+    for (std::size_t j = 0; j < ev.size(); ++j)
+      CHECK(h.eigenvalues[v * ev.size() + j] == static_cast<double>(static_cast<float>(ev[j])));
     CHECK(h.dropped[v] == exemplar.dropped(v));
   }
   const std::array<int, 8> dm{h.diamonds.horizontal[0].x, h.diamonds.horizontal[0].y, h.diamonds.horizontal[1].x,
@@ -55,7 +56,8 @@ TEST_CASE("synth tile-set file: header round trip, weights copied, validation", 
   SECTION("wrong kind and not EXR") {
     CHECK_THROWS_WITH(TileSet(input), Catch::Contains(input.string() + ": is a compressed BTF, not a tile set"));
     CHECK_THROWS_WITH(CompressedBtf(out), Catch::Contains("not a compressed BTF"));
-    CHECK_THROWS_WITH(synthesize_tile_set(out, dir / "again.exr", o), Catch::Contains(out.string() + ": is a tile set, not a compressed BTF"));
+    CHECK_THROWS_WITH(synthesize_tile_set(out, dir / "again.exr", o),
+                      Catch::Contains(out.string() + ": is a tile set, not a compressed BTF"));
     CHECK_FALSE(std::filesystem::exists(dir / "again.exr"));
     test::write_bytes(dir / "junk.exr", {1, 2, 3, 4, 5, 6, 7, 8});
     CHECK_THROWS_WITH(TileSet(dir / "junk.exr"), Catch::Contains("not an OpenEXR file"));
@@ -64,7 +66,8 @@ TEST_CASE("synth tile-set file: header round trip, weights copied, validation", 
   SECTION("truncated anywhere: an error naming the file, never a crash") {
     const std::vector<unsigned char> bytes = test::read_bytes(out);
     for (const double keep : {0.99, 0.8, 0.5, 0.1, 0.01}) {
-      std::vector<unsigned char> cut(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(keep * static_cast<double>(bytes.size())));
+      std::vector<unsigned char> cut(
+          bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(keep * static_cast<double>(bytes.size())));
       const auto path = dir / "cut.exr";
       test::write_bytes(path, cut);
       INFO("kept " << keep);
@@ -109,7 +112,8 @@ TEST_CASE("synth tile-set file: edge texels are the diamonds' in every view and 
               differing += std::memcmp(&a, &b, sizeof a) != 0;
             };
             same(atlas_value(layer, tile, k, 0, c), exemplar_value(layer, d.horizontal[tc.north], k - T / 2, 0, c));
-            same(atlas_value(layer, tile, k, T - 1, c), exemplar_value(layer, d.horizontal[tc.south], k - T / 2, -1, c));
+            same(atlas_value(layer, tile, k, T - 1, c),
+                 exemplar_value(layer, d.horizontal[tc.south], k - T / 2, -1, c));
             if (k == 0 || k == T - 1) continue;
             same(atlas_value(layer, tile, 0, k, c), exemplar_value(layer, d.vertical[tc.west], 0, k - T / 2, c));
             same(atlas_value(layer, tile, T - 1, k, c), exemplar_value(layer, d.vertical[tc.east], -1, k - T / 2, c));

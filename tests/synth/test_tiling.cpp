@@ -23,8 +23,8 @@ TEST_CASE("synth tiling: hashed tiles are legal neighbours everywhere, negative 
       CHECK(hashed_tile(i, j, 3) == c);  // no stored state: the same answer every time
       differ += !(hashed_tile(i, j, 4) == c);
     }
-  CHECK(used.size() == 16);   // all 16 tiles appear in 1600 draws
-  CHECK(differ > 1000);       // another seed gives another tiling (1/16 agree by chance)
+  CHECK(used.size() == 16);  // all 16 tiles appear in 1600 draws
+  CHECK(differ > 1000);      // another seed gives another tiling (1/16 agree by chance)
   // Far from the origin too (an infinite plane).
   const std::int32_t far = std::int32_t{1} << 30;
   CHECK(hashed_tile(far, -far, 9).east == hashed_tile(far + 1, -far, 9).west);
@@ -80,8 +80,8 @@ TEST_CASE("synth tiling: a materialised texel is the atlas texel of its hashed t
     const auto scan = scanline_tiling((W + T - 1) / T, (H + T - 1) / T, 11);
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
-        const TileColours tile = method == TilingMethod::hashed ? hashed_tile(x / T, y / T, 11)
-                                                                : scan[(y / T) * ((W + T - 1) / T) + x / T];
+        const TileColours tile =
+            method == TilingMethod::hashed ? hashed_tile(x / T, y / T, 11) : scan[(y / T) * ((W + T - 1) / T) + x / T];
         const Texel cell = atlas_cell(tile);
         CHECK(out[(static_cast<std::size_t>(y) * W + x) * 2] ==
               static_cast<float>(cell.x * T + x % T + 1000 * (cell.y * T + y % T)));

@@ -42,8 +42,10 @@ TEST_CASE("synth tiling output: materialised texels are the atlas texels of thei
         const Texel cell = atlas_cell(hashed_tile(x / T, y / T, seed));
         const std::size_t a = (static_cast<std::size_t>(cell.y * T + y % T) * A + cell.x * T + x % T) * 3;
         for (int layer = 0; layer <= tiles.components(); ++layer) {
-          const float* got = layer == 0 ? basis.mean.at(x, y) : basis.eigen[static_cast<std::size_t>(layer - 1)].at(x, y);
-          const float* want = layer == 0 ? &atlas.mean[a] : &atlas.eigen[static_cast<std::size_t>(layer - 1) * atlas.mean.size() + a];
+          const float* got =
+              layer == 0 ? basis.mean.at(x, y) : basis.eigen[static_cast<std::size_t>(layer - 1)].at(x, y);
+          const float* want =
+              layer == 0 ? &atlas.mean[a] : &atlas.eigen[static_cast<std::size_t>(layer - 1) * atlas.mean.size() + a];
           differing += std::memcmp(got, want, 3 * sizeof(float)) != 0;
           ++compared;
         }

@@ -58,7 +58,8 @@ void apply_camera_blur(Image& image, double sigma) {
   double total = 0;
   for (int i = -radius; i <= radius; ++i) total += std::exp(-0.5 * i * i / (sigma * sigma));
   for (int i = -radius; i <= radius; ++i)
-    weights[static_cast<std::size_t>(i + radius)] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)) / total);
+    weights[static_cast<std::size_t>(i + radius)] =
+        static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)) / total);
   const int w = image.width, h = image.height;
   std::vector<float> tmp(image.rgb.size());
   for (int pass = 0; pass < 2; ++pass) {
@@ -85,8 +86,9 @@ ProceduralMaterial::ProceduralMaterial(MaterialParams params) : params_(std::mov
               "material size " << params_.size << " is out of range (1 … " << kMaxSize << " texels)");
   field_ = make_material_field(params_.name, params_.seed, params_.size);
   VKBTF_CHECK(field_ != nullptr, "unknown material '" << params_.name << "' (expected " << joined_names() << ")");
-  VKBTF_CHECK(std::isfinite(params_.camera_blur) && params_.camera_blur >= 0 && params_.camera_blur <= kMaxCameraBlurSigma,
-              "camera blur σ " << params_.camera_blur << " is out of range (0 … " << kMaxCameraBlurSigma << " texels)");
+  VKBTF_CHECK(
+      std::isfinite(params_.camera_blur) && params_.camera_blur >= 0 && params_.camera_blur <= kMaxCameraBlurSigma,
+      "camera blur σ " << params_.camera_blur << " is out of range (0 … " << kMaxCameraBlurSigma << " texels)");
 }
 ProceduralMaterial::~ProceduralMaterial() = default;
 ProceduralMaterial::ProceduralMaterial(ProceduralMaterial&&) noexcept = default;
@@ -95,9 +97,9 @@ ProceduralMaterial& ProceduralMaterial::operator=(ProceduralMaterial&&) noexcept
 double ProceduralMaterial::max_height() const { return field_->max_height(); }
 
 Image ProceduralMaterial::evaluate(const Direction& view, const Direction& light) const {
-  VKBTF_CHECK(view.theta_deg >= 0 && view.theta_deg <= 90 && light.theta_deg >= 0 && light.theta_deg <= 90,
-              "evaluate: direction θ must lie in [0, 90] (view " << view.theta_deg << ", light " << light.theta_deg
-                                                                << ")");
+  VKBTF_CHECK(
+      view.theta_deg >= 0 && view.theta_deg <= 90 && light.theta_deg >= 0 && light.theta_deg <= 90,
+      "evaluate: direction θ must lie in [0, 90] (view " << view.theta_deg << ", light " << light.theta_deg << ")");
   // The lattice only needs the margins of these two directions; every value is computed in
   // absolute texel coordinates, so the result equals GeneratedBtf's bit for bit.
   const GeneratorLayout layout(params_.size, field_->max_height(), view.theta_deg, light.theta_deg, params_.lighting);
@@ -134,12 +136,13 @@ struct GeneratedBtf::Impl {
   BtfInfo info;
   GeneratorLayout layout;
   SurfaceLattice lattice;
-  std::vector<glm::vec4> bounce_table;          // light-independent, both backends
+  std::vector<glm::vec4> bounce_table;                             // light-independent, both backends
   std::vector<std::vector<glm::vec4>> direct_maps, indirect_maps;  // CPU backend: per light, made on first use
   std::unique_ptr<GpuGenerator> gpu;
 
   Impl(MaterialParams params, DirectionSet views, DirectionSet lights, GeneratorBackend b)
-      : material(std::move(params)), backend(b),
+      : material(std::move(params)),
+        backend(b),
         layout(material.params().size, material.max_height(), max_theta(views), max_theta(lights),
                material.params().lighting) {
     info.width = info.height = material.params().size;
@@ -166,8 +169,8 @@ GeneratedBtf::GeneratedBtf(MaterialParams params, DirectionSet views, DirectionS
   impl_->lattice = sample_lattice(impl_->material.field(), impl_->layout.lattice_frame(), kThreads);
   impl_->bounce_table = cpu_bounce_table(impl_->lattice, impl_->layout.base(), kThreads);
   if (backend == GeneratorBackend::Gpu)
-    impl_->gpu = std::make_unique<GpuGenerator>(*ctx, impl_->lattice, impl_->bounce_table, impl_->layout,
-                                                impl_->info.lights);
+    impl_->gpu =
+        std::make_unique<GpuGenerator>(*ctx, impl_->lattice, impl_->bounce_table, impl_->layout, impl_->info.lights);
 }
 
 GeneratedBtf::~GeneratedBtf() = default;
@@ -179,8 +182,8 @@ bool GeneratedBtf::concurrent_reads() const { return impl_->backend == Generator
 
 std::vector<Image> GeneratedBtf::read_view(std::size_t view) {
   Impl& m = *impl_;
-  VKBTF_CHECK(view < m.info.views.size(), m.info.source << ": view " << view << " is out of range ("
-                                                        << m.info.views.size() << " views)");
+  VKBTF_CHECK(view < m.info.views.size(),
+              m.info.source << ": view " << view << " is out of range (" << m.info.views.size() << " views)");
   const double blur = m.material.params().camera_blur;
   if (m.gpu) {
     std::vector<Image> images = m.gpu->render_view(m.info.views[view]);

@@ -35,9 +35,9 @@ enum class GeneratorLighting { Measured, Direct };
 inline constexpr double kMaxCameraBlurSigma = 0.7;  // texels
 
 struct MaterialParams {
-  std::string name;        // one of generator_material_names() (tests may also use "bump", "step", "tall_step")
+  std::string name;  // one of generator_material_names() (tests may also use "bump", "step", "tall_step")
   std::uint32_t seed = 1;
-  int size = 64;           // image width and height in texels, 1 … 4096
+  int size = 64;  // image width and height in texels, 1 … 4096
   GeneratorLighting lighting = GeneratorLighting::Measured;
   double camera_blur = 0;  // σ of a Gaussian point spread in the image plane, texels, 0 … 0.7 (0: none)
 };

@@ -46,7 +46,8 @@ GpuGenerator::GpuGenerator(const Context& ctx, const SurfaceLattice& lattice,
   const VkDeviceSize image_bytes = VkDeviceSize(n) * VkDeviceSize(n) * 3 * sizeof(float);
   const VkDeviceSize output_cap = std::min<VkDeviceSize>(kMaxOutputBytes, ctx.limits().maxStorageBufferRange);
   VKBTF_CHECK(image_bytes <= output_cap, "generator: a " << n << "² image does not fit one GPU storage buffer");
-  r.lights_per_dispatch = static_cast<int>(std::min<VkDeviceSize>(VkDeviceSize(r.light_count), output_cap / image_bytes));
+  r.lights_per_dispatch =
+      static_cast<int>(std::min<VkDeviceSize>(VkDeviceSize(r.light_count), output_cap / image_bytes));
   const VkDeviceSize direct_elements = VkDeviceSize(layout.grid_points()) * VkDeviceSize(r.light_count);
   const VkDeviceSize indirect_elements =
       layout.indirect() ? VkDeviceSize(layout.receiver_points()) * VkDeviceSize(r.light_count) : 1;
@@ -70,8 +71,8 @@ GpuGenerator::GpuGenerator(const Context& ctx, const SurfaceLattice& lattice,
   r.direct = Buffer(ctx, direct_elements * sizeof(glm::vec4), rw_texel, MemoryUse::GpuOnly, "generator direct maps");
   r.indirect =
       Buffer(ctx, indirect_elements * sizeof(glm::vec4), rw_texel, MemoryUse::GpuOnly, "generator indirect maps");
-  r.hits = Buffer(ctx, VkDeviceSize(n) * VkDeviceSize(n) * sizeof(GenHit), rw_texel, MemoryUse::GpuOnly,
-                  "generator hits");
+  r.hits =
+      Buffer(ctx, VkDeviceSize(n) * VkDeviceSize(n) * sizeof(GenHit), rw_texel, MemoryUse::GpuOnly, "generator hits");
   r.output = Buffer(ctx, image_bytes * VkDeviceSize(r.lights_per_dispatch), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                     MemoryUse::Readback, "generator images");
   const VkFormat rgba = VK_FORMAT_R32G32B32A32_SFLOAT;
@@ -84,12 +85,12 @@ GpuGenerator::GpuGenerator(const Context& ctx, const SurfaceLattice& lattice,
   r.hits_view = BufferView(ctx, r.hits, rgba);
 
   const auto u = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, s = VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
-  r.hit_pipeline = ComputePipeline(ctx, shaders::generate_hits_comp, {{0, u}, {1, u}, {2, s}}, sizeof(GenPush),
-                                   "generate_hits");
+  r.hit_pipeline =
+      ComputePipeline(ctx, shaders::generate_hits_comp, {{0, u}, {1, u}, {2, s}}, sizeof(GenPush), "generate_hits");
   r.direct_pipeline = ComputePipeline(ctx, shaders::generate_direct_comp, {{0, u}, {1, u}, {2, u}, {3, s}},
                                       sizeof(GenPush), "generate_direct");
-  r.indirect_pipeline = ComputePipeline(ctx, shaders::generate_indirect_comp, {{0, u}, {1, u}, {2, s}},
-                                        sizeof(GenPush), "generate_indirect");
+  r.indirect_pipeline = ComputePipeline(ctx, shaders::generate_indirect_comp, {{0, u}, {1, u}, {2, s}}, sizeof(GenPush),
+                                        "generate_indirect");
   r.shade_pipeline = ComputePipeline(ctx, shaders::generate_shade_comp,
                                      {{0, u}, {1, u}, {2, u}, {3, u}, {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
                                      sizeof(GenPush), "generate_shade");

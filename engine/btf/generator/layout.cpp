@@ -99,8 +99,8 @@ GeneratorLayout::GeneratorLayout(int size, double max_height, double max_view_th
   const float tan_lamp = static_cast<float>(std::tan(lamp_radius_deg_ * 3.14159265358979323846 / 180.0));
   base_.params = glm::vec4(static_cast<float>(max_height) + kTopMargin, measured ? kLampStartOffset : kShadowSoftness,
                            kShadowStep, tan_lamp);
-  base_.bounce = measured ? glm::vec4(kSurroundIrradiance, 1.0f, static_cast<float>(reach), kBounceRayOffset)
-                          : glm::vec4(0.0f);
+  base_.bounce =
+      measured ? glm::vec4(kSurroundIrradiance, 1.0f, static_cast<float>(reach), kBounceRayOffset) : glm::vec4(0.0f);
 }
 
 double GeneratorLayout::bytes_per_light() const {
@@ -160,8 +160,8 @@ std::vector<glm::vec4> cpu_bounce_table(const SurfaceLattice& lattice, const Gen
   return table;
 }
 
-std::vector<glm::vec4> cpu_indirect_map(const std::vector<glm::vec4>& bounce_table, const std::vector<glm::vec4>& direct,
-                                        const GenPush& light_push, int threads) {
+std::vector<glm::vec4> cpu_indirect_map(const std::vector<glm::vec4>& bounce_table,
+                                        const std::vector<glm::vec4>& direct, const GenPush& light_push, int threads) {
   const glm::ivec4 rf = light_push.receivers;
   std::vector<glm::vec4> indirect(static_cast<std::size_t>(rf.z) * rf.w);
   parallel_for(rf.w, threads, [&](int row) {

@@ -20,17 +20,17 @@ using gpu_interface::GenPush;
 // Geometry treats directions beyond this polar angle as at it (rays nearer the horizon would need
 // unbounded margins); the shading uses the same clamped direction.
 inline constexpr double kMaxGeometryThetaDeg = 88.0;
-inline constexpr float kMarchStep = 0.35f;       // horizontal step of the view march, texels
-inline constexpr float kShadowStep = 0.35f;      // horizontal step of the shadow march, texels
-inline constexpr float kShadowSoftness = 0.3f;   // clearance (texels of height) from dark to lit
-inline constexpr float kTopMargin = 0.01f;       // marches start this far above the highest point
+inline constexpr float kMarchStep = 0.35f;      // horizontal step of the view march, texels
+inline constexpr float kShadowStep = 0.35f;     // horizontal step of the shadow march, texels
+inline constexpr float kShadowSoftness = 0.3f;  // clearance (texels of height) from dark to lit
+inline constexpr float kTopMargin = 0.01f;      // marches start this far above the highest point
 
 // The measured lighting model (GeneratorLighting::Measured); the direct model uses none of these.
-inline constexpr double kLampRadiusDeg = 1.5;         // angular radius of the lamp disc
-inline constexpr float kLampStartOffset = 0.1f;       // lamp rays start this far above the surface
-inline constexpr int kBounceRays = 32;                // fixed cosine-distributed rays per point
-inline constexpr float kBounceRayOffset = 0.1f;       // bounce rays start this far above the surface
-inline constexpr double kBounceReachHeights = 3.0;    // bounce rays end this many max heights away
+inline constexpr double kLampRadiusDeg = 1.5;       // angular radius of the lamp disc
+inline constexpr float kLampStartOffset = 0.1f;     // lamp rays start this far above the surface
+inline constexpr int kBounceRays = 32;              // fixed cosine-distributed rays per point
+inline constexpr float kBounceRayOffset = 0.1f;     // bounce rays start this far above the surface
+inline constexpr double kBounceReachHeights = 3.0;  // bounce rays end this many max heights away
 // Irradiance of the uniform surround on an unoccluded flat point, per unit normal-incidence
 // irradiance from the lamp (what the dome's walls and the far field give a measured sample).
 inline constexpr float kSurroundIrradiance = 0.04f;
@@ -72,8 +72,8 @@ class GeneratorLayout {
   // Bytes of the per-light maps kept for the whole BTF (direct store, and indirect with a bounce).
   [[nodiscard]] double bytes_per_light() const;
   [[nodiscard]] GenPush base() const { return base_; }
-  [[nodiscard]] GenPush for_view(const Direction& view) const;   // hit and shade passes
-  [[nodiscard]] GenPush for_light(const Direction& light) const; // direct and indirect passes
+  [[nodiscard]] GenPush for_view(const Direction& view) const;            // hit and shade passes
+  [[nodiscard]] GenPush for_light(const Direction& light) const;          // direct and indirect passes
   [[nodiscard]] glm::vec4 light_direction(const Direction& light) const;  // as for_light's dir
 
  private:

@@ -15,10 +15,10 @@ namespace vkbtf::generator {
 
 // What the shading model needs at one point of the surface.
 struct SurfaceSample {
-  double height = 0;               // in [0, max_height()], texel units
-  glm::dvec3 albedo{0.5};          // diffuse albedo, linear RGB
-  double specular = 0;             // weight of the glossy (Ward) lobe, white
-  glm::dvec2 tangent{1, 0};        // lobe's first axis in the plane (x right, y up); need not be unit
+  double height = 0;                    // in [0, max_height()], texel units
+  glm::dvec3 albedo{0.5};               // diffuse albedo, linear RGB
+  double specular = 0;                  // weight of the glossy (Ward) lobe, white
+  glm::dvec2 tangent{1, 0};             // lobe's first axis in the plane (x right, y up); need not be unit
   double alpha_x = 0.3, alpha_y = 0.3;  // lobe roughness along the tangent and across it
 };
 

@@ -53,7 +53,8 @@ class Knit final : public MaterialField {
           const double course_tone = 0.85 + 0.3 * hash01(0, j, seed_, 35);
           const double stitch_tone = 0.92 + 0.16 * hash01(i, j, seed_, 36);
           const double heather = 0.8 + 0.4 * value_noise(x * 1.3, y * 1.3, seed_, 37);
-          s.albedo = glm::dvec3(0.62, 0.16, 0.12) * (course_tone * stitch_tone * heather * (0.45 + 0.55 * cross_section * along));
+          s.albedo = glm::dvec3(0.62, 0.16, 0.12) *
+                     (course_tone * stitch_tone * heather * (0.45 + 0.55 * cross_section * along));
           s.specular = 0.04;
           s.tangent = ab;
           s.alpha_x = 0.25, s.alpha_y = 0.6;
@@ -128,7 +129,8 @@ class Weave final : public MaterialField {
         const double sign = (warp_over == is_warp) ? 1.0 : -1.0;
         const double level = sign * std::cos(kPi * frac);
         const double profile = std::sqrt(1 - (d / w) * (d / w));
-        const double fibre = value_noise(d * 1.5 + 11.0 * static_cast<double>(k), along / 5.0, seed_, is_warp ? 60 : 61);
+        const double fibre =
+            value_noise(d * 1.5 + 11.0 * static_cast<double>(k), along / 5.0, seed_, is_warp ? 60 : 61);
         const double h = 1.25 + 0.65 * level + 0.95 * profile + 0.08 * fibre;
         if (h <= s.height) continue;
         s.height = h;

@@ -71,8 +71,8 @@ class Leather final : public MaterialField {
   [[nodiscard]] SurfaceSample sample(double x, double y) const override {
     SurfaceSample s;
     const CellularResult c = cellular(x / kCell, y / kCell, seed_, 20);
-    const double edge = (c.f2 - c.f1) * kCell;        // ~ twice the distance to the nearest crease
-    const double grain = 1 - std::exp(-edge / 1.1);   // 0 in a crease, ~1 on a grain's crown
+    const double edge = (c.f2 - c.f1) * kCell;       // ~ twice the distance to the nearest crease
+    const double grain = 1 - std::exp(-edge / 1.1);  // 0 in a crease, ~1 on a grain's crown
     const double large = fractal_noise(x / 14.0, y / 14.0, 3, seed_, 21);
     const double fine = value_noise(x / 0.8, y / 0.8, seed_, 22);
     s.height = std::clamp(0.2 + 1.1 * grain + 0.8 * large + 0.12 * fine, 0.0, max_height());

@@ -16,7 +16,9 @@ namespace {
 class Bump final : public MaterialField {
  public:
   explicit Bump(int size)
-      : cx_(size / 2.0), cy_(-size / 2.0), base_radius_(std::max(4.0, size / 4.0)),
+      : cx_(size / 2.0),
+        cy_(-size / 2.0),
+        base_radius_(std::max(4.0, size / 4.0)),
         sphere_radius_((base_radius_ * base_radius_ + kTop * kTop) / (2 * kTop)) {}
   [[nodiscard]] double max_height() const override { return kTop; }
   [[nodiscard]] SurfaceSample sample(double x, double y) const override {
@@ -51,9 +53,7 @@ class Step final : public MaterialField {
     s.specular = 0.0;
     return s;
   }
-  [[nodiscard]] double height(double x, double) const override {
-    return top_ * std::clamp(edge_ - x + 0.5, 0.0, 1.0);
-  }
+  [[nodiscard]] double height(double x, double) const override { return top_ * std::clamp(edge_ - x + 0.5, 0.0, 1.0); }
 
  private:
   double top_;

@@ -17,10 +17,9 @@ namespace vkbtf::generator {
 
 // Nearest and second-nearest jittered feature points, one per unit lattice cell (cellular noise).
 struct CellularResult {
-  double f1 = 0, f2 = 0;          // distances to the nearest and second-nearest point
+  double f1 = 0, f2 = 0;                // distances to the nearest and second-nearest point
   std::int64_t cell_x = 0, cell_y = 0;  // lattice cell owning the nearest point
 };
 [[nodiscard]] CellularResult cellular(double x, double y, std::uint32_t seed, std::uint32_t salt);
-
 
 }  // namespace vkbtf::generator
