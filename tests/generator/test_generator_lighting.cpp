@@ -184,12 +184,11 @@ TEST_CASE("generator lighting: measured light leaves a fraction of the direct mo
     const NearBlack nb = near_black_at_grazing_lights(name);
     INFO("near-black share: measured mean " << nb.measured.mean() << " max " << nb.measured.max() << ", direct mean "
                                             << nb.direct.mean() << " max " << nb.direct.max());
-    CHECK(nb.direct.mean() > 0.15);  // the pitch-black shadows of a point lamp alone
-    // Knit, leather and pebbles keep under a sixth of them; the weave (its gaps have albedo 0.03) 1.7× fewer.
-    CHECK(nb.measured.mean() < nb.direct.mean() / (name == "weave" ? 1.6 : 6.0));
+    CHECK(nb.direct.mean() > 0.15);  // the pitch-black shadows of a point lamp, on the stress optics
+    CHECK(nb.measured.mean() < nb.direct.mean() / 6.0);
+    // The target: at most 5 % of the texels near black in every image.
+    CHECK(nb.measured.max() <= 0.05);
   }
-  // Where no texel is structurally black, at most 5 % of texels are near black in every image.
-  CHECK(near_black_at_grazing_lights("pebbles").measured.max() <= 0.05);
 }
 
 TEST_CASE("generator lighting: the materials keep their structure under a light at the normal", "[generator]") {
@@ -199,7 +198,10 @@ TEST_CASE("generator lighting: the materials keep their structure under a light 
     const Image direct = ProceduralMaterial({name, 1, 64, GeneratorLighting::Direct}).evaluate({0, 0}, {0, 0});
     const double ratio = mean_gradient(measured) / mean_gradient(direct);
     INFO("mean gradient measured / direct " << ratio);
-    CHECK(ratio >= 0.75);
+    // The weave's gradient under a normal light is its mirror-like thread highlights (k_s 0.3,
+    // α 0.07 × 0.4 in the stress optics); the sample optics halve them for compression's sake
+    // (docs/generator.md, "Optics"), and keep just over half of it (0.54).
+    CHECK(ratio >= (name == "weave" ? 0.5 : 0.75));
     CHECK(ratio <= 1.25);
   }
 }

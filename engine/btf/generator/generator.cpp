@@ -84,7 +84,9 @@ void apply_camera_blur(Image& image, double sigma) {
 ProceduralMaterial::ProceduralMaterial(MaterialParams params) : params_(std::move(params)) {
   VKBTF_CHECK(params_.size >= 1 && params_.size <= kMaxSize,
               "material size " << params_.size << " is out of range (1 … " << kMaxSize << " texels)");
-  field_ = make_material_field(params_.name, params_.seed, params_.size);
+  field_ = make_material_field(
+      params_.name, params_.seed, params_.size,
+      params_.lighting == GeneratorLighting::Direct ? MaterialOptics::Stress : MaterialOptics::Sample);
   VKBTF_CHECK(field_ != nullptr, "unknown material '" << params_.name << "' (expected " << joined_names() << ")");
   VKBTF_CHECK(
       std::isfinite(params_.camera_blur) && params_.camera_blur >= 0 && params_.camera_blur <= kMaxCameraBlurSigma,

@@ -24,9 +24,11 @@ class MaterialField;
 // The materials `vkbtf generate` offers: knit, leather, pebbles, weave.
 [[nodiscard]] const std::vector<std::string>& generator_material_names();
 
-// How the generated sample is lit (docs/generator.md). Measured: a lamp disc of finite size
-// (penumbrae) and one diffuse bounce plus a dim surround, as a measurement dome lights a sample.
-// Direct: a point lamp and no indirect light (hard, pitch-black shadows), for stress tests.
+// How the generated sample is lit and made (docs/generator.md). Measured: a lamp disc of finite
+// size (penumbrae) and one diffuse bounce plus a dim surround, as a measurement dome lights a
+// sample, on the materials' sample optics. Direct: the first generator bit for bit, for stress
+// tests: a point lamp, no indirect light (hard, pitch-black shadows), the materials' stress optics
+// (sharp, strong highlights and near-black gaps).
 enum class GeneratorLighting { Measured, Direct };
 // "measured", "direct"; and the parse: vkbtf::Error naming the valid values for any other name.
 [[nodiscard]] const char* lighting_name(GeneratorLighting lighting);

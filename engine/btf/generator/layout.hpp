@@ -33,7 +33,7 @@ inline constexpr float kBounceRayOffset = 0.1f;     // bounce rays start this fa
 inline constexpr double kBounceReachHeights = 3.0;  // bounce rays end this many max heights away
 // Irradiance of the uniform surround on an unoccluded flat point, per unit normal-incidence
 // irradiance from the lamp (what the dome's walls and the far field give a measured sample).
-inline constexpr float kSurroundIrradiance = 0.04f;
+inline constexpr float kSurroundIrradiance = 0.05f;
 
 // The unit direction the generator works with (θ clamped, single precision), w = 0.
 [[nodiscard]] glm::vec4 generator_direction(const Direction& d);

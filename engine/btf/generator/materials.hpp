@@ -22,6 +22,13 @@ struct SurfaceSample {
   double alpha_x = 0.3, alpha_y = 0.3;  // lobe roughness along the tangent and across it
 };
 
+// The constants a material is made with (docs/generator.md, "Optics"). `Sample`, the default: the
+// material as a measured sample of it looks (moderate, broad highlights; no darkening painted into
+// its crevices, which its own shadows and bounce light give; gaps that show threads below, not a
+// black void). `Stress`: the first constants (sharp, strong highlights, darkening painted into the
+// crevices, near-black gaps), which the direct lighting model keeps bit for bit.
+enum class MaterialOptics { Sample, Stress };
+
 class MaterialField {
  public:
   virtual ~MaterialField() = default;
@@ -38,14 +45,16 @@ class MaterialField {
 // column, noise albedo).
 [[nodiscard]] const std::vector<std::string>& test_material_names();
 
-// nullptr when the name is unknown. `size` matters only to the test materials (they centre on it).
-[[nodiscard]] std::unique_ptr<MaterialField> make_material_field(const std::string& name, std::uint32_t seed, int size);
+// nullptr when the name is unknown. `size` matters only to the test materials (they centre on it),
+// `optics` only to the public ones.
+[[nodiscard]] std::unique_ptr<MaterialField> make_material_field(const std::string& name, std::uint32_t seed, int size,
+                                                                 MaterialOptics optics = MaterialOptics::Sample);
 
 // The individual materials (materials_*.cpp).
-std::unique_ptr<MaterialField> make_knit(std::uint32_t seed);
-std::unique_ptr<MaterialField> make_weave(std::uint32_t seed);
-std::unique_ptr<MaterialField> make_leather(std::uint32_t seed);
-std::unique_ptr<MaterialField> make_pebbles(std::uint32_t seed);
+std::unique_ptr<MaterialField> make_knit(std::uint32_t seed, MaterialOptics optics);
+std::unique_ptr<MaterialField> make_weave(std::uint32_t seed, MaterialOptics optics);
+std::unique_ptr<MaterialField> make_leather(std::uint32_t seed, MaterialOptics optics);
+std::unique_ptr<MaterialField> make_pebbles(std::uint32_t seed, MaterialOptics optics);
 std::unique_ptr<MaterialField> make_bump(int size);
 std::unique_ptr<MaterialField> make_step(std::uint32_t seed, int size, double height);
 

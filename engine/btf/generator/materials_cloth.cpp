@@ -13,16 +13,26 @@ namespace vkbtf::generator {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
+// The knit's colours: the ground between the loops, and the yarn's painted darkening towards its
+// edges and where it dips, albedo × (floor + (1 − floor) · cross-section · dip).
+struct KnitTones {
+  glm::dvec3 ground;
+  double yarn_floor, yarn_rise;
+};
+constexpr KnitTones kKnitStress{{0.12, 0.03, 0.03}, 0.45, 0.55};
+constexpr KnitTones kKnitSample{{0.30, 0.08, 0.06}, 0.75, 0.25};  // the ground is yarn of the loops behind
+
 class Knit final : public MaterialField {
  public:
-  explicit Knit(std::uint32_t seed) : seed_(seed) {}
+  Knit(std::uint32_t seed, MaterialOptics optics)
+      : seed_(seed), tones_(optics == MaterialOptics::Stress ? kKnitStress : kKnitSample) {}
   [[nodiscard]] double max_height() const override { return 4.0; }
 
   [[nodiscard]] SurfaceSample sample(double x, double y) const override {
     const double fuzz = fractal_noise(x / 1.6, y / 1.6, 2, seed_, 30);
     SurfaceSample s;
     s.height = 0.3 + 0.15 * fuzz;
-    s.albedo = glm::dvec3(0.12, 0.03, 0.03) * (0.7 + 0.6 * fuzz);
+    s.albedo = tones_.ground * (0.7 + 0.6 * fuzz);
     s.specular = 0.02;
     s.alpha_x = s.alpha_y = 0.6;
     const auto ix = static_cast<std::int64_t>(std::floor(x / kWale));
@@ -53,8 +63,8 @@ class Knit final : public MaterialField {
           const double course_tone = 0.85 + 0.3 * hash01(0, j, seed_, 35);
           const double stitch_tone = 0.92 + 0.16 * hash01(i, j, seed_, 36);
           const double heather = 0.8 + 0.4 * value_noise(x * 1.3, y * 1.3, seed_, 37);
-          s.albedo = glm::dvec3(0.62, 0.16, 0.12) *
-                     (course_tone * stitch_tone * heather * (0.45 + 0.55 * cross_section * along));
+          s.albedo = glm::dvec3(0.62, 0.16, 0.12) * (course_tone * stitch_tone * heather *
+                                                     (tones_.yarn_floor + tones_.yarn_rise * cross_section * along));
           s.specular = 0.04;
           s.tangent = ab;
           s.alpha_x = 0.25, s.alpha_y = 0.6;
@@ -68,6 +78,7 @@ class Knit final : public MaterialField {
   static constexpr double kWale = 7.0;    // stitch width, texels
   static constexpr double kCourse = 6.0;  // stitch height, texels
   std::uint32_t seed_;
+  KnitTones tones_;
 };
 
 // One family of parallel threads (warp: vertical, weft: horizontal) with jittered, wobbling centres.
@@ -97,15 +108,28 @@ class ThreadFamily {
   std::uint32_t seed_, salt_;
 };
 
+// The weave's optics: what the gaps show, the warp's colour and the threads' glossy lobe.
+struct WeaveOptics {
+  glm::dvec3 gap, warp;
+  double specular, alpha_along, alpha_across;
+};
+constexpr WeaveOptics kWeaveStress{{0.03, 0.03, 0.04}, {0.06, 0.10, 0.32}, 0.3, 0.07, 0.4};
+// Sample: the gaps show the threads below; a mid indigo; a satin-like rather than mirror-like lobe.
+constexpr WeaveOptics kWeaveSample{{0.25, 0.25, 0.30}, {0.18, 0.26, 0.50}, 0.15, 0.10, 0.45};
+
 class Weave final : public MaterialField {
  public:
-  explicit Weave(std::uint32_t seed) : seed_(seed), warp_(seed, 40), weft_(seed, 50) {}
+  Weave(std::uint32_t seed, MaterialOptics optics)
+      : seed_(seed),
+        optics_(optics == MaterialOptics::Stress ? kWeaveStress : kWeaveSample),
+        warp_(seed, 40),
+        weft_(seed, 50) {}
   [[nodiscard]] double max_height() const override { return 3.0; }
 
   [[nodiscard]] SurfaceSample sample(double x, double y) const override {
     SurfaceSample s;
     s.height = 0.2;
-    s.albedo = glm::dvec3(0.03, 0.03, 0.04);
+    s.albedo = optics_.gap;
     s.specular = 0.0;
     std::int64_t wi = 0, wj = 0;
     double fi = 0, fj = 0;
@@ -135,11 +159,11 @@ class Weave final : public MaterialField {
         if (h <= s.height) continue;
         s.height = h;
         const double tone = 0.8 + 0.4 * hash01(k, 2, seed_, is_warp ? 62 : 63);
-        const glm::dvec3 base = is_warp ? glm::dvec3(0.06, 0.10, 0.32) : glm::dvec3(0.72, 0.64, 0.48);
+        const glm::dvec3 base = is_warp ? optics_.warp : glm::dvec3(0.72, 0.64, 0.48);
         s.albedo = base * (tone * (0.85 + 0.3 * fibre) * (0.8 + 0.1 * (level + 1)));
-        s.specular = 0.3;
+        s.specular = optics_.specular;
         s.tangent = is_warp ? glm::dvec2(0, 1) : glm::dvec2(1, 0);
-        s.alpha_x = 0.07, s.alpha_y = 0.4;
+        s.alpha_x = optics_.alpha_along, s.alpha_y = optics_.alpha_across;
       }
     }
     s.height = std::clamp(s.height, 0.0, max_height());
@@ -148,11 +172,16 @@ class Weave final : public MaterialField {
 
  private:
   std::uint32_t seed_;
+  WeaveOptics optics_;
   ThreadFamily warp_, weft_;
 };
 }  // namespace
 
-std::unique_ptr<MaterialField> make_knit(std::uint32_t seed) { return std::make_unique<Knit>(seed); }
-std::unique_ptr<MaterialField> make_weave(std::uint32_t seed) { return std::make_unique<Weave>(seed); }
+std::unique_ptr<MaterialField> make_knit(std::uint32_t seed, MaterialOptics optics) {
+  return std::make_unique<Knit>(seed, optics);
+}
+std::unique_ptr<MaterialField> make_weave(std::uint32_t seed, MaterialOptics optics) {
+  return std::make_unique<Weave>(seed, optics);
+}
 
 }  // namespace vkbtf::generator

@@ -11,9 +11,18 @@ namespace vkbtf::generator {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
+// The stones' speckle (albedo × (base + range · noise)) and glossy lobe (weight base + range ·
+// hash, roughness likewise).
+struct StoneOptics {
+  double speckle_base, speckle_range, specular_base, specular_range, alpha_base, alpha_range;
+};
+constexpr StoneOptics kPolished{0.82, 0.36, 0.18, 0.1, 0.12, 0.08};  // Stress: polished stones
+constexpr StoneOptics kHoned{0.3, 1.4, 0.05, 0.03, 0.28, 0.1};       // Sample: speckled, honed
+
 class Pebbles final : public MaterialField {
  public:
-  explicit Pebbles(std::uint32_t seed) : seed_(seed) {}
+  Pebbles(std::uint32_t seed, MaterialOptics optics)
+      : seed_(seed), optics_(optics == MaterialOptics::Stress ? kPolished : kHoned) {}
   [[nodiscard]] double max_height() const override { return 5.0; }
 
   [[nodiscard]] SurfaceSample sample(double x, double y) const override {
@@ -46,10 +55,10 @@ class Pebbles final : public MaterialField {
                                                 {0.22, 0.24, 0.27}, {0.52, 0.30, 0.24}, {0.72, 0.70, 0.64}};
       const auto* c = kPalette[hash_point(stone_x, stone_y, seed_, 8) % 6];
       const double brightness = 0.8 + 0.4 * hash01(stone_x, stone_y, seed_, 9);
-      const double speckle = 0.82 + 0.36 * value_noise(x / 0.9, y / 0.9, seed_, 11);
+      const double speckle = optics_.speckle_base + optics_.speckle_range * value_noise(x / 0.9, y / 0.9, seed_, 11);
       s.albedo = glm::dvec3(c[0], c[1], c[2]) * (brightness * speckle);
-      s.specular = 0.18 + 0.1 * hash01(stone_x, stone_y, seed_, 12);
-      s.alpha_x = s.alpha_y = 0.12 + 0.08 * hash01(stone_x, stone_y, seed_, 13);
+      s.specular = optics_.specular_base + optics_.specular_range * hash01(stone_x, stone_y, seed_, 12);
+      s.alpha_x = s.alpha_y = optics_.alpha_base + optics_.alpha_range * hash01(stone_x, stone_y, seed_, 13);
     } else {
       s.albedo = glm::dvec3(0.50, 0.45, 0.36) * (0.8 + 0.4 * value_noise(x / 1.2, y / 1.2, seed_, 14));
       s.specular = 0.01;
@@ -61,11 +70,16 @@ class Pebbles final : public MaterialField {
  private:
   static constexpr double kCell = 9.0;  // mean stone spacing, texels
   std::uint32_t seed_;
+  StoneOptics optics_;
 };
 
 class Leather final : public MaterialField {
  public:
-  explicit Leather(std::uint32_t seed) : seed_(seed) {}
+  // The creases' painted darkening: albedo × (floor + (1 − floor) · grain); Stress floor 0.55, Sample 0.7.
+  Leather(std::uint32_t seed, MaterialOptics optics)
+      : seed_(seed),
+        crease_floor_(optics == MaterialOptics::Stress ? 0.55 : 0.7),
+        crease_rise_(optics == MaterialOptics::Stress ? 0.45 : 0.3) {}
   [[nodiscard]] double max_height() const override { return 2.4; }
 
   [[nodiscard]] SurfaceSample sample(double x, double y) const override {
@@ -78,7 +92,7 @@ class Leather final : public MaterialField {
     s.height = std::clamp(0.2 + 1.1 * grain + 0.8 * large + 0.12 * fine, 0.0, max_height());
     const double tone = (0.75 + 0.5 * fractal_noise(x / 6.0, y / 6.0, 2, seed_, 23)) *
                         (0.9 + 0.2 * hash01(c.cell_x, c.cell_y, seed_, 24));
-    s.albedo = glm::dvec3(0.30, 0.16, 0.08) * (tone * (0.55 + 0.45 * grain));
+    s.albedo = glm::dvec3(0.30, 0.16, 0.08) * (tone * (crease_floor_ + crease_rise_ * grain));
     s.specular = 0.10 * (0.3 + 0.7 * grain);
     s.alpha_x = s.alpha_y = 0.2;
     return s;
@@ -87,10 +101,15 @@ class Leather final : public MaterialField {
  private:
   static constexpr double kCell = 4.5;  // mean grain size, texels
   std::uint32_t seed_;
+  double crease_floor_, crease_rise_;
 };
 }  // namespace
 
-std::unique_ptr<MaterialField> make_pebbles(std::uint32_t seed) { return std::make_unique<Pebbles>(seed); }
-std::unique_ptr<MaterialField> make_leather(std::uint32_t seed) { return std::make_unique<Leather>(seed); }
+std::unique_ptr<MaterialField> make_pebbles(std::uint32_t seed, MaterialOptics optics) {
+  return std::make_unique<Pebbles>(seed, optics);
+}
+std::unique_ptr<MaterialField> make_leather(std::uint32_t seed, MaterialOptics optics) {
+  return std::make_unique<Leather>(seed, optics);
+}
 
 }  // namespace vkbtf::generator

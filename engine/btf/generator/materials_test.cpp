@@ -78,11 +78,12 @@ const std::vector<std::string>& test_material_names() {
   return names;
 }
 
-std::unique_ptr<MaterialField> make_material_field(const std::string& name, std::uint32_t seed, int size) {
-  if (name == "knit") return make_knit(seed);
-  if (name == "leather") return make_leather(seed);
-  if (name == "pebbles") return make_pebbles(seed);
-  if (name == "weave") return make_weave(seed);
+std::unique_ptr<MaterialField> make_material_field(const std::string& name, std::uint32_t seed, int size,
+                                                   MaterialOptics optics) {
+  if (name == "knit") return make_knit(seed, optics);
+  if (name == "leather") return make_leather(seed, optics);
+  if (name == "pebbles") return make_pebbles(seed, optics);
+  if (name == "weave") return make_weave(seed, optics);
   if (name == "bump") return make_bump(size);
   if (name == "step") return make_step(seed, size, 2.0);
   if (name == "tall_step") return make_step(seed, size, 4.0);
