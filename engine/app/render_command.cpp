@@ -84,7 +84,7 @@ RenderResult render_material(const gpu::Context& ctx, const MaterialFile& file, 
     return r;
   }
   r.mesh_rendered = true;
-  r.mesh = load_mesh(o.mesh, {mesh_mapping_from_name(o.mapping)});
+  r.mesh = load_mesh(o.mesh, {mesh_mapping_from_name(o.mapping), &r.mesh_notes});
   render::SceneParams& scene = r.scene;
   const std::size_t x = o.size.find('x');
   scene.width = static_cast<std::uint32_t>(std::stoul(o.size.substr(0, x)));

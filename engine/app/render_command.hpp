@@ -55,6 +55,9 @@ struct RenderResult {
   render::SceneBounds bounds;
   render::SceneParams scene;
   std::string uv_scale_note;  // "uv scale S from the texel size T mm" when the file's size set it
+  // The mesh loader's notes on accepted-but-ignored parts of the file (io/mesh.hpp), e.g. a
+  // required extension that concerns only textures; the CLI prints them unless -q.
+  std::vector<std::string> mesh_notes;
 };
 
 // The light set of o.env (docs/environment.md), read and checked (a bad map is refused before

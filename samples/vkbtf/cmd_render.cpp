@@ -19,12 +19,13 @@ namespace {
 
 // What render used, on stderr (unless -q) and in --report: the mesh, its bounds, the camera, the
 // lights and the coverage, with a warning when the mesh covers no pixel, under 1 % or all of them.
-void describe_render(const RenderOptions& o, const Mesh& mesh, const render::SceneBounds& b,
-                     const render::SceneParams& scene, const Image& image) {
+void describe_render(const RenderOptions& o, const Mesh& mesh, const std::vector<std::string>& notes,
+                     const render::SceneBounds& b, const render::SceneParams& scene, const Image& image) {
   const render::CameraParams& c = scene.camera;
   const double covered = render::coverage(image);
   const std::string warning = render::coverage_warning(covered);
   if (!o.quiet) {
+    for (const std::string& note : notes) std::fprintf(stderr, "%s: note: %s\n", o.mesh.c_str(), note.c_str());
     std::fprintf(stderr,
                  "render: %zu triangles, bounds (%.4g, %.4g, %.4g) .. (%.4g, %.4g, %.4g); camera %.4g,%.4g,%.4g "
                  "towards (%.4g, %.4g, %.4g); coverage %.2f %%\n",
@@ -53,6 +54,7 @@ void describe_render(const RenderOptions& o, const Mesh& mesh, const render::Sce
                       {"vector", {l.vector.x, l.vector.y, l.vector.z}},
                       {"intensity", {l.radiance.r, l.radiance.g, l.radiance.b}}});
   j["lights"] = lights;
+  j["notes"] = notes;
   if (!o.env.empty())
     j["environment"] = {
         {"file", o.env}, {"intensity", o.env_intensity}, {"rotate_deg", o.env_rotate}, {"lights", o.env_lights}};
@@ -81,7 +83,7 @@ int run_render(const RenderOptions& o) {
   const app::RenderResult result = app::render_material(*ctx, file, material, o, env_lights);
   if (!result.uv_scale_note.empty()) std::printf("%s\n", result.uv_scale_note.c_str());
   const Image& image = result.image;
-  if (result.mesh_rendered) describe_render(o, result.mesh, result.bounds, result.scene, image);
+  if (result.mesh_rendered) describe_render(o, result.mesh, result.mesh_notes, result.bounds, result.scene, image);
   AtomicOutput output(out);
   if (ext == ".exr") {
     write_exr(output.temp_path(), image);  // linear radiance, background 0, alpha = coverage

@@ -216,3 +216,41 @@ TEST_CASE("cli render: warnings when the mesh covers no pixel, under 1 % or the 
   CHECK(read_image_file(dir / "w.exr").rgb == a.rgb);
   CHECK(render({"--camera", "270,10,near"}).exit_code == 2);
 }
+
+TEST_CASE("cli render: the loader's notes go to stderr and the report, and -q silences them",
+          "[cli][render][gpu][framing]") {
+  test::ScratchDir dir("cli-render-notes");
+  const auto mat = test::make_compressed_material(dir / "m.exr", "knit", 16, test13(), 3, Storage::Half);
+  const fs::path mesh = dir / "plane.gltf", report = dir / "plane.json";
+  write_quads_gltf(mesh, {{glm::vec3(-1, -1, 0), glm::vec3(1, -1, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 1, 0)}}, 1.0,
+                   {0, 0, 0});
+  nlohmann::json doc;
+  std::ifstream(mesh) >> doc;
+  doc["extensionsUsed"] = {"KHR_texture_transform"};
+  doc["extensionsRequired"] = {"KHR_texture_transform"};
+  std::ofstream(mesh) << doc.dump();
+  const std::vector<std::string> args = {"render",
+                                         "--material",
+                                         mat.string(),
+                                         "--mesh",
+                                         mesh.string(),
+                                         "--size",
+                                         "48x48",
+                                         "--report",
+                                         report.string(),
+                                         "--out",
+                                         (dir / "plane.png").string()};
+  const auto loud = run_cli(args);
+  INFO(loud.err);
+  REQUIRE(loud.exit_code == 0);
+  CHECK(loud.err.find(mesh.string() + ": note: required extension KHR_texture_transform") != std::string::npos);
+  nlohmann::json j;
+  std::ifstream(report) >> j;
+  REQUIRE(j["notes"].size() == 1);
+  CHECK_THAT(j["notes"][0].get<std::string>(), Catch::Contains("KHR_texture_transform"));
+  std::vector<std::string> quiet = args;
+  quiet.insert(quiet.begin(), "-q");
+  const auto q = run_cli(quiet);
+  REQUIRE(q.exit_code == 0);
+  CHECK(q.err.empty());
+}
