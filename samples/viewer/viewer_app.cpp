@@ -198,8 +198,9 @@ int run_viewer(const ViewerOptions& o) {
       materials.push_back(app::upload_material(*ctx, app::open_material_file(m)));
     std::vector<render::MeshGpu> meshes;
     std::vector<render::SceneBounds> bounds;
+    const MeshMapping mapping = mesh_mapping_from_name(o.mapping);
     for (const std::string& m : o.meshes) {
-      const Mesh loaded = load_mesh(m);
+      const Mesh loaded = load_mesh(m, {mapping});
       meshes.push_back(render::upload_mesh(*ctx, loaded));
       bounds.push_back(render::mesh_bounds(loaded));
     }

@@ -12,6 +12,7 @@ namespace vkbtf::viewer {
 struct ViewerOptions {
   std::vector<std::string> materials;                 // compressed BTF or tile-set files; M cycles
   std::vector<std::string> meshes{"builtin:sphere"};  // N cycles
+  std::string mapping = "auto";                       // auto | uv | triplanar (io/mesh.hpp MeshMapping)
   std::uint32_t width = 960, height = 640;
   double camera_azimuth = 30, camera_elevation = 30, camera_distance = 3.5;
   double light_azimuth = 40, light_elevation = 50, light_intensity = 1.0;

@@ -19,6 +19,10 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("--mesh", o.meshes, "builtin:plane|sphere|torus|knot|bunny or a .gltf/.glb (repeat to switch with N)");
+  app.add_option("--mapping", o.mapping,
+                 "auto (UVs when the mesh has them, else triplanar) | uv (TEXCOORD_0 required) | triplanar (box "
+                 "mapping in each node's space)")
+      ->check(CLI::IsMember({"auto", "uv", "triplanar"}));
   app.add_option("--width", o.width, "window width")->check(CLI::Range(16u, 8192u));
   app.add_option("--height", o.height, "window height")->check(CLI::Range(16u, 8192u));
   app.add_option("--exposure", o.exposure, "exposure in stops (display = radiance x 2^E, clamped)");

@@ -11,6 +11,7 @@
 
 #include "compress/compressed_file.hpp"
 #include "core/exit_codes.hpp"
+#include "io/gltf_writer.hpp"
 #include "io/image_io.hpp"
 #include "io/srgb.hpp"
 #include "render/render_test_support.hpp"
@@ -118,6 +119,42 @@ TEST_CASE("viewer: without xvfb-run the viewer test is skipped, or fails when VK
   CHECK(required.out.find("VKBTF_REQUIRE_XVFB=1 requires the viewer test") != std::string::npos);
 }
 
+TEST_CASE("viewer: --mapping triplanar draws a mesh without UVs, --mapping uv refuses it by name", "[viewer][gpu]") {
+  if (!on_path("xvfb-run")) {
+    if (xvfb_required()) FAIL("xvfb-run is not installed (Debian package xvfb) and VKBTF_REQUIRE_XVFB=1 requires it");
+    WARN("skipped: xvfb-run is not installed (Debian package xvfb)");
+    return;
+  }
+  test::ScratchDir dir("viewer-mapping");
+  const auto mat = test::make_compressed_material(dir / "knit.exr", "knit", 16, test13(), 3, Storage::Half);
+  // A 2 × 2 quad in the x = 0 plane facing +X (towards the viewer's default camera), no TEXCOORD_0.
+  test::GltfWriter g;
+  const int pos = g.vec3({0, -1, 1, 0, -1, -1, 0, 1, -1, 0, 1, 1});
+  g.mesh({{"POSITION", pos}}, g.u16({0, 1, 2, 0, 2, 3}));
+  g.node({{"mesh", 0}});
+  g.scene({0});
+  const auto mesh = dir / "no_uv.gltf";
+  g.write_gltf(mesh);
+  const auto run = [&](const std::string& mapping) {
+    return test::run_program(
+        "xvfb-run", {"-a", "-s", "-screen 0 640x480x24", VKBTF_VIEWER_PATH, "--material", mat.string(), "--mesh",
+                     mesh.string(), "--mapping", mapping, "--width", "160", "--height", "120", "--frames", "2",
+                     "--screenshot", (dir / (mapping + ".png")).string()});
+  };
+  const test::CliResult uv = run("uv");
+  INFO("stderr (uv):\n" << uv.err);
+  CHECK(uv.exit_code == kExitFailure);
+  CHECK(uv.err.find("TEXCOORD_0") != std::string::npos);
+  const test::CliResult box = run("triplanar");
+  INFO("stdout:\n" << box.out << "\nstderr:\n" << box.err);
+  REQUIRE(box.exit_code == 0);
+  CHECK(box.out.find("validation messages: 0") != std::string::npos);
+  const Image image = read_image_file(dir / "triplanar.png");
+  // The centre is the lit material, not the clear colour (0.02, 0.02, 0.025).
+  const std::size_t centre = (std::size_t(60) * 160 + 80) * 3;
+  CHECK(image.rgb[centre] + image.rgb[centre + 1] + image.rgb[centre + 2] > 0.1f);
+}
+
 TEST_CASE("viewer: usage errors exit 2 before any window or device, --help exits 0", "[viewer]") {
   // Parsing happens before GLFW or Vulkan start, so these need no display.
   const test::CliResult unknown = test::run_program(VKBTF_VIEWER_PATH, {"--no-such-option"});
@@ -128,6 +165,8 @@ TEST_CASE("viewer: usage errors exit 2 before any window or device, --help exits
       test::run_program(VKBTF_VIEWER_PATH, {"--material", VKBTF_VIEWER_PATH, "--resize-to", "12by7", "--frames", "3"});
   CHECK(bad_resize.exit_code == kExitUsage);
   CHECK(bad_resize.err.find("--resize-to") != std::string::npos);
+  const test::CliResult bad_mapping = test::run_program(VKBTF_VIEWER_PATH, {"--mapping", "spherical"});
+  CHECK(bad_mapping.exit_code == kExitUsage);
   const test::CliResult help = test::run_program(VKBTF_VIEWER_PATH, {"--help"});
   CHECK(help.exit_code == kExitOk);
 }
