@@ -62,7 +62,7 @@ void compressed_seed(const fs::path& dfmf, const fs::path& out, int components, 
   CompressOptions options;
   options.components = components;
   options.storage = storage;
-  options.backend = Backend::Cpu;
+  options.backend = gpu::ComputeBackend::Cpu;
   (void)compress_btf_to_file(source, options, out);
 }
 

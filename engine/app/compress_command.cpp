@@ -15,7 +15,7 @@ CompressReport compress_source(BtfSource& source, const std::filesystem::path& i
   CompressOptions opts;
   opts.components = components;
   opts.storage = storage_from_string(storage);
-  opts.backend = backend_from_string(backend);
+  opts.backend = gpu::compute_backend_from_string(backend);
   opts.verify = verify;
   try {
     check_components(components, source.info().lights.size());
@@ -23,7 +23,8 @@ CompressReport compress_source(BtfSource& source, const std::filesystem::path& i
     throw file_error(input, e.what());
   }
   std::unique_ptr<gpu::Context> ctx;
-  if (opts.backend == Backend::Gpu) {  // auto opens the device itself, and falls back to the CPU without one
+  if (opts.backend ==
+      gpu::ComputeBackend::Gpu) {  // auto opens the device itself, and falls back to the CPU without one
     ctx = gpu::Context::create();
     opts.gpu_context = ctx.get();
   }

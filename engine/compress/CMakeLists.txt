@@ -4,7 +4,6 @@ vkbtf_add_stage(compress)
 target_link_libraries(vkbtf_compress PUBLIC vkbtf_btf
   PRIVATE vkbtf_shaders Eigen3::Eigen OpenEXR::OpenEXR nlohmann_json::nlohmann_json PkgConfig::OPENBLAS)
 target_sources(vkbtf_compress PRIVATE
-  backend_choice.cpp
   compress_btf.cpp
   compressed_file.cpp
   compressed_summary.cpp

@@ -20,7 +20,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-std::string settings_json(const CompressOptions& o, Backend ran) {
+std::string settings_json(const CompressOptions& o, gpu::ComputeBackend ran) {
   nlohmann::json j;
   j["components"] = o.components;
   j["storage"] = to_string(o.storage);
@@ -29,17 +29,6 @@ std::string settings_json(const CompressOptions& o, Backend ran) {
   j["library_version"] = kVersion;
   return j.dump();
 }
-
-// The options with the backend resolved (Gpu or Cpu) and its device, owned here when opened here.
-struct ResolvedOptions {
-  explicit ResolvedOptions(const CompressOptions& options) : run(options) {
-    choice = pca_detail::resolve_backend(options, owned, run.gpu_context);
-    run.backend = choice.backend;
-  }
-  std::unique_ptr<gpu::Context> owned;
-  CompressOptions run;
-  BackendChoice choice;
-};
 
 }  // namespace
 
@@ -53,9 +42,9 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
                   h.info.height == info.height && h.info.views.size() == info.views.size() &&
                   h.info.lights.size() == info.lights.size(),
               writer.target().string() << ": the writer was opened for another BTF or other options");
-  const ResolvedOptions resolved(options);
+  const pca_detail::ResolvedOptions resolved(options);
   const CompressOptions& run = resolved.run;
-  const BackendChoice& choice = resolved.choice;
+  const gpu::BackendChoice& choice = resolved.backend.choice;
   auto kernels = pca_detail::make_kernels(run);
 
   CompressReport report;
@@ -96,7 +85,7 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
     t = Clock::now();
     // The derived error needs the projection summed in double (the CPU kernels); the GPU's float
     // sums are too coarse where the error is small, so there every image is rebuilt.
-    if (options.verify || run.backend == Backend::Gpu) acc.add_view(images, pca);
+    if (options.verify || run.backend == gpu::ComputeBackend::Gpu) acc.add_view(images, pca);
     else acc.add_view_derived(images, pca, v);
     sec.error += seconds_since(t);
     t = Clock::now();
@@ -137,11 +126,11 @@ CompressReport compress_btf_to_file(BtfSource& source, const CompressOptions& op
   header.components = options.components;
   header.storage = options.storage;
   // The backend is resolved here for the file's settings; compress_btf runs on the same device.
-  const ResolvedOptions resolved(options);
-  header.settings = settings_json(options, resolved.choice.backend);
+  const pca_detail::ResolvedOptions resolved(options);
+  header.settings = settings_json(options, resolved.backend.choice.backend);
   CompressedWriter writer(out, header);
   CompressReport report = compress_btf(source, resolved.run, writer, progress);
-  report.backend_reason = resolved.choice.reason;
+  report.backend_reason = resolved.backend.choice.reason;
   const auto t = Clock::now();
   report.file_bytes = writer.commit();
   report.seconds.write += seconds_since(t);

@@ -19,19 +19,11 @@
 namespace vkbtf {
 
 std::string to_string(Storage s) { return s == Storage::Half ? "half" : "float"; }
-std::string to_string(Backend b) { return b == Backend::Gpu ? "gpu" : b == Backend::Cpu ? "cpu" : "auto"; }
 
 Storage storage_from_string(const std::string& name) {
   if (name == "half") return Storage::Half;
   if (name == "float") return Storage::Float;
   throw Error("storage must be half or float, not '" + name + "'");
-}
-
-Backend backend_from_string(const std::string& name) {
-  if (name == "gpu") return Backend::Gpu;
-  if (name == "cpu") return Backend::Cpu;
-  if (name == "auto") return Backend::Auto;
-  throw Error("backend must be auto, gpu or cpu, not '" + name + "'");
 }
 
 std::size_t storage_bytes(Storage s) { return s == Storage::Half ? 2 : 4; }
@@ -58,6 +50,13 @@ Image ViewPca::reconstruct(int light) const {
 }
 
 namespace pca_detail {
+
+ResolvedOptions::ResolvedOptions(const CompressOptions& options)
+    : backend(gpu::resolve(options.backend, options.gpu_context)), run(options) {
+  run.backend = backend.choice.backend;
+  run.gpu_context = backend.device;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -257,11 +256,9 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
 
 ViewPca pca_view(const std::vector<Image>& images, const CompressOptions& options, const std::string& where,
                  StageSeconds* seconds) {
-  std::unique_ptr<gpu::Context> owned;
-  CompressOptions run = options;
-  run.backend = pca_detail::resolve_backend(options, owned, run.gpu_context).backend;
-  auto kernels = pca_detail::make_kernels(run);
-  return pca_detail::pca_view_with(*kernels, images, run, where, seconds);
+  const pca_detail::ResolvedOptions resolved(options);
+  auto kernels = pca_detail::make_kernels(resolved.run);
+  return pca_detail::pca_view_with(*kernels, images, resolved.run, where, seconds);
 }
 
 }  // namespace vkbtf

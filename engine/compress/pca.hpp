@@ -9,25 +9,18 @@
 #include "btf/dataset.hpp"
 #include "compress/report.hpp"
 #include "core/image.hpp"
+#include "gpu/compute_backend.hpp"
 
 namespace vkbtf {
 
 class Progress;
 class CompressedWriter;
-namespace gpu {
-class Context;
-}
 
 enum class Storage { Half, Float };
-// Auto: the compute shaders on a hardware GPU, the CPU kernels where the device is a software
-// implementation (VkPhysicalDeviceType CPU, such as lavapipe) or no Vulkan device opens.
-enum class Backend { Gpu, Cpu, Auto };
 
 [[nodiscard]] std::string to_string(Storage s);  // "half" | "float"
-[[nodiscard]] std::string to_string(Backend b);  // "gpu" | "cpu" | "auto"
 // vkbtf::Error for any other name.
 [[nodiscard]] Storage storage_from_string(const std::string& name);
-[[nodiscard]] Backend backend_from_string(const std::string& name);
 // Bytes of one stored scalar: 2 for half, 4 for float.
 [[nodiscard]] std::size_t storage_bytes(Storage s);
 // Rounds a value to the storage precision (round to nearest even for half).
@@ -36,8 +29,8 @@ enum class Backend { Gpu, Cpu, Auto };
 struct CompressOptions {
   int components = 5;  // C, 1 ≤ C ≤ L − 1
   Storage storage = Storage::Half;
-  Backend backend = Backend::Auto;
-  double drop_ratio = 1e-7;             // components with λ_k < drop_ratio · λ_1 are dropped
+  gpu::ComputeBackend backend = gpu::ComputeBackend::Auto;  // resolved by gpu::resolve
+  double drop_ratio = 1e-7;                                 // components with λ_k < drop_ratio · λ_1 are dropped
   gpu::Context* gpu_context = nullptr;  // the device of the GPU backend; null: one from the environment
   // Reads view v + 1 on a second thread while view v is compressed (two views' images in memory
   // instead of one) where the source allows it (BtfSource::concurrent_reads: its read_view is then
@@ -48,17 +41,6 @@ struct CompressOptions {
   // and the check of the derived error). true: every image is rebuilt from what is stored.
   bool verify = false;
 };
-
-// The backend a compression runs on and why (the report carries both).
-struct BackendChoice {
-  Backend backend = Backend::Cpu;  // Gpu or Cpu, never Auto
-  std::string reason;
-};
-// The choice for `requested` on `device` (null: no Vulkan device could be opened; `device_error`
-// says why). Auto picks Gpu on any device that is not VK_PHYSICAL_DEVICE_TYPE_CPU. Gpu without a
-// device is a vkbtf::Error.
-[[nodiscard]] BackendChoice choose_backend(Backend requested, const gpu::Context* device,
-                                           const std::string& device_error = "");
 
 // GFLOPS (2·rows·cols² per product) of the CPU Gram kernel's symmetric rank-k update in double
 // precision on a rows × cols matrix, one call over all rows on every core: the peak the bench sets

@@ -32,12 +32,16 @@ class PcaKernels {
 // The compute-shader kernels on `ctx` (null: a context created from the environment);
 // vkbtf::Error when no Vulkan device can run them.
 [[nodiscard]] std::unique_ptr<PcaKernels> make_gpu_kernels(gpu::Context* ctx);
-// options.backend Gpu or Cpu (not Auto: resolve_backend first).
+// The options with the backend resolved (Gpu or Cpu, gpu::resolve) and its device, which
+// `backend` owns when it was opened here (it must outlive the kernels).
+struct ResolvedOptions {
+  explicit ResolvedOptions(const CompressOptions& options);
+  gpu::ResolvedBackend backend;
+  CompressOptions run;
+};
+
+// options.backend Gpu or Cpu (not Auto: ResolvedOptions first).
 [[nodiscard]] std::unique_ptr<PcaKernels> make_kernels(const CompressOptions& options);
-// The backend for `options` and its device: options.gpu_context, else (gpu or auto) a context
-// from the environment, then owned by `owned` (which must outlive the kernels).
-[[nodiscard]] BackendChoice resolve_backend(const CompressOptions& options, std::unique_ptr<gpu::Context>& owned,
-                                            gpu::Context*& device);
 
 // The PCA of one view with the given kernels (pca_view() creates its own).
 [[nodiscard]] ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images,

@@ -83,8 +83,9 @@ std::unique_ptr<PcaKernels> make_cpu_kernels() {
 }
 
 std::unique_ptr<PcaKernels> make_kernels(const CompressOptions& options) {
-  VKBTF_CHECK(options.backend != Backend::Auto, "PCA kernels: the backend is to be resolved first (resolve_backend)");
-  return options.backend == Backend::Cpu ? make_cpu_kernels() : make_gpu_kernels(options.gpu_context);
+  VKBTF_CHECK(options.backend != gpu::ComputeBackend::Auto,
+              "PCA kernels: the backend is to be resolved first (gpu::resolve)");
+  return options.backend == gpu::ComputeBackend::Cpu ? make_cpu_kernels() : make_gpu_kernels(options.gpu_context);
 }
 
 }  // namespace vkbtf::pca_detail

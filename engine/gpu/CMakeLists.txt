@@ -4,6 +4,7 @@ target_link_libraries(vkbtf_gpu PUBLIC vkbtf_core Vulkan::Vulkan glm::glm PRIVAT
 target_sources(vkbtf_gpu PRIVATE
   barriers.cpp
   buffer.cpp
+  compute_backend.cpp
   context.cpp
   context_external.cpp
   context_report.cpp

@@ -28,6 +28,7 @@ std::string SynthesisReport::to_json() const {
   j["input"] = input;
   j["output"] = output;
   j["backend"] = backend;
+  j["backend_reason"] = backend_reason;
   j["view_weights"] = view_weights;
   j["exemplar"] = {{"width", exemplar_width}, {"height", exemplar_height}, {"views", views},
                    {"lights", lights},        {"components", components},  {"feature_dims", feature_dims}};
@@ -111,6 +112,7 @@ std::string SynthesisReport::to_table() const {
       "scorer, %s view weights\n",
       exemplar_width, exemplar_height, views, lights, components, feature_dims, tile_size, overlap, epsilon, feather,
       backend.c_str(), view_weights.c_str());
+  if (!backend_reason.empty()) s += "scorer: " + backend + ", " + backend_reason + "\n";
   if (epsilon_auto)
     s += line(
         "epsilon %.6g (auto: the %g quantile of max d/reference_rms over the %d scored sets); %d of %d sets met it "

@@ -30,7 +30,7 @@ namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-std::string settings_json(const SynthesizeOptions& o, double epsilon) {
+std::string settings_json(const SynthesizeOptions& o, gpu::ComputeBackend ran, double epsilon) {
   char b[800];
   std::snprintf(b, sizeof b,
                 "{\"tile_size\": %d, \"overlap\": %d, \"epsilon\": %.17g, \"epsilon_rule\": \"%s\", \"tries\": %d, "
@@ -38,9 +38,9 @@ std::string settings_json(const SynthesizeOptions& o, double epsilon) {
                 "\"interior_tries\": %d, \"edge_strip_tolerance\": %.17g, \"edge_strip_direction_tolerance\": %.17g, "
                 "\"seam_gradient_weight\": %.17g}",
                 o.tile_size, o.overlap, epsilon, o.epsilon ? "given" : "auto", o.tries,
-                static_cast<unsigned long long>(o.seed), to_string(o.view_weights).c_str(),
-                to_string(o.backend).c_str(), o.feather, o.interiors ? "true" : "false", o.interior_tries,
-                o.edge_strip_tolerance, o.edge_strip_direction_tolerance, o.seam_gradient_weight);
+                static_cast<unsigned long long>(o.seed), to_string(o.view_weights).c_str(), to_string(ran).c_str(),
+                o.feather, o.interiors ? "true" : "false", o.interior_tries, o.edge_strip_tolerance,
+                o.edge_strip_direction_tolerance, o.seam_gradient_weight);
   return b;
 }
 
@@ -113,7 +113,6 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
   SynthesisReport r;
   r.input = input.string();
   r.output = output.string();
-  r.backend = to_string(o.backend);
   r.view_weights = to_string(o.view_weights);
   r.exemplar_width = info.width;
   r.exemplar_height = info.height;
@@ -138,17 +137,16 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
 
   t = now();
   SearchResult search;
+  gpu::ComputeBackend ran = gpu::ComputeBackend::Cpu;
   {
-    std::unique_ptr<gpu::Context> own_ctx;
+    const gpu::ResolvedBackend backend = gpu::resolve(o.backend, o.gpu_context);
+    ran = backend.choice.backend;
+    r.backend = to_string(ran);
+    r.backend_reason = backend.choice.reason;
     std::unique_ptr<OverlapScorer> scorer;
     GpuOverlapScorer* gpu_scorer = nullptr;
-    if (o.backend == Backend::Gpu) {
-      gpu::Context* ctx = o.gpu_context;
-      if (!ctx) {
-        own_ctx = gpu::Context::create();
-        ctx = own_ctx.get();
-      }
-      auto g = std::make_unique<GpuOverlapScorer>(*ctx, features, *geometry);
+    if (ran == gpu::ComputeBackend::Gpu) {
+      auto g = std::make_unique<GpuOverlapScorer>(*backend.device, features, *geometry);
       gpu_scorer = g.get();
       scorer = std::move(g);
     } else {
@@ -237,7 +235,7 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
   header.source = input.string();
   header.source_btf = info.source;
   header.texel_size_mm = info.texel_size_mm;
-  header.settings = settings_json(o, r.epsilon);
+  header.settings = settings_json(o, ran, r.epsilon);
   header.weights = file.weights();
   for (std::size_t v = 0; v < r.views; ++v) {
     const std::vector<double> ev = file.eigenvalues(v);

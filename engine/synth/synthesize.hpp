@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "compress/pca.hpp"
+#include "gpu/compute_backend.hpp"
 #include "synth/compressed_features.hpp"
 #include "synth/seams.hpp"
 #include "synth/synthesis_quality.hpp"
@@ -33,7 +34,9 @@ struct SynthesizeOptions {
   int tries = 256;
   std::uint64_t seed = 1;  // the candidate draws and the tile set's default tiling seed
   ViewWeighting view_weights = ViewWeighting::uniform;
-  Backend backend = Backend::Gpu;
+  // The overlap scorer (gpu::resolve; the two score alike, tests/synth). Gpu by default: unlike the
+  // PCA, the GPU scorer is the faster on lavapipe too (docs/synthesis.md), where auto picks the CPU.
+  gpu::ComputeBackend backend = gpu::ComputeBackend::Gpu;
   int feather = 0;          // seam feathering radius in texels (0: hard seams, the measured best)
   bool interiors = true;    // give every tile its own interior patch (interiors.hpp; T ≥ 8)
   int interior_tries = 32;  // candidate interior centres per tile
@@ -73,7 +76,9 @@ struct OverlapReport {
 };
 
 struct SynthesisReport {
-  std::string input, output, backend, view_weights;
+  std::string input, output, view_weights;
+  std::string backend;         // the scorer that ran: "gpu" | "cpu"
+  std::string backend_reason;  // why: requested, or what auto found on the device
   int exemplar_width = 0, exemplar_height = 0;
   std::size_t views = 0, lights = 0;
   int components = 0, feature_dims = 0;

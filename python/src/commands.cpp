@@ -12,6 +12,7 @@
 #include <vkbtf/compress/pca.hpp>
 #include <vkbtf/core/error.hpp>
 #include <vkbtf/core/progress.hpp>
+#include <vkbtf/gpu/compute_backend.hpp>
 #include "material.hpp"
 #include <vkbtf/synth/compressed_features.hpp>
 #include <vkbtf/synth/synthesize.hpp>
@@ -216,7 +217,7 @@ void bind_commands(py::module_& m) {
           else if (key == "interior_tries") s.interior_tries = value.cast<int>();
           else if (key == "edge_strip_tolerance") s.edge_strip_tolerance = value.cast<double>();
           else if (key == "view_weights") s.view_weights = synth::view_weighting_from_string(value.cast<std::string>());
-          else if (key == "backend") s.backend = backend_from_string(value.cast<std::string>());
+          else if (key == "backend") s.backend = gpu::compute_backend_from_string(value.cast<std::string>());
           else if (key == "pictures") s.pictures = value.cast<bool>();
           else throw py::type_error("synthesize() got an unexpected keyword argument '" + key + "'");
         }

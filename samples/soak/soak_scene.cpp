@@ -17,11 +17,11 @@ namespace {
 constexpr int kExemplar = 32;  // texels per side of the generated materials
 
 fs::path compress_generated(const fs::path& folder, const std::string& material, std::uint32_t seed, int components) {
-  GeneratedBtf btf(MaterialParams{material, seed, kExemplar}, test13(), test13(), GeneratorBackend::Cpu);
+  GeneratedBtf btf(MaterialParams{material, seed, kExemplar}, test13(), test13(), gpu::ComputeBackend::Cpu);
   CompressOptions o;
   o.components = components;
   o.storage = Storage::Half;
-  o.backend = Backend::Cpu;
+  o.backend = gpu::ComputeBackend::Cpu;
   const fs::path out = folder / (material + ".exr");
   (void)compress_btf_to_file(btf, o, out);
   return out;
@@ -42,7 +42,7 @@ SoakContent::SoakContent() {
   s.tile_size = 8;
   s.overlap = 1;
   s.tries = 8;
-  s.backend = Backend::Cpu;
+  s.backend = gpu::ComputeBackend::Cpu;
   s.pictures = false;
   s.quality = false;
   const fs::path tiles = folder_ / "leather-tiles.exr";

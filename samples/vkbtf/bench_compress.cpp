@@ -52,7 +52,7 @@ Row bench_decode(const fs::path& folder) {
 
 }  // namespace
 
-Row bench_compress_one(const fs::path& folder, const fs::path& out, Backend backend, gpu::Context* ctx,
+Row bench_compress_one(const fs::path& folder, const fs::path& out, gpu::ComputeBackend backend, gpu::Context* ctx,
                        nlohmann::json& stages, const std::string& key) {
   reset_peak_resident();
   ImageFolderSource source(folder);
@@ -66,7 +66,7 @@ Row bench_compress_one(const fs::path& folder, const fs::path& out, Backend back
   Row r;
   r.stage = "compress";
   r.config = folder_label(source) + ", C=5, " + to_string(backend) +
-             (backend == Backend::Auto ? " (" + report.backend + ")" : "");
+             (backend == gpu::ComputeBackend::Auto ? " (" + report.backend + ")" : "");
   r.seconds = t;
   r.rate = static_cast<double>(source.info().image_count()) / t;
   r.unit = "images/s";
@@ -94,11 +94,12 @@ nlohmann::json bench_compress_folder(gpu::Context& ctx, const fs::path& folder, 
   // Decode-only first and last around the compressions, so a change of load shows as a spread.
   const Row decode_before = bench_decode(folder);
   rows.push_back(decode_before);
-  const Row automatic = bench_compress_one(folder, scratch / "auto.exr", Backend::Auto, &ctx, stages, "auto");
+  const Row automatic =
+      bench_compress_one(folder, scratch / "auto.exr", gpu::ComputeBackend::Auto, &ctx, stages, "auto");
   rows.push_back(automatic);
-  const Row cpu = bench_compress_one(folder, scratch / "cpu.exr", Backend::Cpu, nullptr, stages, "cpu");
+  const Row cpu = bench_compress_one(folder, scratch / "cpu.exr", gpu::ComputeBackend::Cpu, nullptr, stages, "cpu");
   rows.push_back(cpu);
-  const Row gpu = bench_compress_one(folder, scratch / "gpu.exr", Backend::Gpu, &ctx, stages, "gpu");
+  const Row gpu = bench_compress_one(folder, scratch / "gpu.exr", gpu::ComputeBackend::Gpu, &ctx, stages, "gpu");
   rows.push_back(gpu);
   const Row decode_after = bench_decode(folder);
   rows.push_back(decode_after);

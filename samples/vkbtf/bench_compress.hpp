@@ -23,7 +23,7 @@ nlohmann::json bench_compress_folder(gpu::Context& ctx, const std::filesystem::p
 
 // Compresses `folder` at C = 5 on `backend` and returns its row (the peak resident memory of that
 // compression alone); `stages` takes its times and report figures under the row's key.
-Row bench_compress_one(const std::filesystem::path& folder, const std::filesystem::path& out, Backend backend,
-                       gpu::Context* ctx, nlohmann::json& stages, const std::string& key);
+Row bench_compress_one(const std::filesystem::path& folder, const std::filesystem::path& out,
+                       gpu::ComputeBackend backend, gpu::Context* ctx, nlohmann::json& stages, const std::string& key);
 
 }  // namespace vkbtf::cli

@@ -30,8 +30,8 @@ nlohmann::json bench_realism(gpu::Context& ctx, bool quick, GeneratorLighting li
   for (const auto& material : generator_material_names())
     for (const int size : sizes) {
       const auto t0 = std::chrono::steady_clock::now();
-      GeneratedBtf source(MaterialParams{material, 1, size, lighting, camera_blur}, dirs, dirs, GeneratorBackend::Gpu,
-                          &ctx);
+      GeneratedBtf source(MaterialParams{material, 1, size, lighting, camera_blur}, dirs, dirs,
+                          gpu::ComputeBackend::Gpu, &ctx);
       NearBlackStats near_black;
       const std::vector<Image> images = source.read_view(view0);
       for (std::size_t l = 0; l < images.size(); ++l)

@@ -25,10 +25,10 @@ double cpu() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 fs::path make_input(gpu::Context& ctx, const std::string& material, int size, const DirectionSet& dirs,
                     const fs::path& out) {
-  GeneratedBtf source(MaterialParams{material, 1, size}, dirs, dirs, GeneratorBackend::Gpu, &ctx);
+  GeneratedBtf source(MaterialParams{material, 1, size}, dirs, dirs, gpu::ComputeBackend::Gpu, &ctx);
   CompressOptions options;
   options.components = 5;
-  options.backend = Backend::Gpu;
+  options.backend = gpu::ComputeBackend::Gpu;
   options.gpu_context = &ctx;
   (void)compress_btf_to_file(source, options, out);
   return out;
@@ -47,7 +47,7 @@ nlohmann::json bench_synthesis(gpu::Context& ctx, bool quick, const fs::path& sc
   // The defaults of `vkbtf synthesize`: T = 32, overlap 4 at 64²; T = 64, overlap 8 at 128²; ε auto.
   synth::SynthesizeOptions o = synth::resolve_synthesize_options(synth::SynthesizeOptions{}, size, size);
   const int tile = o.tile_size, overlap = o.overlap;
-  o.backend = Backend::Gpu;
+  o.backend = gpu::ComputeBackend::Gpu;
   o.gpu_context = &ctx;
   const synth::SynthesisReport r = synth::synthesize_tile_set(input, scratch / "tiles.exr", o);
   const std::string config = std::to_string(size) + "², " + dirs.name() + ", C = 5, T = " + std::to_string(tile) +
@@ -109,7 +109,7 @@ nlohmann::json bench_synthesis(gpu::Context& ctx, bool quick, const fs::path& sc
     q.overlap = 4;
     q.tries = 64;
     q.seed = 3;
-    q.backend = Backend::Gpu;
+    q.backend = gpu::ComputeBackend::Gpu;
     q.gpu_context = &ctx;
     q.pictures = false;
     const synth::QualityReport qr = synth::synthesize_tile_set(in, scratch / (material + "-tiles.exr"), q).quality;

@@ -46,9 +46,11 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   generate->add_option("--format", gen.format, "png (8-bit sRGB) | png16 | exr (32-bit float) | btf (Bonn DFMF)")
       ->capture_default_str()
       ->check(CLI::IsMember({"png", "png16", "exr", "btf"}));
-  generate->add_option("--backend", gen.backend, "gpu (compute shaders) | cpu (reference)")
+  generate
+      ->add_option("--backend", gen.backend,
+                   "gpu (compute shaders) | cpu (reference) | auto (gpu on a hardware GPU, cpu on a software device)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"gpu", "cpu"}));
+      ->check(CLI::IsMember({"gpu", "cpu", "auto"}));
   generate
       ->add_option("--lighting", gen.lighting,
                    "measured (a lamp of finite size and one bounce of indirect light) | direct (a point lamp, "
@@ -209,9 +211,12 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   synthesize->add_option("--view-weights", syn.view_weights, "uniform (1/V) | solid-angle")
       ->capture_default_str()
       ->check(CLI::IsMember({"uniform", "solid-angle"}));
-  synthesize->add_option("--backend", syn.backend, "gpu (compute shaders) | cpu (reference) for the overlap errors")
+  synthesize
+      ->add_option("--backend", syn.backend,
+                   "The overlap scorer: gpu (compute shaders) | cpu (reference) | auto (gpu on a hardware GPU, "
+                   "cpu on a software device)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"gpu", "cpu"}));
+      ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
   synthesize->add_option("--report", syn.report, "Where to write the JSON report");
 
   TileOptions& tile = line.tile;

@@ -53,7 +53,7 @@ std::string load_average() {
 }
 
 // Generates `views` views of a material and returns the time; the images are dropped (or written when sink != null).
-Row bench_generate(const std::string& label, int size, std::size_t views_to_run, GeneratorBackend backend,
+Row bench_generate(const std::string& label, int size, std::size_t views_to_run, gpu::ComputeBackend backend,
                    gpu::Context* ctx, const fs::path* folder, GeneratorLighting lighting = GeneratorLighting::Measured,
                    const std::string& material = "leather") {
   const DirectionSet dirs = bonn81();
@@ -90,10 +90,10 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   const int size = quick ? 32 : 128;
   const fs::path file = scratch / "render-material.exr";
   {
-    GeneratedBtf source(MaterialParams{"leather", 1, size}, test13(), test13(), GeneratorBackend::Cpu);
+    GeneratedBtf source(MaterialParams{"leather", 1, size}, test13(), test13(), gpu::ComputeBackend::Cpu);
     CompressOptions co;
     co.components = 5;
-    co.backend = Backend::Cpu;
+    co.backend = gpu::ComputeBackend::Cpu;
     (void)compress_btf_to_file(source, co, file);
   }
   const CompressedBtf compressed(file);
@@ -102,7 +102,7 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   so.tile_size = quick ? 8 : 32;
   so.overlap = quick ? 1 : 4;
   so.tries = 16;
-  so.backend = Backend::Cpu;
+  so.backend = gpu::ComputeBackend::Cpu;
   so.pictures = false;
   so.quality = false;
   (void)synth::synthesize_tile_set(file, scratch / "render-tiles.exr", so);
@@ -299,25 +299,25 @@ int run_bench(const BenchOptions& o) {
   double measured_over_direct[2] = {0, 0}, pebbles_measured_over_direct[2] = {0, 0};  // time, gpu and cpu
   if (with_generate) {
     rows.push_back(bench_generate(std::to_string(small) + "², 81x81, gpu, in memory", small, all_views,
-                                  GeneratorBackend::Gpu, ctx.get(), nullptr));
+                                  gpu::ComputeBackend::Gpu, ctx.get(), nullptr));
     rows.push_back(bench_generate(std::to_string(small) + "², 81x81, cpu, in memory", small, all_views,
-                                  GeneratorBackend::Cpu, nullptr, nullptr));
+                                  gpu::ComputeBackend::Cpu, nullptr, nullptr));
     ratio = rows[0].rate / rows[1].rate;
     // The direct lighting model (the generator before the bounce) in the same run, for the cost of the bounce.
     rows.push_back(bench_generate(std::to_string(small) + "², 81x81, gpu, in memory, direct", small, all_views,
-                                  GeneratorBackend::Gpu, ctx.get(), nullptr, GeneratorLighting::Direct));
+                                  gpu::ComputeBackend::Gpu, ctx.get(), nullptr, GeneratorLighting::Direct));
     rows.push_back(bench_generate(std::to_string(small) + "², 81x81, cpu, in memory, direct", small, all_views,
-                                  GeneratorBackend::Cpu, nullptr, nullptr, GeneratorLighting::Direct));
+                                  gpu::ComputeBackend::Cpu, nullptr, nullptr, GeneratorLighting::Direct));
     measured_over_direct[0] = rows[0].seconds / rows[2].seconds;
     measured_over_direct[1] = rows[1].seconds / rows[3].seconds;
     // Pebbles: the tallest relief, hence the widest margins and the costliest bounce.
     for (const auto lighting : {GeneratorLighting::Measured, GeneratorLighting::Direct})
-      for (const auto backend : {GeneratorBackend::Gpu, GeneratorBackend::Cpu})
-        rows.push_back(bench_generate(std::to_string(small) + "² pebbles, 81x81, " +
-                                          (backend == GeneratorBackend::Gpu ? "gpu" : "cpu") + ", in memory, " +
-                                          lighting_name(lighting),
-                                      small, all_views, backend, backend == GeneratorBackend::Gpu ? ctx.get() : nullptr,
-                                      nullptr, lighting, "pebbles"));
+      for (const auto backend : {gpu::ComputeBackend::Gpu, gpu::ComputeBackend::Cpu})
+        rows.push_back(bench_generate(
+            std::to_string(small) + "² pebbles, 81x81, " + (backend == gpu::ComputeBackend::Gpu ? "gpu" : "cpu") +
+                ", in memory, " + lighting_name(lighting),
+            small, all_views, backend, backend == gpu::ComputeBackend::Gpu ? ctx.get() : nullptr, nullptr, lighting,
+            "pebbles"));
     pebbles_measured_over_direct[0] = rows[4].seconds / rows[6].seconds;
     pebbles_measured_over_direct[1] = rows[5].seconds / rows[7].seconds;
   }
@@ -331,16 +331,17 @@ int run_bench(const BenchOptions& o) {
   nlohmann::json compress_figures;
   if (with_compress) {
     rows.push_back(bench_generate(std::to_string(large) + "², 81x81, gpu, PNG folder", large, all_views,
-                                  GeneratorBackend::Gpu, ctx.get(), &folder));
+                                  gpu::ComputeBackend::Gpu, ctx.get(), &folder));
     compress_figures = bench_compress_folder(*ctx, folder, scratch, rows);
     std::error_code removed;
     fs::remove_all(folder, removed);
     if (!o.quick) {  // the memory bound at 512²: its own folder, compressed on the default backend
       const fs::path wide = scratch / "generated-512";
       rows.push_back(
-          bench_generate("512², 81x81, gpu, PNG folder", 512, all_views, GeneratorBackend::Gpu, ctx.get(), &wide));
+          bench_generate("512², 81x81, gpu, PNG folder", 512, all_views, gpu::ComputeBackend::Gpu, ctx.get(), &wide));
       nlohmann::json wide_stages;
-      rows.push_back(bench_compress_one(wide, scratch / "wide.exr", Backend::Auto, ctx.get(), wide_stages, "auto"));
+      rows.push_back(
+          bench_compress_one(wide, scratch / "wide.exr", gpu::ComputeBackend::Auto, ctx.get(), wide_stages, "auto"));
       compress_figures["compress_512_peak_resident_bytes"] = rows.back().peak_bytes;
       compress_figures["compress_512_seconds"] = rows.back().seconds;
       compress_figures["compress_512_stages_seconds"] = wide_stages;

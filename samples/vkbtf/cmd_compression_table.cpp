@@ -40,7 +40,7 @@ int run_compression_table(const BenchOptions& o) {
   Progress progress("compression table", materials.size() * kMaxC, "compressions");
   const auto scratch = std::filesystem::temp_directory_path() / ("vkbtf-table-" + std::to_string(::getpid()) + ".exr");
   for (std::size_t m = 0; m < materials.size(); ++m) {
-    GeneratedBtf source(MaterialParams{materials[m], 1, o.table_size}, bonn81(), bonn81(), GeneratorBackend::Gpu,
+    GeneratedBtf source(MaterialParams{materials[m], 1, o.table_size}, bonn81(), bonn81(), gpu::ComputeBackend::Gpu,
                         ctx.get());
     for (int c = 1; c <= kMaxC; ++c) {
       CompressOptions opts;

@@ -16,6 +16,7 @@
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "gpu/compute_backend.hpp"
 #include "gpu/context.hpp"
 #include "io/image_io.hpp"
 #include "output_paths.hpp"
@@ -44,11 +45,10 @@ int run_generate(const GenerateOptions& o) {
   const fs::path out = o.out;
   if (to_btf && out.extension() != ".btf") throw file_error(out, "--format btf writes one file: give a FILE.btf");
 
-  std::unique_ptr<gpu::Context> ctx;
-  const auto backend = o.backend == "cpu" ? GeneratorBackend::Cpu : GeneratorBackend::Gpu;
-  if (backend == GeneratorBackend::Gpu) ctx = gpu::Context::create();
+  // gpu and auto open a device from the environment; auto then runs the CPU backend on a software one.
+  const gpu::ResolvedBackend backend = gpu::resolve(gpu::compute_backend_from_string(o.backend), nullptr);
   const MaterialParams params{o.material, o.seed, o.size, lighting_by_name(o.lighting), o.camera_blur};
-  GeneratedBtf source(params, sampling, sampling, backend, ctx.get());
+  GeneratedBtf source(params, sampling, sampling, backend.choice.backend, backend.device);
   const BtfInfo& info = source.info();
 
   std::unique_ptr<BtfSink> sink;
@@ -99,7 +99,7 @@ int run_generate(const GenerateOptions& o) {
   j["height"] = info.height;
   j["sampling"] = o.sampling;
   j["format"] = o.format;
-  j["backend"] = o.backend;
+  j["backend"] = to_string(source.backend());
   j["lighting"] = o.lighting;
   j["camera_blur"] = o.camera_blur;
   j["near_black"] = {

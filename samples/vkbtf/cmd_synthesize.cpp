@@ -19,7 +19,7 @@ int run_synthesize(const SynthesizeOptions& o) {
   }
   synth::SynthesizeOptions s = o.settings;
   s.view_weights = synth::view_weighting_from_string(o.view_weights);
-  s.backend = backend_from_string(o.backend);
+  s.backend = gpu::compute_backend_from_string(o.backend);
   const synth::SynthesisReport report = synth::synthesize_tile_set(o.input, o.out, s);
   std::fputs(report.to_table().c_str(), stdout);
   if (!report.warning.empty()) std::fprintf(stderr, "vkbtf synthesize: warning: %s\n", report.warning.c_str());

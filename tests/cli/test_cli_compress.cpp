@@ -83,11 +83,11 @@ TEST_CASE("compress: the measured error equals the eigenvalue-tail prediction wi
           "[cli][compress]") {
   test::ScratchDir dir("cc-tail");
   for (const auto& material : generator_material_names()) {
-    GeneratedBtf source(MaterialParams{material, 3, 16}, bonn81(), bonn81(), GeneratorBackend::Cpu);
+    GeneratedBtf source(MaterialParams{material, 3, 16}, bonn81(), bonn81(), gpu::ComputeBackend::Cpu);
     CompressOptions opts;
     opts.components = 5;
     opts.storage = Storage::Float;
-    opts.backend = Backend::Cpu;
+    opts.backend = gpu::ComputeBackend::Cpu;
     const auto report = compress_btf_to_file(source, opts, dir / (material + ".exr"));
     INFO(material << ": measured " << report.relative_error << ", predicted " << report.predicted_relative_error);
     REQUIRE(report.predicted_relative_error > 0);

@@ -67,7 +67,7 @@ TEST_CASE("cli generate: knit at 64² writes the 6561 Bonn-named PNGs, readable 
   REQUIRE(back.info().views == bonn81());
   REQUIRE(back.info().lights == bonn81());
   auto& ctx = test::gpu_context();
-  GeneratedBtf expected(MaterialParams{"knit", 1, 64}, bonn81(), bonn81(), GeneratorBackend::Gpu, &ctx);
+  GeneratedBtf expected(MaterialParams{"knit", 1, 64}, bonn81(), bonn81(), gpu::ComputeBackend::Gpu, &ctx);
   for (std::size_t v : {std::size_t{0}, std::size_t{37}, std::size_t{80}}) {
     const auto want = expected.read_view(v);
     const auto got = back.read_view(v);
@@ -93,7 +93,7 @@ TEST_CASE("cli generate: EXR output reads back exactly the generated values", "[
   ImageFolderSource back(out);
   REQUIRE(back.info().views == test13());
   auto& ctx = test::gpu_context();
-  GeneratedBtf expected(MaterialParams{"pebbles", 7, 24}, test13(), test13(), GeneratorBackend::Gpu, &ctx);
+  GeneratedBtf expected(MaterialParams{"pebbles", 7, 24}, test13(), test13(), gpu::ComputeBackend::Gpu, &ctx);
   for (std::size_t v = 0; v < 13; ++v) {
     const auto want = expected.read_view(v);
     const auto got = back.read_view(v);
@@ -113,7 +113,7 @@ TEST_CASE("cli generate: ubo151 goes to a DFMF file with its sidecars, folders r
   CHECK(fs::is_regular_file(dir / "leather.contact_sheet.png"));
   DfmfSource back(out);
   CHECK(back.info().views == ubo151());
-  GeneratedBtf expected(MaterialParams{"leather", 1, 4}, ubo151(), ubo151(), GeneratorBackend::Cpu);
+  GeneratedBtf expected(MaterialParams{"leather", 1, 4}, ubo151(), ubo151(), gpu::ComputeBackend::Cpu);
   for (std::size_t v : {std::size_t{0}, std::size_t{150}})
     CHECK(back.read_view(v)[5].rgb == expected.read_view(v)[5].rgb);
 
@@ -147,7 +147,7 @@ TEST_CASE("cli generate: --lighting direct gives the direct model, the sidecar r
     REQUIRE(r.exit_code == 0);
     ImageFolderSource back(out);
     GeneratedBtf expected(MaterialParams{"knit", 1, 16, lighting_by_name(lighting)}, bonn81(), bonn81(),
-                          GeneratorBackend::Cpu);
+                          gpu::ComputeBackend::Cpu);
     for (const std::size_t v : {std::size_t{0}, std::size_t{40}}) {
       const auto want = expected.read_view(v);
       const auto got = back.read_view(v);

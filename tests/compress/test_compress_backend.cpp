@@ -1,6 +1,6 @@
-// The compressor's backend choice (auto: compute shaders on a hardware GPU, CPU kernels on a
-// software device) and the report's per-image errors derived from the Gram matrix, against the
-// same errors measured by rebuilding every image (CompressOptions::verify).
+// The compressor on its backends (auto: compute shaders on a hardware GPU, CPU kernels on a
+// software device, gpu/compute_backend.hpp) and the report's per-image errors derived from the
+// Gram matrix, against the same errors measured by rebuilding every image (CompressOptions::verify).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -17,28 +17,19 @@ using namespace vkbtf;
 using vkbtf::test::SyntheticBtf;
 using vkbtf::test::SyntheticOptions;
 
-TEST_CASE("compress backend: the choice without a device, and what is asked for", "[compress]") {
-  const BackendChoice none = choose_backend(Backend::Auto, nullptr, "no driver");
-  CHECK(none.backend == Backend::Cpu);
-  CHECK(none.reason.find("no Vulkan device") != std::string::npos);
-  CHECK(none.reason.find("no driver") != std::string::npos);
-  CHECK(choose_backend(Backend::Cpu, nullptr).backend == Backend::Cpu);
-  CHECK_THROWS_AS(choose_backend(Backend::Gpu, nullptr, "no driver"), Error);
-  CHECK(backend_from_string("auto") == Backend::Auto);
-  CHECK(to_string(Backend::Auto) == "auto");
-  CHECK(CompressOptions{}.backend == Backend::Auto);
-  CHECK_THROWS_AS(backend_from_string("fast"), Error);
+TEST_CASE("compress backend: the options default to auto", "[compress]") {
+  CHECK(CompressOptions{}.backend == gpu::ComputeBackend::Auto);
 }
 
 TEST_CASE("compress backend: auto on a software device runs the CPU kernels, gpu still runs and agrees",
           "[compress][gpu]") {
   auto& ctx = vkbtf::test::gpu_context();
   const bool software = ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
-  const BackendChoice choice = choose_backend(Backend::Auto, &ctx);
-  CHECK(choice.backend == (software ? Backend::Cpu : Backend::Gpu));
+  const gpu::BackendChoice choice = gpu::choose_backend(gpu::ComputeBackend::Auto, &ctx);
+  CHECK(choice.backend == (software ? gpu::ComputeBackend::Cpu : gpu::ComputeBackend::Gpu));
   CHECK(choice.reason.find(ctx.device_name()) != std::string::npos);
   if (software) CHECK(choice.reason.find("software") != std::string::npos);
-  CHECK(choose_backend(Backend::Gpu, &ctx).backend == Backend::Gpu);
+  CHECK(gpu::choose_backend(gpu::ComputeBackend::Gpu, &ctx).backend == gpu::ComputeBackend::Gpu);
 
   vkbtf::test::ScratchDir dir("compress-backend");
   SyntheticBtf btf;
@@ -52,9 +43,9 @@ TEST_CASE("compress backend: auto on a software device runs the CPU kernels, gpu
   const CompressedBtf file(dir / "auto.exr");
   CHECK(file.header().settings.find("\"backend\":\"" + automatic.backend + "\"") != std::string::npos);
 
-  o.backend = Backend::Gpu;
+  o.backend = gpu::ComputeBackend::Gpu;
   const CompressReport gpu = compress_btf_to_file(btf, o, dir / "gpu.exr");
-  o.backend = Backend::Cpu;
+  o.backend = gpu::ComputeBackend::Cpu;
   const CompressReport cpu = compress_btf_to_file(btf, o, dir / "cpu.exr");
   CHECK(gpu.backend == "gpu");
   CHECK(cpu.backend == "cpu");
@@ -78,7 +69,7 @@ TEST_CASE("compress report: the per-image error from the Gram equals the rebuilt
     CompressOptions o;
     o.components = 4;
     o.storage = storage;
-    o.backend = Backend::Cpu;
+    o.backend = gpu::ComputeBackend::Cpu;
     // Per image, from one view's PCA: the derived error against the float reconstruction in double.
     const std::vector<Image> images = btf.read_view(1);
     const ViewPca pca = pca_view(images, o, "synthetic view 1");

@@ -23,7 +23,7 @@ CompressOptions cpu_options(int c, Storage s) {
   CompressOptions o;
   o.components = c;
   o.storage = s;
-  o.backend = Backend::Cpu;
+  o.backend = gpu::ComputeBackend::Cpu;
   return o;
 }
 

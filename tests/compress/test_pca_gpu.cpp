@@ -17,7 +17,7 @@ using vkbtf::test::SyntheticOptions;
 
 namespace {
 
-CompressOptions options_for(Backend backend, int c, Storage s) {
+CompressOptions options_for(gpu::ComputeBackend backend, int c, Storage s) {
   CompressOptions o;
   o.components = c;
   o.storage = s;
@@ -42,8 +42,8 @@ constexpr double kSubspaceTol = 5e-4;        // ‖P_gpu − P_cpu‖_F, P = pro
 constexpr double kReconstructionTol = 1e-5;  // ‖X̂_gpu − X̂_cpu‖_F / ‖X‖_F
 
 void compare_view(const std::vector<Image>& images, int c) {
-  const ViewPca cpu = pca_view(images, options_for(Backend::Cpu, c, Storage::Float), "synthetic");
-  const ViewPca gpu = pca_view(images, options_for(Backend::Gpu, c, Storage::Float), "synthetic");
+  const ViewPca cpu = pca_view(images, options_for(gpu::ComputeBackend::Cpu, c, Storage::Float), "synthetic");
+  const ViewPca gpu = pca_view(images, options_for(gpu::ComputeBackend::Gpu, c, Storage::Float), "synthetic");
   REQUIRE(gpu.eigenvalues.size() == cpu.eigenvalues.size());
   for (std::size_t j = 0; j < cpu.eigenvalues.size(); ++j)
     CHECK(std::abs(gpu.eigenvalues[j] - cpu.eigenvalues[j]) <= kEigenvalueTol * cpu.eigenvalues[0]);
@@ -103,16 +103,19 @@ TEST_CASE("pca gpu: C = L-1 is exact and the error matches the eigenvalue tail o
   so.noise = 0.05;
   SyntheticBtf btf(so);
   const CompressReport exact =
-      compress_btf_to_file(btf, options_for(Backend::Gpu, 12, Storage::Float), dir / "exact.exr");
+      compress_btf_to_file(btf, options_for(gpu::ComputeBackend::Gpu, 12, Storage::Float), dir / "exact.exr");
   CHECK(exact.backend == "gpu");
   CHECK(exact.relative_error < 1e-6);
   for (int c : {2, 4, 8, 11}) {
-    const CompressReport gpu = compress_btf_to_file(btf, options_for(Backend::Gpu, c, Storage::Half), dir / "gpu.exr");
-    const CompressReport cpu = compress_btf_to_file(btf, options_for(Backend::Cpu, c, Storage::Half), dir / "cpu.exr");
+    const CompressReport gpu =
+        compress_btf_to_file(btf, options_for(gpu::ComputeBackend::Gpu, c, Storage::Half), dir / "gpu.exr");
+    const CompressReport cpu =
+        compress_btf_to_file(btf, options_for(gpu::ComputeBackend::Cpu, c, Storage::Half), dir / "cpu.exr");
     INFO("C = " << c << ": gpu " << gpu.relative_error << ", cpu " << cpu.relative_error);
     CHECK(gpu.relative_error == Approx(cpu.relative_error).epsilon(1e-3));
     CHECK(gpu.predicted_relative_error == Approx(cpu.predicted_relative_error).epsilon(1e-3));
-    const CompressReport f = compress_btf_to_file(btf, options_for(Backend::Gpu, c, Storage::Float), dir / "f.exr");
+    const CompressReport f =
+        compress_btf_to_file(btf, options_for(gpu::ComputeBackend::Gpu, c, Storage::Float), dir / "f.exr");
     CHECK(std::abs(f.relative_error / f.predicted_relative_error - 1.0) < 0.01);
     // The file written on the GPU path reads back and decompresses like any other.
     CompressedBtfSource back(dir / "gpu.exr");
@@ -130,7 +133,7 @@ TEST_CASE("pca gpu: rounding noise of the GPU Gram matrix is never kept as a com
   so.width = 96;
   so.height = 64;
   SyntheticBtf btf(so);
-  for (Backend backend : {Backend::Gpu, Backend::Cpu}) {
+  for (gpu::ComputeBackend backend : {gpu::ComputeBackend::Gpu, gpu::ComputeBackend::Cpu}) {
     INFO("backend " << to_string(backend));
     const CompressReport r = compress_btf_to_file(btf, options_for(backend, 5, Storage::Float), dir / "rank2.exr");
     CHECK(r.dropped_components == 3 * btf.info().views.size());

@@ -17,7 +17,7 @@ TEST_CASE("generator: GeneratedBtf describes itself and equals evaluate() exactl
   const double blur = GENERATE(0.0, 0.5);
   INFO("lighting " << lighting_name(lighting) << ", blur " << blur);
   const MaterialParams params{"pebbles", 1, 24, lighting, blur};
-  GeneratedBtf btf(params, test13(), test13(), GeneratorBackend::Cpu);
+  GeneratedBtf btf(params, test13(), test13(), gpu::ComputeBackend::Cpu);
   const BtfInfo& info = btf.info();
   CHECK(info.width == 24);
   CHECK(info.height == 24);
@@ -33,7 +33,7 @@ TEST_CASE("generator: GeneratedBtf describes itself and equals evaluate() exactl
     }
   }
   // Other direction sets: the margins differ, the values do not.
-  GeneratedBtf wide(params, bonn81(), DirectionSet("one", {{30, 60}}), GeneratorBackend::Cpu);
+  GeneratedBtf wide(params, bonn81(), DirectionSet("one", {{30, 60}}), gpu::ComputeBackend::Cpu);
   const std::size_t wide_view = *wide.info().views.find(30, 60), narrow = *info.views.find(30, 60);
   CHECK(vkbtf::test::bit_identical(wide.read_view(wide_view)[0], btf.read_view(narrow)[narrow]));
 }
@@ -43,8 +43,8 @@ TEST_CASE("generator: the GPU backend equals the CPU reference", "[generator][gp
   for (const auto lighting : {GeneratorLighting::Measured, GeneratorLighting::Direct})
     for (const std::string name : {"knit", "leather", "pebbles", "weave", "bump", "step"}) {
       INFO(name << ", " << lighting_name(lighting) << " lighting");
-      GeneratedBtf gpu_btf({name, 2, 24, lighting}, test13(), test13(), GeneratorBackend::Gpu, &ctx);
-      GeneratedBtf cpu_btf({name, 2, 24, lighting}, test13(), test13(), GeneratorBackend::Cpu);
+      GeneratedBtf gpu_btf({name, 2, 24, lighting}, test13(), test13(), gpu::ComputeBackend::Gpu, &ctx);
+      GeneratedBtf cpu_btf({name, 2, 24, lighting}, test13(), test13(), gpu::ComputeBackend::Cpu);
       // Only the CPU backend may be read ahead on another thread (the GPU one shares the device).
       CHECK_FALSE(gpu_btf.concurrent_reads());
       CHECK(cpu_btf.concurrent_reads());

@@ -168,9 +168,9 @@ NearBlack near_black_at_grazing_lights(const std::string& name) {
   const DirectionSet lights = grazing_lights();
   REQUIRE(lights.size() == 44);
   NearBlack nb;
-  GeneratedBtf m({name, 1, 64}, DirectionSet("top", {{0, 0}}), lights, GeneratorBackend::Cpu);
+  GeneratedBtf m({name, 1, 64}, DirectionSet("top", {{0, 0}}), lights, gpu::ComputeBackend::Cpu);
   GeneratedBtf d({name, 1, 64, GeneratorLighting::Direct}, DirectionSet("top", {{0, 0}}), lights,
-                 GeneratorBackend::Cpu);
+                 gpu::ComputeBackend::Cpu);
   for (const Image& im : m.read_view(0)) nb.measured.add(im);
   for (const Image& im : d.read_view(0)) nb.direct.add(im);
   return nb;

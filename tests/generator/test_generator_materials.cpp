@@ -25,11 +25,11 @@ TEST_CASE("generator: material names and parameter validation", "[generator]") {
   }
   CHECK_THROWS_AS(ProceduralMaterial({"knit", 1, 0}), Error);
   CHECK_THROWS_AS(ProceduralMaterial({"knit", 1, 5000}), Error);
-  CHECK_THROWS_AS(GeneratedBtf({"knit", 1, 8}, DirectionSet("none", {}), test13(), GeneratorBackend::Cpu), Error);
-  CHECK_THROWS_AS(GeneratedBtf({"knit", 1, 8}, test13(), test13(), GeneratorBackend::Gpu, nullptr), Error);
+  CHECK_THROWS_AS(GeneratedBtf({"knit", 1, 8}, DirectionSet("none", {}), test13(), gpu::ComputeBackend::Cpu), Error);
+  CHECK_THROWS_AS(GeneratedBtf({"knit", 1, 8}, test13(), test13(), gpu::ComputeBackend::Gpu, nullptr), Error);
   // 4096² under 81 lights would keep ~5.4 GiB of shadow maps: refused before anything is built.
-  CHECK_THROWS_AS(GeneratedBtf({"knit", 1, 4096}, bonn81(), bonn81(), GeneratorBackend::Cpu), Error);
-  GeneratedBtf btf({"knit", 1, 8}, test13(), test13(), GeneratorBackend::Cpu);
+  CHECK_THROWS_AS(GeneratedBtf({"knit", 1, 4096}, bonn81(), bonn81(), gpu::ComputeBackend::Cpu), Error);
+  GeneratedBtf btf({"knit", 1, 8}, test13(), test13(), gpu::ComputeBackend::Cpu);
   CHECK_THROWS_AS(btf.read_view(13), Error);
 }
 

@@ -28,22 +28,22 @@ void compress_tiny(const fs::path& dfmf, const fs::path& out) {
   CompressOptions o;
   o.components = 1;
   o.storage = Storage::Float;
-  o.backend = Backend::Cpu;
+  o.backend = gpu::ComputeBackend::Cpu;
   (void)compress_btf_to_file(*source, o, out);
 }
 
 // A 32 x 32 generated material on test13, C = 2 (CPU), and its tile set (T = 8, CPU, no pictures).
 void make_tile_set(const fs::path& compressed, const fs::path& tiles) {
-  GeneratedBtf btf(MaterialParams{"pebbles", 4, 32}, test13(), test13(), GeneratorBackend::Cpu);
+  GeneratedBtf btf(MaterialParams{"pebbles", 4, 32}, test13(), test13(), gpu::ComputeBackend::Cpu);
   CompressOptions o;
   o.components = 2;
-  o.backend = Backend::Cpu;
+  o.backend = gpu::ComputeBackend::Cpu;
   (void)compress_btf_to_file(btf, o, compressed);
   synth::SynthesizeOptions s;
   s.tile_size = 8;
   s.overlap = 1;
   s.tries = 4;
-  s.backend = Backend::Cpu;
+  s.backend = gpu::ComputeBackend::Cpu;
   s.pictures = false;
   s.quality = false;
   (void)synth::synthesize_tile_set(compressed, tiles, s);

@@ -52,7 +52,7 @@ void write_compressed(const ScratchDir& dir, const fs::path& out) {
   DfmfSource source(dfmf);
   CompressOptions o;
   o.components = 1;
-  o.backend = Backend::Cpu;
+  o.backend = gpu::ComputeBackend::Cpu;
   (void)compress_btf_to_file(source, o, out);
 }
 

@@ -16,11 +16,11 @@ namespace vkbtf::test {
 inline std::filesystem::path make_compressed_material(const std::filesystem::path& out, const std::string& name,
                                                       int size, const DirectionSet& dirs, int components,
                                                       Storage storage, std::uint32_t seed = 3) {
-  GeneratedBtf btf(MaterialParams{name, seed, size}, dirs, dirs, GeneratorBackend::Cpu);
+  GeneratedBtf btf(MaterialParams{name, seed, size}, dirs, dirs, gpu::ComputeBackend::Cpu);
   CompressOptions o;
   o.components = components;
   o.storage = storage;
-  o.backend = Backend::Cpu;
+  o.backend = gpu::ComputeBackend::Cpu;
   (void)compress_btf_to_file(btf, o, out);
   return out;
 }

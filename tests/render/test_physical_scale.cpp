@@ -85,7 +85,7 @@ TEST_CASE("physical scale: a DFMF's ppmm survives compression as the texel size"
   CHECK(without.info().texel_size_mm == 0.0);
   CompressOptions o;
   o.components = 1;
-  o.backend = Backend::Cpu;
+  o.backend = gpu::ComputeBackend::Cpu;
   (void)compress_btf_to_file(with, o, dir / "with.exr");
   (void)compress_btf_to_file(without, o, dir / "without.exr");
   CHECK(CompressedBtf(dir / "with.exr").info().texel_size_mm == 0.25);
@@ -94,17 +94,17 @@ TEST_CASE("physical scale: a DFMF's ppmm survives compression as the texel size"
 
 TEST_CASE("physical scale: the texel size goes through synthesis and tiling", "[render][synth]") {
   test::ScratchDir dir("physical_scale_synth");
-  GeneratedBtf btf(MaterialParams{"pebbles", 2, 32}, test13(), test13(), GeneratorBackend::Cpu);
+  GeneratedBtf btf(MaterialParams{"pebbles", 2, 32}, test13(), test13(), gpu::ComputeBackend::Cpu);
   SizedSource sized(btf, 0.125);
   CompressOptions o;
   o.components = 3;
-  o.backend = Backend::Cpu;
+  o.backend = gpu::ComputeBackend::Cpu;
   (void)compress_btf_to_file(sized, o, dir / "m.exr");
   synth::SynthesizeOptions so;
   so.tile_size = 8;
   so.overlap = 1;
   so.tries = 8;
-  so.backend = Backend::Cpu;
+  so.backend = gpu::ComputeBackend::Cpu;
   so.pictures = false;
   so.quality = false;
   (void)synth::synthesize_tile_set(dir / "m.exr", dir / "tiles.exr", so);
@@ -118,11 +118,11 @@ TEST_CASE("cli render: without --uv-scale the file's texel size sets the scale",
   test::ScratchDir dir("physical_scale_cli");
   const auto generated = test::make_compressed_material(dir / "gen.exr", "leather", 16, test13(), 3, Storage::Half);
   // The same kind of material, said to have 0.25 mm texels.
-  GeneratedBtf btf(MaterialParams{"leather", 3, 16}, test13(), test13(), GeneratorBackend::Cpu);
+  GeneratedBtf btf(MaterialParams{"leather", 3, 16}, test13(), test13(), gpu::ComputeBackend::Cpu);
   SizedSource sized(btf, 0.25);
   CompressOptions o;
   o.components = 3;
-  o.backend = Backend::Cpu;
+  o.backend = gpu::ComputeBackend::Cpu;
   (void)compress_btf_to_file(sized, o, dir / "with.exr");
   REQUIRE(CompressedBtf(dir / "with.exr").info().texel_size_mm == 0.25);
 

@@ -71,7 +71,7 @@ TEST_CASE("render deferred: the same image as the forward pass", "[render][gpu]"
     so.tile_size = 8;
     so.overlap = 1;
     so.tries = 8;
-    so.backend = Backend::Cpu;
+    so.backend = gpu::ComputeBackend::Cpu;
     so.pictures = false;
     so.quality = false;
     (void)synth::synthesize_tile_set(path, dir / "t.exr", so);

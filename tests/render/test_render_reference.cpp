@@ -88,7 +88,7 @@ TEST_CASE("render reference images: sphere, grazing light, minified plane, rotat
   so.tile_size = 8;
   so.overlap = 1;
   so.tries = 16;
-  so.backend = Backend::Cpu;
+  so.backend = gpu::ComputeBackend::Cpu;
   so.pictures = false;
   so.quality = false;
   (void)synth::synthesize_tile_set(path, dir / "tiles.exr", so);

@@ -24,10 +24,10 @@ inline std::filesystem::path compressed_material(const std::string& material, in
   const std::string key = material + "-" + std::to_string(size);
   if (auto it = made.find(key); it != made.end()) return it->second;
   const std::filesystem::path out = synth_scratch() / (key + ".exr");
-  GeneratedBtf source(MaterialParams{material, 1, size}, test13(), test13(), GeneratorBackend::Cpu);
+  GeneratedBtf source(MaterialParams{material, 1, size}, test13(), test13(), gpu::ComputeBackend::Cpu);
   CompressOptions options;
   options.components = 5;
-  options.backend = Backend::Cpu;
+  options.backend = gpu::ComputeBackend::Cpu;
   (void)compress_btf_to_file(source, options, out);
   made[key] = out;
   return out;
@@ -39,7 +39,7 @@ inline synth::SynthesizeOptions small_synthesis(int tile_size = 16) {
   o.overlap = tile_size / 8;
   o.tries = 64;
   o.seed = 3;
-  o.backend = Backend::Cpu;
+  o.backend = gpu::ComputeBackend::Cpu;
   o.pictures = false;
   o.quality = false;
   return o;

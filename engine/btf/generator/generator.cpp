@@ -132,7 +132,7 @@ Image ProceduralMaterial::albedo_map() const {
 
 struct GeneratedBtf::Impl {
   ProceduralMaterial material;
-  GeneratorBackend backend;
+  gpu::ComputeBackend backend;
   BtfInfo info;
   GeneratorLayout layout;
   SurfaceLattice lattice;
@@ -140,7 +140,7 @@ struct GeneratedBtf::Impl {
   std::vector<std::vector<glm::vec4>> direct_maps, indirect_maps;  // CPU backend: per light, made on first use
   std::unique_ptr<GpuGenerator> gpu;
 
-  Impl(MaterialParams params, DirectionSet views, DirectionSet lights, GeneratorBackend b)
+  Impl(MaterialParams params, DirectionSet views, DirectionSet lights, gpu::ComputeBackend b)
       : material(std::move(params)),
         backend(b),
         layout(material.params().size, material.max_height(), max_theta(views), max_theta(lights),
@@ -154,10 +154,11 @@ struct GeneratedBtf::Impl {
   }
 };
 
-GeneratedBtf::GeneratedBtf(MaterialParams params, DirectionSet views, DirectionSet lights, GeneratorBackend backend,
+GeneratedBtf::GeneratedBtf(MaterialParams params, DirectionSet views, DirectionSet lights, gpu::ComputeBackend backend,
                            gpu::Context* ctx) {
   VKBTF_CHECK(views.size() > 0 && lights.size() > 0, "generator: the view and light direction sets must not be empty");
-  VKBTF_CHECK(backend == GeneratorBackend::Cpu || ctx != nullptr, "generator: the GPU backend needs a GPU context");
+  if (backend == gpu::ComputeBackend::Auto) backend = gpu::choose_backend(backend, ctx).backend;
+  VKBTF_CHECK(backend == gpu::ComputeBackend::Cpu || ctx != nullptr, "generator: the GPU backend needs a GPU context");
   impl_ = std::make_unique<Impl>(std::move(params), std::move(views), std::move(lights), backend);
   // Every light's maps and the light-independent bounce table stay in memory for the whole BTF.
   const double shadow_bytes = impl_->layout.bytes_per_light() * double(impl_->info.lights.size()) +
@@ -168,7 +169,7 @@ GeneratedBtf::GeneratedBtf(MaterialParams params, DirectionSet views, DirectionS
                             << kMaxShadowBytes / (1u << 30) << " GiB); choose a smaller size");
   impl_->lattice = sample_lattice(impl_->material.field(), impl_->layout.lattice_frame(), kThreads);
   impl_->bounce_table = cpu_bounce_table(impl_->lattice, impl_->layout.base(), kThreads);
-  if (backend == GeneratorBackend::Gpu)
+  if (backend == gpu::ComputeBackend::Gpu)
     impl_->gpu =
         std::make_unique<GpuGenerator>(*ctx, impl_->lattice, impl_->bounce_table, impl_->layout, impl_->info.lights);
 }
@@ -177,8 +178,8 @@ GeneratedBtf::~GeneratedBtf() = default;
 
 const BtfInfo& GeneratedBtf::info() const { return impl_->info; }
 const ProceduralMaterial& GeneratedBtf::material() const { return impl_->material; }
-GeneratorBackend GeneratedBtf::backend() const { return impl_->backend; }
-bool GeneratedBtf::concurrent_reads() const { return impl_->backend == GeneratorBackend::Cpu; }
+gpu::ComputeBackend GeneratedBtf::backend() const { return impl_->backend; }
+bool GeneratedBtf::concurrent_reads() const { return impl_->backend == gpu::ComputeBackend::Cpu; }
 
 std::vector<Image> GeneratedBtf::read_view(std::size_t view) {
   Impl& m = *impl_;

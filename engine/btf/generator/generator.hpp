@@ -11,6 +11,7 @@
 #include "btf/dataset.hpp"
 #include "btf/directions.hpp"
 #include "core/image.hpp"
+#include "gpu/compute_backend.hpp"
 
 namespace vkbtf {
 
@@ -68,16 +69,16 @@ class ProceduralMaterial {
   std::unique_ptr<generator::MaterialField> field_;
 };
 
-enum class GeneratorBackend { Gpu, Cpu };
-
 // A generated BTF streamed one view at a time. The CPU backend uses 2 threads; the GPU backend
 // needs a context (the direct and indirect maps of every light stay on the GPU; one submit
 // renders a view). Every light's maps and the bounce table are kept (≤ 2 GiB, else
 // vkbtf::Error). read_view is not thread-safe; ProceduralMaterial::evaluate is. concurrent_reads()
 // is true for the CPU backend only (the GPU backend submits to a device its consumer may share).
+// `backend` is the engine's one choice (gpu/compute_backend.hpp): auto takes the GPU backend when
+// `ctx` is a hardware GPU, else the CPU backend (gpu::choose_backend; the generator opens no device).
 class GeneratedBtf : public BtfSource {
  public:
-  GeneratedBtf(MaterialParams params, DirectionSet views, DirectionSet lights, GeneratorBackend backend,
+  GeneratedBtf(MaterialParams params, DirectionSet views, DirectionSet lights, gpu::ComputeBackend backend,
                gpu::Context* ctx = nullptr);
   ~GeneratedBtf() override;
   GeneratedBtf(const GeneratedBtf&) = delete;
@@ -86,7 +87,7 @@ class GeneratedBtf : public BtfSource {
   [[nodiscard]] const BtfInfo& info() const override;
   [[nodiscard]] std::vector<Image> read_view(std::size_t view) override;
   [[nodiscard]] const ProceduralMaterial& material() const;
-  [[nodiscard]] GeneratorBackend backend() const;
+  [[nodiscard]] gpu::ComputeBackend backend() const;
   [[nodiscard]] bool concurrent_reads() const override;
 
  private:
