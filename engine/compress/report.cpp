@@ -14,32 +14,25 @@
 #include "core/parallel_for.hpp"
 #include "compress/pca.hpp"
 #include "core/error.hpp"
+#include "io/srgb.hpp"
 
 namespace vkbtf {
 
-double report_srgb_encode_255(double linear) {
-  const double c = std::clamp(linear, 0.0, 1.0);
-  const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-  return 255.0 * s;
-}
-
 namespace {
 
-// report_srgb_encode_255 of a float through a table indexed by the float's exponent and top 10
-// mantissa bits (1024 segments per octave, linearly interpolated in the remaining bits), from
-// 2^-9 up to 1; below the curve's threshold 0.0031308 the linear part is evaluated directly.
-// Relative segment width ≤ 2^-10 gives an interpolation error below 3e-8 of the value (the power
-// law's h²/8 · |f''| / f = (2^-10)² / 8 · 0.417 · 0.583), under 1e-5 of one 8-bit level; the
-// table (147 KiB) stays in cache, where std::pow per value would dominate the compressor's time.
-// The segments are built from the power law alone (also below the threshold, never used there),
-// so no segment straddles the curve's kink. Equal inputs give equal outputs.
+// 255 · linear_to_srgb_exact (the engine's sRGB encoder, io/srgb.hpp) of a float through a table
+// indexed by the float's exponent and top 10 mantissa bits (1024 segments per octave, linearly
+// interpolated in the remaining bits), from 2^-9 up to 1; up to the toe's end (kSrgbLinearToeEnd)
+// the encoder itself runs. Relative segment width ≤ 2^-10 gives an interpolation error below 3e-8
+// of the value (the power law's h²/8 · |f''| / f = (2^-10)² / 8 · 0.417 · 0.583), under 1e-5 of
+// one 8-bit level; the table (147 KiB) stays in cache, where std::pow per value would dominate the
+// compressor's time. The segments are built from the power law alone (srgb_power_law, also below
+// the toe's end, never used there), so no segment straddles the curve's kink. Equal inputs give
+// equal outputs.
 class SrgbTable {
  public:
   SrgbTable() : segments_(kSegments) {
-    auto power_law = [](std::uint32_t bits) {
-      const double x = std::bit_cast<float>(bits);
-      return 255.0 * (1.055 * std::pow(x, 1.0 / 2.4) - 0.055);
-    };
+    auto power_law = [](std::uint32_t bits) { return 255.0 * srgb_power_law(std::bit_cast<float>(bits)); };
     for (std::uint32_t i = 0; i < kSegments; ++i) {
       const std::uint32_t first = (kFirstIndex + i) << kFractionBits;
       const double start = power_law(first), end = power_law(first + (1u << kFractionBits));
@@ -48,8 +41,8 @@ class SrgbTable {
   }
   [[nodiscard]] double operator()(float linear) const {
     if (linear >= 1.0f) return 255.0;
-    if (!(static_cast<double>(linear) > 0.0031308))
-      return linear > 0.0f ? 255.0 * (12.92 * static_cast<double>(linear)) : 0.0;
+    if (!(static_cast<double>(linear) > kSrgbLinearToeEnd))
+      return linear > 0.0f ? 255.0 * linear_to_srgb_exact(linear) : 0.0;
     const std::uint32_t bits = std::bit_cast<std::uint32_t>(linear);
     const Segment& s = segments_[(bits >> kFractionBits) - kFirstIndex];
     constexpr double kScale = 1.0 / (1u << kFractionBits);
@@ -61,7 +54,7 @@ class SrgbTable {
     double start, rise;
   };
   static constexpr std::uint32_t kFractionBits = 13;               // 23 mantissa bits − 10 index bits
-  static constexpr std::uint32_t kFirstIndex = (127u - 9u) << 10;  // exponent of 2^-9 < 0.0031308
+  static constexpr std::uint32_t kFirstIndex = (127u - 9u) << 10;  // exponent of 2^-9 < kSrgbLinearToeEnd
   static constexpr std::uint32_t kSegments = 9u << 10;             // the octaves [2^-9, 1)
   std::vector<Segment> segments_;
 };

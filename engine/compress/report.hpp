@@ -79,8 +79,4 @@ class ReportAccumulator {
   bool verified_ = true;
 };
 
-// 8-bit-scale sRGB encoding used by the report (clamped to [0,1], IEC 61966-2-1 curve, ×255).
-// Local to the report so the metric is fixed; engine/io may later provide the shared one.
-[[nodiscard]] double report_srgb_encode_255(double linear);
-
 }  // namespace vkbtf

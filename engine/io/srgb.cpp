@@ -15,11 +15,14 @@ float srgb_to_linear(float encoded) {
   return static_cast<float>(l);
 }
 
-namespace {
-double encode_exact(double l) {
-  l = std::clamp(l, 0.0, 1.0);
-  return l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
+double srgb_power_law(double linear) { return 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055; }
+
+double linear_to_srgb_exact(double linear) {
+  const double l = std::clamp(linear, 0.0, 1.0);
+  return l <= kSrgbLinearToeEnd ? l * 12.92 : srgb_power_law(l);
 }
+
+namespace {
 
 constexpr int kEncodeBins = 1 << 16;
 
@@ -46,7 +49,7 @@ const Srgb8Tables& tables() {
 }
 }  // namespace
 
-float linear_to_srgb(float linear) { return static_cast<float>(encode_exact(linear)); }
+float linear_to_srgb(float linear) { return static_cast<float>(linear_to_srgb_exact(linear)); }
 
 float srgb8_to_linear(std::uint8_t code) { return tables().decode[code]; }
 
@@ -71,7 +74,7 @@ float srgb16_to_linear(std::uint16_t code) {
 
 std::uint16_t linear_to_srgb16(float linear) {
   if (!(linear > 0.0f)) return 0;
-  return static_cast<std::uint16_t>(std::lround(encode_exact(linear) * 65535.0));
+  return static_cast<std::uint16_t>(std::lround(linear_to_srgb_exact(linear) * 65535.0));
 }
 
 }  // namespace vkbtf

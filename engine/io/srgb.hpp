@@ -8,6 +8,14 @@ namespace vkbtf {
 [[nodiscard]] float srgb_to_linear(float encoded);
 // Linear -> encoded sRGB; inputs outside [0, 1] are clamped first.
 [[nodiscard]] float linear_to_srgb(float linear);
+// The same curve in double precision (linear_to_srgb is this rounded to float): the engine's one
+// sRGB encoder, which the 8/16-bit encodes and the compression report's PSNR share.
+[[nodiscard]] double linear_to_srgb_exact(double linear);
+// Linear values up to this encode on the curve's linear toe (12.92 · x), above it on the power law.
+inline constexpr double kSrgbLinearToeEnd = 0.0031308;
+// The power-law piece alone, 1.055 · x^(1/2.4) − 0.055, at any x ≥ 0: what linear_to_srgb_exact
+// evaluates above kSrgbLinearToeEnd, for tables whose segments must not straddle the toe's end.
+[[nodiscard]] double srgb_power_law(double linear);
 // 8-bit code -> linear, from a 256-entry table (exactly srgb_to_linear(code / 255)).
 [[nodiscard]] float srgb8_to_linear(std::uint8_t code);
 // 16-bit code -> linear, from a 65536-entry table built on first use (srgb_to_linear(code / 65535)).

@@ -1,7 +1,7 @@
 // The PCA kernels on their own: the GPU's tiled, chunked inner products (Gram matrix X'ᵀX' and the
 // projection ẼᵀX', ẼᵀẼ) equal the same products summed in double on the CPU, on sizes that fill
-// neither the 8 × 8 column tiles nor the texel chunks; and the report's sRGB PSNR equals its
-// definition evaluated with std::pow.
+// neither the 8 × 8 column tiles nor the texel chunks; and the report's sRGB PSNR (a table)
+// equals its definition evaluated per value with the engine's sRGB encoder (io/srgb.hpp).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -9,6 +9,7 @@
 #include "compress/pca_kernels.hpp"
 #include "compress/report.hpp"
 #include "gpu/gpu_test_context.hpp"
+#include "io/srgb.hpp"
 #include "synthetic_btf.hpp"
 
 using namespace vkbtf;
@@ -118,7 +119,7 @@ TEST_CASE("pca report: per-image RMSE and sRGB PSNR equal their definitions", "[
       const double x = originals[static_cast<std::size_t>(l)].rgb[i], y = rec.rgb[i];
       data += x * x;
       sq += (x - y) * (x - y);
-      const double d = report_srgb_encode_255(x) - report_srgb_encode_255(y);
+      const double d = 255.0 * (linear_to_srgb_exact(x) - linear_to_srgb_exact(y));
       sq_srgb += d * d;
     }
     error += sq;

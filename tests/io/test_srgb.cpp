@@ -18,6 +18,19 @@ TEST_CASE("srgb: piecewise curve at its defining points", "[io]") {
   CHECK(linear_to_srgb(7.0f) == Approx(1.0f));
 }
 
+TEST_CASE("srgb: the double-precision encoder is the curve, and the float one is it rounded", "[io]") {
+  CHECK(linear_to_srgb_exact(0.002) == 0.002 * 12.92);                            // toe
+  CHECK(linear_to_srgb_exact(0.5) == Approx(0.7353569830524495).epsilon(1e-15));  // power law
+  CHECK(linear_to_srgb_exact(-0.25) == 0.0);
+  CHECK(linear_to_srgb_exact(3.0) == Approx(1.0).epsilon(1e-15));
+  CHECK(linear_to_srgb_exact(kSrgbLinearToeEnd) == kSrgbLinearToeEnd * 12.92);
+  CHECK(linear_to_srgb_exact(0.01) == srgb_power_law(0.01));
+  // The two pieces meet at the toe's end (to the curve's published precision).
+  CHECK(std::abs(srgb_power_law(kSrgbLinearToeEnd) - 12.92 * kSrgbLinearToeEnd) < 1e-7);
+  for (const float l : {0.0f, 0.001f, 0.0031308f, 0.004f, 0.1f, 0.2140411f, 0.73f, 1.0f})
+    CHECK(linear_to_srgb(l) == static_cast<float>(linear_to_srgb_exact(l)));
+}
+
 TEST_CASE("srgb: every 8-bit code decodes and re-encodes to itself, and encode rounds to nearest", "[io]") {
   for (int c = 0; c < 256; ++c) {
     const float l = srgb8_to_linear(static_cast<std::uint8_t>(c));
