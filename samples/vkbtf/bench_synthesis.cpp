@@ -78,6 +78,12 @@ nlohmann::json bench_synthesis(gpu::Context& ctx, bool quick, const fs::path& sc
       "pictures %.2f; whole stage %.2f\n",
       r.seconds.features, r.seconds.search, r.seconds.seams, r.seconds.interiors, r.seconds.atlas, r.seconds.write,
       r.seconds.quality, r.seconds.pictures, r.seconds.total);
+  // Building the tile set, from the compressed exemplar (read into memory) to the tile set in
+  // memory: features, search, seams, interiors, atlas; not the file write, the quality figures or
+  // the pictures. The whole stage adds those three.
+  const double build = r.seconds.features + r.seconds.search + r.seconds.seams + r.seconds.interiors + r.seconds.atlas;
+  std::printf("  synthesize_%d_seconds (build the 16 tiles; no write, quality or pictures) %.2f; whole stage %.2f\n",
+              size, build, r.seconds.total);
   std::printf("  search: %d of %d accepted, max d/d_max %.3f at epsilon %g%s (random-pair epsilon %.3f)\n",
               r.accepted_count, r.tries, r.max_ratio, r.epsilon, r.epsilon_auto ? " (auto)" : "",
               r.random_pair_epsilon);
@@ -86,6 +92,8 @@ nlohmann::json bench_synthesis(gpu::Context& ctx, bool quick, const fs::path& sc
       "%.3f\n",
       o.tries, gpu_wall, gpu_cpu, cpu_wall, cpu_cpu, gpu_wall / cpu_wall);
   j["config"] = config;
+  j["rows"] = {{"synthesize_" + std::to_string(size) + "_seconds", build},
+               {"synthesize_" + std::to_string(size) + "_stage_seconds", r.seconds.total}};
   j["setup_seconds"] = setup;
   j["seconds"] = nlohmann::json::parse(r.to_json())["seconds"];
   j["search"] = nlohmann::json::parse(r.to_json())["search"];

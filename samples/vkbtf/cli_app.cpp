@@ -121,9 +121,10 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->add_option("--only", bench.only,
                    "Run one part only: render (the renderer's rows and its profile), compress (the PNG folder "
                    "and both compression rows), realism (near-black shares and compression of every "
-                   "generated material), generate (the in-memory generator rows, both lighting models) or "
-                   "gltf (loading a 1-million-triangle .glb)")
-      ->check(CLI::IsMember({"render", "compress", "realism", "generate", "gltf"}));
+                   "generated material), generate (the in-memory generator rows, both lighting models), "
+                   "gltf (loading a 1-million-triangle .glb) or synthesis (the tile set's stages, the scorers "
+                   "and the quality of every material)")
+      ->check(CLI::IsMember({"render", "compress", "realism", "generate", "gltf", "synthesis"}));
   bench_cmd->add_option("--lighting", bench.lighting, "Lighting model of the realism rows: measured | direct")
       ->capture_default_str()
       ->check(CLI::IsMember({"measured", "direct"}));

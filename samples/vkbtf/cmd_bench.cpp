@@ -294,6 +294,7 @@ int run_bench(const BenchOptions& o) {
   const bool with_realism = everything || o.only == "realism";
   const bool with_generate = everything || o.only == "generate";
   const bool with_gltf = everything || o.only == "gltf";
+  const bool with_synthesis = everything || o.only == "synthesis";
   std::fprintf(stderr, "bench: device %s\n", ctx->properties().deviceName);
   double ratio = 0;
   double measured_over_direct[2] = {0, 0}, pebbles_measured_over_direct[2] = {0, 0};  // time, gpu and cpu
@@ -357,7 +358,7 @@ int run_bench(const BenchOptions& o) {
     rows.push_back(bench_gltf_load(scratch, true, &gltf_triangles));
     gltf_triplanar_seconds = rows.back().seconds;
   }
-  if (everything) {
+  if (with_synthesis) {
     const fs::path synth_scratch = scratch / "synthesis";
     fs::create_directories(synth_scratch);
     synthesis = bench_synthesis(*ctx, o.quick, synth_scratch);
@@ -410,8 +411,9 @@ int run_bench(const BenchOptions& o) {
         {"leather", {{"gpu", measured_over_direct[0]}, {"cpu", measured_over_direct[1]}}},
         {"pebbles", {{"gpu", pebbles_measured_over_direct[0]}, {"cpu", pebbles_measured_over_direct[1]}}}};
   }
-  if (everything) {
+  if (with_synthesis) {
     j["synthesis"] = synthesis;
+    for (const auto& [k, v] : synthesis["rows"].items()) j[k] = v;
   }
   if (with_compress)
     for (const auto& [k, v] : compress_figures.items()) j[k] = v;
