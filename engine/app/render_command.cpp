@@ -93,7 +93,9 @@ RenderResult render_material(const gpu::Context& ctx, const MaterialFile& file, 
   frame_scene(o, r.bounds, scene);
   if (o.lights.empty() && o.env.empty()) scene.lights.push_back(render::default_light(scene.camera));
   for (const std::string& l : o.lights) scene.lights.push_back(light_from_spec(l));
-  VKBTF_CHECK(scene.lights.size() <= 4, "render: at most 4 lights, got " << scene.lights.size());
+  VKBTF_CHECK(scene.lights.size() + env_lights.size() <= render::kMaxDrawLights,
+              "render: " << scene.lights.size() << " lights and " << env_lights.size()
+                         << " of the environment; at most " << render::kMaxDrawLights << " in all (one pass)");
   scene.uv_scale = static_cast<float>(o.uv_scale);
   if (o.uv_scale == 0.0) {
     const double texel_mm = file.texel_size_mm();

@@ -43,12 +43,6 @@ void set_viewport(VkCommandBuffer cmd, std::uint32_t w, std::uint32_t h) {
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
-std::span<const std::uint32_t> geometry_shader(std::uint32_t layers) {
-  if (layers == 3) return shaders::btf_gbuffer_3_frag;
-  if (layers == 4) return shaders::btf_gbuffer_4_frag;
-  return shaders::btf_gbuffer_5_frag;
-}
-
 }  // namespace
 
 DeferredRenderer::DeferredRenderer(const gpu::Context& ctx, const DeferredOptions& options)
@@ -68,17 +62,17 @@ DeferredRenderer::DeferredRenderer(const gpu::Context& ctx, const DeferredOption
   VKBTF_CHECK(
       optimal_has(ctx, kGBufferFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT),
       dev << ": deferred BTF shading needs RGBA32F colour attachments that can be sampled (its G-buffer)");
-  gbuffer_layers_ = VKBTF_GBUFFER_LAYERS_FOR(options.max_lights);
+  gbuffer_layers_ = VKBTF_GBUFFER_LAYERS;
   VKBTF_CHECK(gbuffer_layers_ <= ctx.limits().maxColorAttachments,
-              dev << ": " << gbuffer_layers_ << " colour attachments needed for " << options.max_lights
-                  << " lights; the device has " << ctx.limits().maxColorAttachments);
+              dev << ": deferred BTF shading needs " << gbuffer_layers_
+                  << " colour attachments (its G-buffer); the device has " << ctx.limits().maxColorAttachments);
 
   std::vector<gpu::DescriptorBinding> bindings = material_bindings();
   bindings.push_back({VKBTF_RENDER_BINDING_GBUFFER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER});
 
   gpu::GraphicsPipelineDesc geometry;
   geometry.vertex_spirv = shaders::btf_mesh_vert;
-  geometry.fragment_spirv = geometry_shader(gbuffer_layers_);
+  geometry.fragment_spirv = shaders::btf_gbuffer_frag;
   geometry.bindings = bindings;
   geometry.vertex_input.bindings = {{0, 12 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
   geometry.vertex_input.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
@@ -205,9 +199,10 @@ void DeferredRenderer::begin_geometry(VkCommandBuffer cmd) {
 
 void DeferredRenderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh,
                                  const DrawParams& params) {
-  VKBTF_CHECK(params.lights.size() <= options_.max_lights,
-              "deferred BTF renderer: " << params.lights.size() << " lights; built for at most " << options_.max_lights
-                                        << " (DeferredOptions::max_lights)");
+  const std::size_t lights = params.lights.size() + params.environment.lights.size();
+  VKBTF_CHECK(lights <= options_.max_lights, "deferred BTF renderer: " << lights << " lights; built for at most "
+                                                                       << options_.max_lights
+                                                                       << " (DeferredOptions::max_lights)");
   const gpu_interface::RenderFrame f = mesh_frame(material, params);
   gpu::DescriptorSet& set = slots_.next(&f, material, layer_sampler_.handle(), lookup_sampler_.handle());
   set.combined_image_sampler(VKBTF_RENDER_BINDING_GBUFFER, gbuffer_.view(), gbuffer_sampler_.handle());

@@ -1,5 +1,5 @@
 // Deferred BTF shading (docs/rendering.md): a G-buffer pass rasterises the meshes and stores the
-// BTF pass's exact varyings and mip level per pixel (shaders/include/render_gbuffer.h), with the
+// BTF pass's exact varyings (the shading frame and position) and mip level per pixel (shaders/include/render_gbuffer.h), with the
 // draw's number in the stencil; a resolve pass then runs the BTF shading once per covered pixel,
 // one full-target triangle per draw under a stencil test. Same image as the forward renderer
 // (renderer.hpp); on a CPU device such as lavapipe it avoids shading the lanes that small
@@ -24,7 +24,9 @@ namespace vkbtf::render {
 struct DeferredOptions {
   VkFormat color_format = VK_FORMAT_R16G16B16A16_SFLOAT;  // the output image the resolve writes
   std::uint32_t width = 0, height = 0;                    // the output's size (the G-buffer's)
-  std::uint32_t max_lights = 2;        // lights a draw may have (1..4): 1 or 2 lights store 3 layers, 3: 4, 4: 5
+  // Lights a draw may have (1 .. kMaxDrawLights, with its environment's): the G-buffer stores
+  // the shading frame (4 layers) whatever the number, the resolve loops over the list.
+  std::uint32_t max_lights = kMaxDrawLights;
   std::uint32_t frames_in_flight = 2;  // frame slots (uniform regions, descriptor sets)
   std::uint32_t draws_per_frame = 4;   // draws per slot, at most 255 (their stencil numbers)
   bool nearest_mip_level = false;      // as RendererOptions::nearest_mip_level

@@ -96,12 +96,12 @@ class Cutter {
   std::vector<double> power_;
 };
 
+}  // namespace
+
 glm::dvec3 rotate_about_up(glm::dvec3 d, double deg) {
   const double a = deg * kPi / 180.0, c = std::cos(a), s = std::sin(a);
   return {c * d.x + s * d.z, d.y, c * d.z - s * d.x};  // azimuth + deg
 }
-
-}  // namespace
 
 std::vector<EnvironmentLight> environment_lights(const Image& map, const EnvironmentLightOptions& options) {
   const Cutter cutter(map);

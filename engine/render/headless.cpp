@@ -101,6 +101,7 @@ DrawParams draw_params(const SceneParams& scene, const CameraMatrices& cam) {
       scene.camera.orthographic ? glm::normalize(cam.position - glm::vec3(scene.camera.target)) : cam.position;
   params.camera_at_infinity = scene.camera.orthographic;
   params.lights = scene.lights;
+  params.environment = scene.environment;
   params.uv_scale = scene.uv_scale;
   params.uv_rotate_deg = scene.uv_rotate_deg;
   params.light_blend = scene.light_blend;
@@ -112,8 +113,6 @@ DeferredOptions deferred_options(const SceneParams& scene) {
   options.color_format = kColor;
   options.width = scene.width;
   options.height = scene.height;
-  options.max_lights =
-      static_cast<std::uint32_t>(std::clamp<std::size_t>(scene.lights.size(), 1, VKBTF_RENDER_MAX_LIGHTS));
   options.frames_in_flight = 1;
   options.draws_per_frame = 1;
   options.nearest_mip_level = scene.nearest_mip_level;
@@ -164,9 +163,10 @@ Image render_mesh_deferred(const gpu::Context& ctx, const MaterialGpu& material,
 Image render_mesh_image(const gpu::Context& ctx, const MaterialGpu& material, const Mesh& mesh,
                         const SceneParams& scene, RenderTiming* timing) {
   check_size(ctx, scene.width, scene.height);
-  VKBTF_CHECK(!scene.lights.empty(), "render: at least one light is needed");
-  VKBTF_CHECK(scene.lights.size() <= VKBTF_RENDER_MAX_LIGHTS,
-              "render: " << scene.lights.size() << " lights; at most " << VKBTF_RENDER_MAX_LIGHTS);
+  const std::size_t lights = scene.lights.size() + scene.environment.lights.size();
+  VKBTF_CHECK(lights > 0, "render: at least one light is needed");
+  VKBTF_CHECK(lights <= VKBTF_RENDER_MAX_LIGHTS,
+              "render: " << lights << " lights; at most " << VKBTF_RENDER_MAX_LIGHTS);
   if (scene.shading == SceneParams::Shading::Deferred) return render_mesh_deferred(ctx, material, mesh, scene, timing);
   Renderer renderer(ctx, single_frame_options(kDepth, &scene, material.components()));
   const MeshGpu gpu_mesh = upload_mesh(ctx, mesh);
@@ -191,18 +191,26 @@ Image render_mesh_image(const gpu::Context& ctx, const MaterialGpu& material, co
 }
 
 Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& material, const Direction& view,
-                                 const Direction& light, float intensity, LightBlend blend) {
+                                 std::span<const Light> local_lights, LightBlend blend) {
   const std::uint32_t w = material.size().width, h = material.size().height;
   check_size(ctx, w, h);
+  VKBTF_CHECK(local_lights.size() <= VKBTF_RENDER_MAX_LIGHTS,
+              "render: " << local_lights.size() << " lights; at most " << VKBTF_RENDER_MAX_LIGHTS);
   Renderer renderer(ctx, single_frame_options(VK_FORMAT_UNDEFINED));
   gpu::RenderTarget target(ctx, w, h, kColor, VK_FORMAT_UNDEFINED, "btf texture space");
   renderer.begin_frame(0);
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     target.begin(cmd, {0.0f, 0.0f, 0.0f, 0.0f});
-    renderer.draw_texture_space(cmd, material, local_direction(view), local_direction(light), intensity, blend);
+    renderer.draw_texture_space(cmd, material, local_direction(view), local_lights, blend);
     target.end(cmd);
   });
   return to_image(target.readback_color(ctx), w, h);
+}
+
+Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& material, const Direction& view,
+                                 const Direction& light, float intensity, LightBlend blend) {
+  const Light l{LightType::Directional, local_direction(light), glm::vec3(intensity)};
+  return render_texture_space_image(ctx, material, view, std::span<const Light>(&l, 1), blend);
 }
 
 namespace {

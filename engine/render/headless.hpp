@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -31,6 +32,7 @@ struct SceneParams {
   std::uint32_t width = 128, height = 128;
   CameraParams camera;
   std::vector<Light> lights;
+  DrawEnvironment environment;  // DrawParams::environment: its lights in the same pass
   float uv_scale = 1.0f, uv_rotate_deg = 0.0f;
   LightBlend light_blend = LightBlend::Cosine;
   std::array<float, 4> background{0.0f, 0.0f, 0.0f, 1.0f};
@@ -55,11 +57,18 @@ struct RenderTiming {
   double gpu_ms = -1.0;
 };
 
-// The mesh rendered with the BTF shader; linear radiance, row 0 at the top. vkbtf::Error for a
-// size of 0 or beyond maxImageDimension2D, more than 4 lights, or a mesh without tangents.
+// The mesh rendered with the BTF shader, all lights in one pass; linear radiance, row 0 at the
+// top. vkbtf::Error for a size of 0 or beyond maxImageDimension2D, no light or more than
+// VKBTF_RENDER_MAX_LIGHTS (the environment's included), or a mesh without tangents.
 [[nodiscard]] Image render_mesh_image(const gpu::Context& ctx, const MaterialGpu& material, const Mesh& mesh,
                                       const SceneParams& scene, RenderTiming* timing = nullptr);
-// The material's texel grid at forced local view and light directions (θ, φ in degrees).
+// The material's texel grid at a forced local view direction (θ, φ in degrees) under lights
+// given in the tangent frame (Light::vector local; directional: the local direction towards the
+// light), all in one draw; no light gives 0. vkbtf::Error for more than VKBTF_RENDER_MAX_LIGHTS.
+[[nodiscard]] Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& material,
+                                               const Direction& view, std::span<const Light> local_lights,
+                                               LightBlend blend = LightBlend::Cosine);
+// One white directional light of `intensity` at local direction `light`.
 [[nodiscard]] Image render_texture_space_image(const gpu::Context& ctx, const MaterialGpu& material,
                                                const Direction& view, const Direction& light, float intensity = 1.0f,
                                                LightBlend blend = LightBlend::Cosine);

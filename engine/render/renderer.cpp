@@ -16,6 +16,7 @@ namespace vkbtf::render {
 namespace {
 
 using gpu_interface::RenderFrame;
+static_assert(kMaxDrawLights == VKBTF_RENDER_MAX_LIGHTS, "renderer.hpp's light limit is the shader's");
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
@@ -46,6 +47,15 @@ glm::vec3 local_direction(const Direction& d) {
   const double t = d.theta_deg * kDegToRad, p = d.phi_deg * kDegToRad;
   return {static_cast<float>(std::sin(t) * std::cos(p)), static_cast<float>(std::sin(t) * std::sin(p)),
           static_cast<float>(std::cos(t))};
+}
+
+std::vector<Light> environment_draw_lights(const DrawEnvironment& environment) {
+  std::vector<Light> lights;
+  lights.reserve(environment.lights.size());
+  for (const EnvironmentLight& e : environment.lights)
+    lights.push_back({LightType::Directional, glm::vec3(rotate_about_up(e.direction, environment.rotate_deg)),
+                      glm::vec3(e.intensity * environment.intensity)});
+  return lights;
 }
 
 MeshGpu upload_mesh(const gpu::Context& ctx, const Mesh& mesh) {
@@ -82,6 +92,10 @@ void Renderer::check_device(const gpu::Context& ctx, VkFormat color_format, VkFo
                   << " sampled images per stage; the device's maxPerStageDescriptorSamplers is "
                   << lim.maxPerStageDescriptorSamplers << ", maxPerStageDescriptorSampledImages "
                   << lim.maxPerStageDescriptorSampledImages);
+  VKBTF_CHECK(lim.maxUniformBufferRange >= sizeof(gpu_interface::RenderFrame),
+              dev << ": the BTF renderer's frame block (with its list of " << VKBTF_RENDER_MAX_LIGHTS << " lights) is "
+                  << sizeof(gpu_interface::RenderFrame) << " bytes; the device's maxUniformBufferRange is "
+                  << lim.maxUniformBufferRange);
   VKBTF_CHECK(
       color_format != VK_FORMAT_UNDEFINED && format_has(ctx, color_format, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT, 0),
       dev << ": colour format " << color_format << " is not usable as a colour attachment");
@@ -229,7 +243,13 @@ void Renderer::record_mesh(VkCommandBuffer cmd, const gpu::GraphicsPipeline& pip
 
 void Renderer::draw_texture_space(VkCommandBuffer cmd, const MaterialGpu& material, glm::vec3 local_view,
                                   glm::vec3 local_light, float intensity, LightBlend blend) {
-  const RenderFrame f = texture_space_frame(material, local_view, local_light, intensity, blend);
+  const Light light{LightType::Directional, local_light, glm::vec3(intensity)};
+  draw_texture_space(cmd, material, local_view, std::span<const Light>(&light, 1), blend);
+}
+
+void Renderer::draw_texture_space(VkCommandBuffer cmd, const MaterialGpu& material, glm::vec3 local_view,
+                                  std::span<const Light> local_lights, LightBlend blend) {
+  const RenderFrame f = texture_space_frame(material, local_view, local_lights, blend);
   const gpu::GraphicsPipeline& pipeline = *pipelines_for(material).texture_space;
   gpu::DescriptorSet& set = next_set(material, &f);
   pipeline.bind(cmd, set);

@@ -21,11 +21,16 @@
 #include "gpu/image.hpp"
 #include "io/mesh.hpp"
 #include "render/draw_slots.hpp"
+#include "render/environment_lights.hpp"
 #include "render/material_gpu.hpp"
 
 namespace vkbtf::render {
 
 enum class LightType { Directional, Point };
+
+// The most lights one draw takes (DrawParams::lights with the environment's): the shader's
+// VKBTF_RENDER_MAX_LIGHTS (render_interface.h), all shaded in one pass.
+inline constexpr std::uint32_t kMaxDrawLights = 256;
 
 // World space, +Y up. Directional: `vector` points towards the light; point: its position.
 struct Light {
@@ -56,11 +61,18 @@ struct DrawParams {
   glm::mat4 model{1.0f};            // object → world (rotation, translation, uniform scale)
   glm::vec3 camera_position{0.0f};
   bool camera_at_infinity = false;  // orthographic: camera_position is the unit direction towards the camera
-  std::vector<Light> lights;        // at most VKBTF_RENDER_MAX_LIGHTS (4)
-  float uv_scale = 1.0f;            // material uv = R(uv_rotate) · uv_scale · mesh uv
+  std::vector<Light> lights;        // with the environment's, at most kMaxDrawLights (256)
+  // Image-based lighting (docs/environment.md): an environment's light set, added to `lights` in
+  // the same pass (environment_draw_lights). Empty: none.
+  DrawEnvironment environment;
+  float uv_scale = 1.0f;  // material uv = R(uv_rotate) · uv_scale · mesh uv
   float uv_rotate_deg = 0.0f;
   LightBlend light_blend = LightBlend::Cosine;
 };
+
+// The environment's lights as the draw's directional lights: each light's direction turned by
+// rotate_deg about up, its intensity times `intensity` (what mesh_frame appends to DrawParams::lights).
+[[nodiscard]] std::vector<Light> environment_draw_lights(const DrawEnvironment& environment);
 
 // A mesh on the GPU: interleaved position, normal, uv, tangent (12 floats a vertex) and u32 indices.
 struct MeshGpu {
@@ -115,7 +127,12 @@ class Renderer {
   // The benchmark's baseline: the same mesh pass with one texture fetch and Lambert shading.
   void draw_mesh_plain(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& params);
   // Inside the host's dynamic rendering over a target of the material's texel size: the same
-  // fragment code at every texel, with forced local view and light directions (level 0 texels).
+  // fragment code at every texel, with a forced local view direction and lights given in the
+  // tangent frame (directional: the local direction), all in one pass (level 0 texels).
+  // vkbtf::Error for more than VKBTF_RENDER_MAX_LIGHTS lights.
+  void draw_texture_space(VkCommandBuffer cmd, const MaterialGpu& material, glm::vec3 local_view,
+                          std::span<const Light> local_lights, LightBlend blend = LightBlend::Cosine);
+  // One white directional light of `intensity` towards `local_light`.
   void draw_texture_space(VkCommandBuffer cmd, const MaterialGpu& material, glm::vec3 local_view, glm::vec3 local_light,
                           float intensity = 1.0f, LightBlend blend = LightBlend::Cosine);
 

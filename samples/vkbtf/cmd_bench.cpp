@@ -226,13 +226,12 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   extra["env_prepare_seconds"] = env_prepare;
   render::SceneParams env_scene = scene;
   env_scene.lights.clear();
-  const std::size_t env_passes = render::light_passes({}, sky_lights).size();
   const render::FrameTiming env_t =
       render::time_mesh_frames_lit(ctx, tile_material, torus, env_scene, sky_lights, warmup, frames);
   Row env_row;
   env_row.stage = "render";
-  env_row.config = where + ", tile set under the procedural sky (" + std::to_string(sky_lights.size()) + " lights, " +
-                   std::to_string(env_passes) + " passes)";
+  env_row.config =
+      where + ", tile set under the procedural sky (" + std::to_string(sky_lights.size()) + " lights, one pass)";
   env_row.seconds = env_t.wall_ms * env_t.frames / 1000.0;
   env_row.rate = 1000.0 / env_t.wall_ms;
   env_row.unit = "fps";

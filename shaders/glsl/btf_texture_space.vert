@@ -1,16 +1,20 @@
 // BTF renderer, texture-space pass: one triangle covering the material's texel grid (uv (0,0) at
-// the top-left), with the view and light forced to the given local directions.
+// the top-left), the local frame the identity and the position 0, so the frame block's camera
+// (w = 0: the forced local view direction) and its directional lights are already local.
 #version 460
 #include "render_interface.h"
-layout(set = 0, binding = VKBTF_RENDER_BINDING_FRAME) uniform Frame { RenderFrame frame; };
-layout(location = 0) out vec2 out_uv;
-layout(location = 1) out vec3 out_view;
-layout(location = 2) out vec3 out_light[VKBTF_RENDER_MAX_LIGHTS];
+layout(location = VKBTF_RENDER_VARYING_UV) out vec2 out_uv;
+layout(location = VKBTF_RENDER_VARYING_POSITION) out vec3 out_position;
+layout(location = VKBTF_RENDER_VARYING_FRAME_X) out vec3 out_frame_x;
+layout(location = VKBTF_RENDER_VARYING_FRAME_Y) out vec3 out_frame_y;
+layout(location = VKBTF_RENDER_VARYING_FRAME_Z) out vec3 out_frame_z;
 
 void main() {
   vec2 corner = vec2(float((gl_VertexIndex << 1) & 2), float(gl_VertexIndex & 2));
   out_uv = corner;
-  out_view = frame.forced_view.xyz;
-  for (int i = 0; i < VKBTF_RENDER_MAX_LIGHTS; ++i) out_light[i] = frame.forced_light.xyz;
+  out_position = vec3(0.0);
+  out_frame_x = vec3(1.0, 0.0, 0.0);
+  out_frame_y = vec3(0.0, 1.0, 0.0);
+  out_frame_z = vec3(0.0, 0.0, 1.0);
   gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
 }

@@ -1,49 +1,41 @@
 // The deferred BTF path's G-buffer (engine/render/deferred.*, docs/rendering.md): what the mesh
 // pass's varyings become, stored exactly (RGBA32F layers of one 2D array image) so that the
 // resolve (btf_resolve.frag) shades every covered pixel once with the forward pass's inputs:
-//   layer 0: uv.x, uv.y, λ (mip level), view.x
-//   layer 1: view.y, view.z, light0.x, light0.y
-//   layer 2: light0.z, light1.x, light1.y, light1.z
-//   layer 3: light2.x, light2.y, light2.z, light3.x
-//   layer 4: light3.y, light3.z, 0, 0
-// view and lights are the local (tangent-frame) vectors of btf_mesh.vert, unnormalised.
+//   layer 0: uv.x, uv.y, λ (mip level), position.x
+//   layer 1: position.y, position.z, frame_x.x, frame_x.y
+//   layer 2: frame_x.z, frame_y.x, frame_y.y, frame_y.z
+//   layer 3: frame_z.x, frame_z.y, frame_z.z, 0
+// position is the world position and frame_x, frame_y, frame_z the interpolated rows of the world
+// → local matrix (render_interface.h, the varyings): the shading frame, not any light's vector,
+// so the resolve computes the view's and every light's local vector itself and the G-buffer is
+// the same for any number of lights.
 #ifndef VKBTF_RENDER_GBUFFER_H
 #define VKBTF_RENDER_GBUFFER_H
 
-#define VKBTF_GBUFFER_MAX_LAYERS 5
-// Layers a frame of `lights` lights needs (1 or 2: 3, 3: 4, 4: 5).
-#define VKBTF_GBUFFER_LAYERS_FOR(lights) ((lights) <= 2 ? 3 : (lights) + 1)
+#define VKBTF_GBUFFER_LAYERS 4
 
 #ifndef __cplusplus
-// The G-buffer pass's fragment stage; VKBTF_GBUFFER_LAYERS (3, 4 or 5) is defined by the shader.
-#ifdef VKBTF_GBUFFER_LAYERS
+// The G-buffer pass's fragment stage (btf_gbuffer.frag).
+#ifndef VKBTF_SHADING_FROM_GBUFFER
 #include "render_interface.h"
 #include "render_lod.h"
 layout(set = 0, binding = VKBTF_RENDER_BINDING_LAYERS) uniform sampler2DArray layers[VKBTF_RENDER_MAX_LAYER_IMAGES];
-layout(location = 0) in vec2 in_uv;
-layout(location = 1) in vec3 in_view;
-layout(location = 2) in vec3 in_light[VKBTF_RENDER_MAX_LIGHTS];
+layout(location = VKBTF_RENDER_VARYING_UV) in vec2 in_uv;
+layout(location = VKBTF_RENDER_VARYING_POSITION) in vec3 in_position;
+layout(location = VKBTF_RENDER_VARYING_FRAME_X) in vec3 in_frame_x;
+layout(location = VKBTF_RENDER_VARYING_FRAME_Y) in vec3 in_frame_y;
+layout(location = VKBTF_RENDER_VARYING_FRAME_Z) in vec3 in_frame_z;
 layout(location = 0) out vec4 out_g0;
 layout(location = 1) out vec4 out_g1;
 layout(location = 2) out vec4 out_g2;
-#if VKBTF_GBUFFER_LAYERS >= 4
 layout(location = 3) out vec4 out_g3;
-#endif
-#if VKBTF_GBUFFER_LAYERS >= 5
-layout(location = 4) out vec4 out_g4;
-#endif
 
 void vkbtf_gbuffer_main() {
   float lod = vkbtf_uv_lod(in_uv, textureSize(layers[0], 0).xy);
-  out_g0 = vec4(in_uv, lod, in_view.x);
-  out_g1 = vec4(in_view.yz, in_light[0].xy);
-  out_g2 = vec4(in_light[0].z, in_light[1]);
-#if VKBTF_GBUFFER_LAYERS >= 4
-  out_g3 = vec4(in_light[2], in_light[3].x);
-#endif
-#if VKBTF_GBUFFER_LAYERS >= 5
-  out_g4 = vec4(in_light[3].yz, 0.0, 0.0);
-#endif
+  out_g0 = vec4(in_uv, lod, in_position.x);
+  out_g1 = vec4(in_position.yz, in_frame_x.xy);
+  out_g2 = vec4(in_frame_x.z, in_frame_y);
+  out_g3 = vec4(in_frame_z, 0.0);
 }
 #endif
 #endif

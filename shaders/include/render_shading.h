@@ -1,21 +1,29 @@
 // The BTF renderer's fragment code, shared by btf_mesh.frag (compressed material on a mesh),
 // btf_tiled.frag (tile set on a mesh), btf_texture_space.frag (forced local directions) and the
-// deferred resolve (render_resolve.h) and its profile variants: locates the view once and each light once,
-// combines the lights first — per view v and component k, β'_vk = Σ_lights I_l Σ_j w_lj β_{v,l_j,k}
-// with the light's RGB intensity I_l, so one coefficient vector per colour channel — then fetches
-// each of the 3 views' packed mean + eigen-texture layers once and sums with the view weights
-// (paper eq. 5 and 6; the same sums as light by light, in another order). Point lights fall off
-// with 1/r²; light below the horizon gives 0. Under the cosine light blend (the default) the
-// weight table holds BTF / cos θ_j and the light's true cosine multiplies I_l (docs/rendering.md,
-// "Light blend"). Output: linear HDR radiance.
+// deferred resolve (render_resolve.h) and its profile variants: locates the view once, then makes
+// ONE pass over the draw's light list (RenderFrame.lights, up to VKBTF_RENDER_MAX_LIGHTS): each
+// light's local vector is computed here from the shading frame (the interpolated rows of world →
+// local and the world position), the light is located and its coefficients are added for the 3
+// located views at once — per view v and component k, β'_vk = Σ_lights I_l Σ_j w_lj β_{v,l_j,k}
+// with the light's RGB intensity I_l, so one coefficient vector per colour channel — then each of
+// the 3 views' packed mean + eigen-texture layers is fetched once and summed with the view
+// weights (paper eq. 5 and 6; the same sums as light by light, in another order). Point lights
+// fall off with 1/r²; light below the horizon gives 0. Under the cosine light blend (the default)
+// the weight table holds BTF / cos θ_j and the light's true cosine multiplies I_l
+// (docs/rendering.md, "Light blend"). Output: linear HDR radiance.
 //
 // Written for lavapipe, which runs both sides of every branch under a mask, turns private arrays
 // with dynamic indices into per-lane memory accesses, and leaves a loop only when no lane wants
-// another iteration (each iteration costs about as much as a few fetches): the per-light results
-// live in four named registers chosen by selects; lights and coefficient groups are loops with
-// uniform trip counts; a group's 3 layer fetches and the 3 light directions are unrolled (the
-// last group re-reads a layer with coefficients 0 when 3(C + 1) is not a multiple of 12); with
-// an explicit level (tile set) the views of weight 0 are skipped by a per-lane loop count.
+// another iteration (each iteration costs about as much as a few fetches): the lights are a loop
+// with a uniform trip count, and each light's locate and weight fetches sit in a loop of 0 or 1
+// steps per lane, so a block of fragments that the light does not reach (below its horizon)
+// skips them; the coefficients live in arrays indexed by constants only (the loops over views,
+// light directions and weight texels unroll); the view loop skips the views of weight 0 and, where
+// no light reaches the fragment, every view (no layer fetch). When C is a specialisation constant
+// (the deferred resolve, RendererOptions::specialised_components) all coefficient groups are
+// combined in one pass over the lights and each view fetches exactly ⌈3(C+1)/4⌉ layers; the
+// generic code (C from the frame block) combines the 2 groups of one weight texel per pass over
+// the lights (one pass for C ≤ 7), 3 layer fetches a group.
 #ifndef VKBTF_RENDER_SHADING_H
 #define VKBTF_RENDER_SHADING_H
 #include "render_interface.h"
@@ -31,15 +39,21 @@ layout(set = 0, binding = VKBTF_RENDER_BINDING_LIGHT_LOOKUP) uniform usampler2DA
 layout(set = 0, binding = VKBTF_RENDER_BINDING_FRAME) uniform Frame { RenderFrame frame; };
 layout(location = 0) out vec4 out_color;
 #ifndef VKBTF_SHADING_FROM_GBUFFER
-// The forward passes: the vertex stage's varyings.
-layout(location = 0) in vec2 in_uv;
-layout(location = 1) in vec3 in_view;
-layout(location = 2) in vec3 in_light[VKBTF_RENDER_MAX_LIGHTS];
-vec3 vkbtf_light_vector(int i) { return in_light[i]; }
-#else
-// The deferred resolve (btf_resolve.frag) defines it from the G-buffer.
-vec3 vkbtf_light_vector(int i);
+// The forward passes: the vertex stage's varyings (render_interface.h).
+layout(location = VKBTF_RENDER_VARYING_UV) in vec2 in_uv;
+layout(location = VKBTF_RENDER_VARYING_POSITION) in vec3 in_position;
+layout(location = VKBTF_RENDER_VARYING_FRAME_X) in vec3 in_frame_x;
+layout(location = VKBTF_RENDER_VARYING_FRAME_Y) in vec3 in_frame_y;
+layout(location = VKBTF_RENDER_VARYING_FRAME_Z) in vec3 in_frame_z;
 #endif
+
+// The shading point, set from the varyings or (the deferred resolve) the G-buffer: its world
+// position and the rows of the world → local matrix.
+vec3 point_position, frame_x, frame_y, frame_z;
+
+vec3 to_local(vec3 d) { return vec3(dot(frame_x, d), dot(frame_y, d), dot(frame_z, d)); }
+// Towards the camera (camera_position.w = 1: a position; 0: a direction), unnormalised.
+vec3 view_vector() { return to_local(frame.camera_position.xyz - frame.camera_position.w * point_position); }
 
 // How layers are fetched is fixed per shader (VKBTF_FETCH_* defined before this include):
 // IMPLICIT: implicit derivatives (a compressed material: `coord` is the continuous uv itself);
@@ -95,64 +109,20 @@ vec4 fetch_layer(vec2 coord, int view, int k) {
 // gives (1 - s, s, 0)); adding 0 · x would not change the sum.
 int used_weights(vec3 w) { return w.z > 0.0 ? 3 : (w.y > 0.0 ? 2 : 1); }
 
-// Located lights: the 3 light directions and, per direction j, w_j · I (column j of the mat3).
-ivec3 light_id0, light_id1, light_id2, light_id3;
-mat3 light_w0, light_w1, light_w2, light_w3;
-
-void store_light(int i, ivec3 id, mat3 w) {
-  if (i == 0) { light_id0 = id; light_w0 = w; }
-  if (i == 1) { light_id1 = id; light_w1 = w; }
-  if (i == 2) { light_id2 = id; light_w2 = w; }
-  if (i == 3) { light_id3 = id; light_w3 = w; }
-}
-
-void load_light(int i, out ivec3 id, out mat3 w) {
-  id = i == 0 ? light_id0 : (i == 1 ? light_id1 : (i == 2 ? light_id2 : light_id3));
-  w = i == 0 ? light_w0 : (i == 1 ? light_w1 : (i == 2 ? light_w2 : light_w3));
-}
-
-// Whether some light reaches the fragment (above the horizon, intensity not 0): where none does
-// the combined coefficients are all 0, so the radiance is exactly 0 without fetching anything.
-bool any_light = false;
-
-// Locates every light (intensity 0 below the horizon) into the registers above.
-void locate_lights(int count) {
-  for (int i = 0; i < count; ++i) {
-    vec3 lv = vkbtf_light_vector(i);
-    vec3 intensity = frame.light_radiance[i].rgb;
-    if (uint(frame.light_radiance[i].w) == VKBTF_LIGHT_POINT) intensity /= max(dot(lv, lv), 1e-20);
-    vec3 l = normalize(lv);
-    // The cosine blend (view_set.w = 1) interpolates the reflectance (its weight table holds
-    // BTF / cos θ_j) and applies the true cosine here, fading to 0 at the horizon; the paper's
-    // blend interpolates the stored values. Light below the horizon contributes 0 either way.
-    intensity *= frame.view_set.w != 0u ? max(l.z, 0.0) : (l.z > 0.0 ? 1.0 : 0.0);
-    any_light = any_light || intensity != vec3(0.0);
-    ivec3 id;
-    vec3 w;
-    vkbtf_locate(light_geometry, light_lookup, ivec3(frame.light_set.xyz), l, id, w);
-    store_light(i, id, mat3(w.x * intensity, w.y * intensity, w.z * intensity));
-  }
-}
-
-// Per-channel coefficients of coefficient group g (components 4g .. 4g+3, component 0 = the mean
-// with coefficient 1) of `view`, summed over the located lights: column c = channel c.
-mat4x3 light_coefficients(int view, int g, int count) {
-  int L = int(frame.material.y), q = int(frame.material.w);
-  vec4 cr = vec4(0.0), cg = vec4(0.0), cb = vec4(0.0);
-  for (int i = 0; i < count; ++i) {
-    ivec3 id;
-    mat3 w;
-    load_light(i, id, w);
-    for (int j = 0; j < 3; ++j) {  // unrolled: a loop of 2 or 3 steps costs more here than a fetch of weight 0
-      uvec4 t = texelFetch(weights, int(frame.light_set.w) + (view * L + id[j]) * ((q + 1) / 2) + g / 2);
-      uvec2 h = (g & 1) == 0 ? t.xy : t.zw;
-      vec4 beta = vec4(unpackHalf2x16(h.x), unpackHalf2x16(h.y));
-      cr += w[j].r * beta;
-      cg += w[j].g * beta;
-      cb += w[j].b * beta;
-    }
-  }
-  return transpose(mat3x4(cr, cg, cb));  // column k: component k's (R, G, B) coefficients
+// Light i's RGB intensity at the fragment with the blend's cosine factor (0 below the horizon),
+// and its unit local direction `l`. The vector towards the light (vector.w = 1: a point light's
+// position; 0: a direction) is taken in the world, so a point light's r² is the true squared
+// distance whatever the length of the interpolated frame rows.
+vec3 light_intensity(int i, out vec3 l) {
+  vec4 lw = frame.lights[i].vector;
+  vec3 d = lw.xyz - lw.w * point_position;
+  vec3 intensity = frame.lights[i].radiance.rgb;
+  if (lw.w != 0.0) intensity /= max(dot(d, d), 1e-20);
+  l = normalize(to_local(d));
+  // The cosine blend (view_set.w = 1) interpolates the reflectance (its weight table holds
+  // BTF / cos θ_j) and applies the true cosine here, fading to 0 at the horizon; the paper's
+  // blend interpolates the stored values. Light below the horizon contributes 0 either way.
+  return intensity * (frame.view_set.w != 0u ? max(l.z, 0.0) : (l.z > 0.0 ? 1.0 : 0.0));
 }
 
 // C when the pipeline was built for one component count (the deferred resolve), else 0: the
@@ -161,114 +131,158 @@ layout(constant_id = VKBTF_RENDER_CONSTANT_COMPONENTS) const int kSpecComponents
 const int kC = kSpecComponents > 0 ? kSpecComponents : 1;
 const int kPerView = (3 * (kC + 1) + 3) / 4;
 const int kGroups = (kC + 4) / 4;
+// Coefficient groups combined in one pass over the lights (a chunk): all of them when C is a
+// constant, else the 2 groups of one weight texel (a pass per texel).
+const int kChunk = kSpecComponents > 0 ? kGroups : 2;
+const int kChunkTexels = (kChunk + 1) / 2;
 
-// The light-combined coefficients of every group of a view when C is known (below): one weight
-// texel (8 halves, 2 groups) per light direction.
-mat4x3 spec_coefficients[kGroups];
-void combine_lights_specialised(int view, int count) {
-  const int kTexels = (kGroups + 1) / 2;
+// The located view: 3 view directions and their weights.
+ivec3 view_id;
+vec3 view_w;
+// Whether some light reaches the fragment (above the horizon, intensity not 0): where none does
+// the combined coefficients are all 0, so the radiance is exactly 0 without fetching any layer.
+bool any_light = false;
+// The chunk's light-combined coefficients for located view 0, 1, 2: group g, column k = component
+// 4g + k's (R, G, B).
+mat4x3 coef0[kChunk], coef1[kChunk], coef2[kChunk];
+
+vec4 half_pair(uvec4 t, int pair) {
+  uvec2 h = pair == 0 ? t.xy : t.zw;
+  return vec4(unpackHalf2x16(h.x), unpackHalf2x16(h.y));
+}
+
+// One pass over the lights: sums the coefficients of the chunk's groups (weight texels
+// first_texel .. first_texel + kChunkTexels - 1 of each (view, light direction)) for the 3
+// located views into coef0..2.
+void combine_lights(int first_texel, int count) {
   int L = int(frame.material.y);
-  vec4 cr[kGroups], cg[kGroups], cb[kGroups];
-  for (int g = 0; g < kGroups; ++g) cr[g] = cg[g] = cb[g] = vec4(0.0);
+  int texels = kSpecComponents > 0 ? kChunkTexels : (int(frame.material.w) + 1) / 2;
+  vec4 r0[kChunk], g0[kChunk], b0[kChunk], r1[kChunk], g1[kChunk], b1[kChunk], r2[kChunk], g2[kChunk], b2[kChunk];
+  for (int g = 0; g < kChunk; ++g) r0[g] = g0[g] = b0[g] = r1[g] = g1[g] = b1[g] = r2[g] = g2[g] = b2[g] = vec4(0.0);
+  ivec3 view_first = ivec3(int(frame.light_set.w) + first_texel) + view_id * (L * texels);
   for (int i = 0; i < count; ++i) {
-    ivec3 id;
-    mat3 w;
-    load_light(i, id, w);
-    for (int j = 0; j < 3; ++j)
-      for (int t = 0; t < kTexels; ++t) {
-        uvec4 u = texelFetch(weights, int(frame.light_set.w) + (view * L + id[j]) * kTexels + t);
-        for (int half_pair = 0; half_pair < 2; ++half_pair) {
-          int g = 2 * t + half_pair;
-          if (g < kGroups) {
-            uvec2 h = half_pair == 0 ? u.xy : u.zw;
-            vec4 beta = vec4(unpackHalf2x16(h.x), unpackHalf2x16(h.y));
-            cr[g] += w[j].r * beta;
-            cg[g] += w[j].g * beta;
-            cb[g] += w[j].b * beta;
+    vec3 l;
+    vec3 intensity = light_intensity(i, l);
+    // A per-lane count of 0 or 1: a block of fragments that this light does not reach skips its
+    // locate and weight fetches.
+    int lit = intensity != vec3(0.0) ? 1 : 0;
+    for (int step = 0; step < lit; ++step) {
+      any_light = true;
+      ivec3 id;
+      vec3 w;
+      vkbtf_locate(light_geometry, light_lookup, ivec3(frame.light_set.xyz), l, id, w);
+      for (int j = 0; j < 3; ++j) {  // unrolled, as the loops below
+        vec3 wi = w[j] * intensity;
+#if defined(VKBTF_PROFILE_LOCATE)
+        r0[0] += vec4(wi * float(id[j]), 0.0);  // keeps the locates; no weight fetch
+#else
+        ivec3 first = view_first + id[j] * texels;
+        for (int t = 0; t < kChunkTexels; ++t) {
+          uvec4 u0 = texelFetch(weights, first.x + t);
+          uvec4 u1 = texelFetch(weights, first.y + t);
+          uvec4 u2 = texelFetch(weights, first.z + t);
+          for (int pair = 0; pair < 2; ++pair) {
+            int g = 2 * t + pair;
+            if (g < kChunk) {
+              vec4 beta0 = half_pair(u0, pair), beta1 = half_pair(u1, pair), beta2 = half_pair(u2, pair);
+              r0[g] += wi.r * beta0; g0[g] += wi.g * beta0; b0[g] += wi.b * beta0;
+              r1[g] += wi.r * beta1; g1[g] += wi.g * beta1; b1[g] += wi.b * beta1;
+              r2[g] += wi.r * beta2; g2[g] += wi.g * beta2; b2[g] += wi.b * beta2;
+            }
           }
         }
+#endif
       }
+    }
   }
-  for (int g = 0; g < kGroups; ++g) spec_coefficients[g] = transpose(mat3x4(cr[g], cg[g], cb[g]));
+  for (int g = 0; g < kChunk; ++g) {
+    coef0[g] = transpose(mat3x4(r0[g], g0[g], b0[g]));
+    coef1[g] = transpose(mat3x4(r1[g], g1[g], b1[g]));
+    coef2[g] = transpose(mat3x4(r2[g], g2[g], b2[g]));
+  }
 }
+
+// Group g of the chunk's coefficients of located view `vi` (0, 1, 2; g a constant).
+mat4x3 chunk_coefficients(int vi, int g) { return vi == 0 ? coef0[g] : (vi == 1 ? coef1[g] : coef2[g]); }
 
 // C known when the pipeline is built: exactly ⌈3(C+1)/4⌉ layer fetches a view, every scalar of a
 // layer paired with its own component's coefficient (the loops unroll; all indices are constants).
-vec3 view_radiance_specialised(int view, vec2 coord, int count) {
-  combine_lights_specialised(view, count);
+vec3 view_radiance_specialised(int vi, int view, vec2 coord) {
   vec3 acc = vec3(0.0);
   for (int k = 0; k < kPerView; ++k) {
     vec4 t = fetch_layer(coord, view, k);
     for (int i = 0; i < 4; ++i) {
       int s = 4 * k + i, comp = s / 3, ch = s % 3;
-      if (comp <= kC) acc[ch] += spec_coefficients[comp / 4][comp % 4][ch] * t[i];
+      if (comp <= kC) acc[ch] += chunk_coefficients(vi, comp / 4)[comp % 4][ch] * t[i];
     }
   }
   return acc;
 }
 
-// One view reconstructed under the combined coefficients: mean + Σ_k β'_k E_k per channel. Group
-// g's 12 scalars (4 components × RGB) fill layers 3g, 3g+1, 3g+2; the last group may be shorter.
-vec3 view_radiance(int view, vec2 coord, int count) {
-  if (kSpecComponents > 0) return view_radiance_specialised(view, coord, count);
+// The generic code: chunk `c` (groups 2c and 2c + 1 if below ceil((C+1)/4)) of one view
+// reconstructed under the combined coefficients, Σ_k β'_k E_k per channel (the mean is component
+// 0). Group g's 12 scalars (4 components × RGB) fill layers 3g, 3g+1, 3g+2; the last group may be
+// shorter (then the extra fetch reads a neighbouring layer with coefficients 0).
+vec3 view_radiance_chunk(int vi, int view, vec2 coord, int c) {
   int per_view = int(frame.material.z), q = int(frame.material.w);
   vec3 acc = vec3(0.0);
-  for (int g = 0; g < q; ++g) {
-    mat4x3 c = light_coefficients(view, g, count);
-    // The group's 3 layers, unrolled: the last group of a view may have fewer (then the extra fetch
-    // reads a neighbouring layer with coefficients 0); on lavapipe a loop of 1 to 3 steps costs more.
-    int layer = 3 * g;
-    vec4 a = fetch_layer(coord, view, layer);
-    vec4 b = fetch_layer(coord, view, min(layer + 1, per_view - 1));
-    vec4 d = fetch_layer(coord, view, min(layer + 2, per_view - 1));
-    // Scalar s of the group is component s / 3, channel s % 3: layer a = (0R 0G 0B 1R), b = (1G 1B 2R 2G), d = (2B 3R 3G 3B).
-    acc.r += c[0].r * a.x + c[1].r * a.w + c[2].r * b.z + c[3].r * d.y;
-    acc.g += c[0].g * a.y + c[1].g * b.x + c[2].g * b.w + c[3].g * d.z;
-    acc.b += c[0].b * a.z + c[1].b * b.y + c[2].b * d.x + c[3].b * d.w;
+  for (int h = 0; h < kChunk; ++h) {  // unrolled; the condition is uniform over the draw
+    int g = 2 * c + h;
+    if (g < q) {
+      mat4x3 cf = chunk_coefficients(vi, h);
+      // The group's 3 layers, unrolled: on lavapipe a loop of 1 to 3 steps costs more.
+      int layer = 3 * g;
+      vec4 a = fetch_layer(coord, view, layer);
+      vec4 b = fetch_layer(coord, view, min(layer + 1, per_view - 1));
+      vec4 d = fetch_layer(coord, view, min(layer + 2, per_view - 1));
+      // Scalar s of the group is component s / 3, channel s % 3: layer a = (0R 0G 0B 1R), b = (1G 1B 2R 2G), d = (2B 3R 3G 3B).
+      acc.r += cf[0].r * a.x + cf[1].r * a.w + cf[2].r * b.z + cf[3].r * d.y;
+      acc.g += cf[0].g * a.y + cf[1].g * b.x + cf[2].g * b.w + cf[3].g * d.z;
+      acc.b += cf[0].b * a.z + cf[1].b * b.y + cf[2].b * d.x + cf[3].b * d.w;
+    }
   }
   return acc;
+}
+
+vec3 view_radiance(int vi, int view, vec2 coord, int c) {
+  if (kSpecComponents > 0) return view_radiance_specialised(vi, view, coord);
+  return view_radiance_chunk(vi, view, coord, c);
 }
 
 // The benchmark's profile (btf_resolve_profile_*.frag) stops after one part: VKBTF_PROFILE_LOCATE after
 // locating (output: the weights and indices, so nothing is optimised away), VKBTF_PROFILE_COEFFICIENTS
 // after combining the lights' coefficients (no layer fetches).
-vec3 shade(vec3 v, vec2 coord, int count) {
-  locate_lights(count);
-  ivec3 view_id;
-  vec3 view_w;
-  vkbtf_locate(view_geometry, view_lookup, ivec3(frame.view_set.xyz), v, view_id, view_w);
+vec3 shade(vec2 coord, int count) {
+  vkbtf_locate(view_geometry, view_lookup, ivec3(frame.view_set.xyz), normalize(view_vector()), view_id, view_w);
   vec3 radiance = vec3(0.0);
-#if defined(VKBTF_PROFILE_LOCATE)
-  radiance = view_w * vec3(view_id) + light_w0 * vec3(light_id0) + vec3(coord, 0.0);
-#elif defined(VKBTF_PROFILE_COEFFICIENTS)
-  int views = any_light ? used_weights(view_w) : 0;  // the views of the full shader, without their layers
-  for (int i = 0; i < views; ++i) {
-    float wi = i == 0 ? view_w.x : (i == 1 ? view_w.y : view_w.z);
-    int v = i == 0 ? view_id.x : (i == 1 ? view_id.y : view_id.z);
-    if (kSpecComponents > 0) {
-      combine_lights_specialised(v, count);
-      for (int g = 0; g < kGroups; ++g) radiance += wi * (spec_coefficients[g] * vec4(1.0));
-    } else {
-      for (int g = 0; g < int(frame.material.w); ++g) radiance += wi * (light_coefficients(v, g, count) * vec4(1.0));
-    }
-  }
-  radiance += vec3(coord, 0.0);
+  int chunks = kSpecComponents > 0 ? 1 : (int(frame.material.w) + 1) / 2;
+  for (int c = 0; c < chunks; ++c) {
+    combine_lights(c * kChunkTexels, count);
+#if defined(VKBTF_PROFILE_LOCATE) || defined(VKBTF_PROFILE_COEFFICIENTS)
+    vec3 sum = vec3(0.0);
+    for (int g = 0; g < kChunk; ++g) sum += (coef0[g] + coef1[g] + coef2[g]) * vec4(1.0);
+    radiance += sum + view_w * vec3(view_id);
 #elif defined(VKBTF_FETCH_IMPLICIT)
-  for (int i = 0; i < 3; ++i) radiance += view_w[i] * view_radiance(view_id[i], coord, count);
+    // Implicit derivatives: all 3 views in uniform control flow.
+    for (int i = 0; i < 3; ++i) radiance += view_w[i] * view_radiance(i, view_id[i], coord, c);
 #else
-  // A per-lane count: a block of fragments that no light reaches leaves the loop at once.
-  int views = any_light ? used_weights(view_w) : 0;
-  for (int i = 0; i < views; ++i) {
-    float wi = i == 0 ? view_w.x : (i == 1 ? view_w.y : view_w.z);
-    radiance += wi * view_radiance(i == 0 ? view_id.x : (i == 1 ? view_id.y : view_id.z), coord, count);
+    // A per-lane count: a block of fragments that no light reaches leaves the loop at once.
+    int views = any_light ? used_weights(view_w) : 0;
+    for (int i = 0; i < views; ++i) {
+      float wi = i == 0 ? view_w.x : (i == 1 ? view_w.y : view_w.z);
+      radiance += wi * view_radiance(i, i == 0 ? view_id.x : (i == 1 ? view_id.y : view_id.z), coord, c);
+    }
+#endif
   }
+#if defined(VKBTF_PROFILE_LOCATE) || defined(VKBTF_PROFILE_COEFFICIENTS)
+  radiance += vec3(coord, 0.0);
 #endif
   return radiance;
 }
 
 // The radiance at material uv `uv` (mesh mode: a tile set's uv is mapped through the hashed
-// tiling) seen from local direction `view`, with fetch_lod already set.
-vec3 vkbtf_shade_uv(vec2 uv, vec3 view) {
+// tiling), with the shading point (position, frame) and fetch_lod already set.
+vec3 vkbtf_shade_uv(vec2 uv) {
   bool texture_space = frame.counts.y == VKBTF_RENDER_MODE_TEXTURE_SPACE;
   bool tile_set = frame.counts.z == VKBTF_MATERIAL_TILE_SET;
   vec2 coord = uv;
@@ -276,13 +290,17 @@ vec3 vkbtf_shade_uv(vec2 uv, vec3 view) {
     // uv 1 spans one atlas width (4T texels) of the infinite hashed tiling.
     coord = vkbtf_atlas_coordinate(uv * float(frame.tiling.z), int(frame.tiling.x), frame.tiling.y);
   }
-  return shade(normalize(view), coord, int(frame.counts.x));
+  return shade(coord, int(frame.counts.x));
 }
 
 #ifndef VKBTF_SHADING_FROM_GBUFFER
 void vkbtf_btf_main() {
+  point_position = in_position;
+  frame_x = in_frame_x;
+  frame_y = in_frame_y;
+  frame_z = in_frame_z;
   fetch_lod = vkbtf_uv_lod(in_uv, textureSize(layers[0], 0).xy);
-  out_color = vec4(vkbtf_shade_uv(in_uv, in_view), 1.0);
+  out_color = vec4(vkbtf_shade_uv(in_uv), 1.0);
 }
 #endif
 

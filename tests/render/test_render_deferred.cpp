@@ -1,8 +1,8 @@
 // Deferred BTF shading (render/deferred.hpp) against the forward pass (render/renderer.hpp): the
 // G-buffer keeps the forward pass's varyings exactly, so a tile set (both paths at the stored mip
 // level) renders the same image, a compressed material where it is magnified too (level 0 both
-// ways) and close to it where minified (implicit derivatives in the forward pass); the 3-, 4- and
-// 5-layer G-buffers (1-2, 3 and 4 lights) agree, and so does the resolve specialised for the
+// ways) and close to it where minified (implicit derivatives in the forward pass); the one 4-layer
+// G-buffer (the shading frame) agrees for 1 to 4 lights, and so does the resolve specialised for the
 // material's C (exact layer fetches) with the forward pass's generic code; several draws in one frame are each shaded with
 // their own material where they are in front; bad options are refused.
 #include <catch2/catch.hpp>
@@ -85,7 +85,7 @@ TEST_CASE("render deferred: the same image as the forward pass", "[render][gpu]"
     s.uv_scale = 4.0f;
     check_same_as_forward(ctx, tile_set, make_builtin_mesh("torus"), s);
   }
-  SECTION("compressed material magnified on a plane, 1 to 4 lights (3, 4 and 5 G-buffer layers): identical") {
+  SECTION("compressed material magnified on a plane, 1 to 4 lights: identical") {
     for (int n = 1; n <= 4; ++n) {
       SceneParams s;
       s.width = s.height = 48;
@@ -239,8 +239,8 @@ TEST_CASE("render deferred: options and draws beyond its limits are refused", "[
   o.width = o.height = 16;
   o.max_lights = 0;
   CHECK_THROWS_WITH(DeferredRenderer(ctx, o), Catch::Contains("max_lights 0"));
-  o.max_lights = 5;
-  CHECK_THROWS_WITH(DeferredRenderer(ctx, o), Catch::Contains("max_lights 5"));
+  o.max_lights = kMaxDrawLights + 1;
+  CHECK_THROWS_WITH(DeferredRenderer(ctx, o), Catch::Contains("max_lights " + std::to_string(kMaxDrawLights + 1)));
   o.max_lights = 1;
   o.draws_per_frame = 256;
   CHECK_THROWS_WITH(DeferredRenderer(ctx, o), Catch::Contains("draws_per_frame 256"));
