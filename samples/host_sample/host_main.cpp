@@ -1,9 +1,13 @@
 // vkbtf-host-sample: an application that owns its Vulkan device, render target, command buffer and
 // a pipeline of its own, and embeds vkbtf's BTF renderer (docs/embedding.md): one
 // vkCmdBeginRendering draws the host's checkerboard ground and then a BTF sphere; the picture is
-// written as a PNG. Usage:
+// written as a PNG. With --env the sphere is lit by an environment (an equirectangular .exr or
+// .hdr, or `sky` / `studio`: the project's generated maps) through the renderer's API
+// (DrawParams::environment, docs/embedding.md) instead of the sample's directional light. Usage:
 //   vkbtf-host-sample --material FILE.exr --out IMAGE.png [--size WxH] [--pipeline-cache FILE]
+//                     [--env FILE|sky|studio] [--env-rotate DEG] [--env-intensity X]
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -21,6 +25,8 @@
 #include <vkbtf/io/image_io.hpp>
 #include <vkbtf/io/mesh.hpp>
 #include <vkbtf/io/srgb.hpp>
+#include <vkbtf/render/environment.hpp>
+#include <vkbtf/render/environment_lights.hpp>
 #include <vkbtf/render/headless.hpp>
 #include <vkbtf/render/renderer.hpp>
 #include <vkbtf/synth/tileset_file.hpp>
@@ -34,9 +40,22 @@ constexpr VkFormat kColor = VK_FORMAT_R8G8B8A8_SRGB;
 constexpr VkFormat kDepth = VK_FORMAT_D32_SFLOAT;
 
 struct Args {
-  std::string material, out, cache;
+  std::string material, out, cache, env;
+  double env_rotate = 0.0, env_intensity = 1.0;
   std::uint32_t width = 320, height = 240;
 };
+
+double parse_number(const std::string& k, const std::string& v) {
+  std::size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != v.size() || !std::isfinite(x)) throw std::invalid_argument(k + " must be a number, got " + v);
+  return x;
+}
 
 Args parse(int argc, char** argv) {
   Args a;
@@ -47,7 +66,12 @@ Args parse(int argc, char** argv) {
     if (k == "--material") a.material = v;
     else if (k == "--out") a.out = v;
     else if (k == "--pipeline-cache") a.cache = v;
-    else if (k == "--size") {
+    else if (k == "--env") a.env = v;
+    else if (k == "--env-rotate") a.env_rotate = parse_number(k, v);
+    else if (k == "--env-intensity") {
+      a.env_intensity = parse_number(k, v);
+      if (a.env_intensity < 0) throw std::invalid_argument("--env-intensity must be at least 0, got " + v);
+    } else if (k == "--size") {
       int w = 0, h = 0;
       if (!vkbtf::app::parse_size(v, w, h) || w <= 0 || h <= 0 || w > 8192 || h > 8192)
         throw std::invalid_argument("--size must be WxH, got " + v);
@@ -136,9 +160,20 @@ std::vector<std::uint8_t> draw_frame(const host::HostDevice& dev, const Args& ar
   vkbtf::render::DrawParams params;
   params.view_projection = cam.view_projection;
   params.camera_position = cam.position;
-  params.lights = {{vkbtf::render::LightType::Directional, vkbtf::render::direction_from_azimuth_elevation(40, 50),
-                    glm::vec3(1.5f)}};
   params.uv_scale = 2.0f;
+  if (args.env.empty()) {
+    params.lights = {{vkbtf::render::LightType::Directional, vkbtf::render::direction_from_azimuth_elevation(40, 50),
+                      glm::vec3(1.5f)}};
+  } else {
+    // The environment's light set is cut once; rotation and intensity are applied per draw.
+    const vkbtf::Image map = args.env == "sky" || args.env == "studio"
+                                 ? vkbtf::render::generate_environment(args.env, 256)
+                                 : vkbtf::render::load_environment(args.env).image;
+    params.environment.lights = vkbtf::render::environment_lights(map, {});
+    params.environment.rotate_deg = args.env_rotate;
+    params.environment.intensity = args.env_intensity;
+    std::printf("environment %s: %zu lights\n", args.env.c_str(), params.environment.lights.size());
+  }
 
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;

@@ -67,3 +67,39 @@ TEST_CASE("host sample: own ground and a BTF object in one pass, validation clea
   CHECK(r2.out.find("pipeline cache loaded") != std::string::npos);
   CHECK(read_image_file(again).rgb == image.rgb);
 }
+
+TEST_CASE("host sample: --env lights the BTF sphere through DrawParams::environment, turned by --env-rotate",
+          "[samples][gpu][environment]") {
+  test::ScratchDir dir("host_sample_env");
+  const auto material = test::make_compressed_material(dir / "m.exr", "leather", 16, test13(), 3, Storage::Half);
+  const auto run = [&](const std::filesystem::path& out, const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"--material", material.string(), "--out", out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return test::run_program(VKBTF_HOST_SAMPLE_PATH, args);
+  };
+  const test::CliResult r = run(dir / "sky.png", {"--env", "sky"});
+  INFO("stdout:\n" << r.out << "\nstderr:\n" << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("environment sky: 32 lights") != std::string::npos);
+  CHECK(r.out.find("validation messages: 0") != std::string::npos);
+  const test::CliResult turned = run(dir / "sky-turned.png", {"--env", "sky", "--env-rotate", "180"});
+  REQUIRE(turned.exit_code == 0);
+  const Image a = read_image_file(dir / "sky.png"), b = read_image_file(dir / "sky-turned.png");
+  REQUIRE(a.width == 320);
+  // The sphere at the centre is lit (not a host colour) and turning the sky moves its sun.
+  double lit = 0, moved = 0;
+  for (int y = 100; y < 140; ++y)
+    for (int x = 140; x < 180; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t i = (std::size_t(y) * 320 + std::size_t(x)) * 3 + std::size_t(c);
+        lit += a.rgb[i];
+        moved += std::abs(a.rgb[i] - b.rgb[i]);
+      }
+  CHECK(lit > 0.05 * 40 * 40 * 3);
+  CHECK(moved > 0.1 * lit);
+  // A map that cannot be read: one error naming the file, nothing written.
+  const test::CliResult bad = run(dir / "bad.png", {"--env", (dir / "missing.exr").string()});
+  CHECK(bad.exit_code == 1);
+  CHECK(bad.err.find("missing.exr") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "bad.png"));
+}
