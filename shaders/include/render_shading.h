@@ -18,8 +18,9 @@
 // with a uniform trip count, and each light's locate and weight fetches sit in a loop of 0 or 1
 // steps per lane, so a block of fragments that the light does not reach (below its horizon)
 // skips them; the coefficients live in arrays indexed by constants only (the loops over views,
-// light directions and weight texels unroll); the view loop skips the views of weight 0 and, where
-// no light reaches the fragment, every view (no layer fetch). When C is a specialisation constant
+// light directions and weight texels unroll); each of the 3 views sits in a loop of 0 or 1 steps
+// per lane (its index a constant, never a select among the 3 views' coefficients), skipping the
+// views of weight 0 and, where no light reaches the fragment, every view (no layer fetch). When C is a specialisation constant
 // (the deferred resolve, RendererOptions::specialised_components) all coefficient groups are
 // combined in one pass over the lights and each view fetches exactly ⌈3(C+1)/4⌉ layers; the
 // generic code (C from the frame block) combines the 2 groups of one weight texel per pass over
@@ -266,12 +267,15 @@ vec3 shade(vec2 coord, int count) {
     // Implicit derivatives: all 3 views in uniform control flow.
     for (int i = 0; i < 3; ++i) radiance += view_w[i] * view_radiance(i, view_id[i], coord, c);
 #else
-    // A per-lane count: a block of fragments that no light reaches leaves the loop at once.
+    // Each view in a loop of 0 or 1 steps per lane, so a block of fragments skips the views of
+    // weight 0 (and every view where no light reaches it). The located view's index is a constant
+    // in each, so its coefficients are read from coef0, coef1 or coef2 directly: a view loop with
+    // a dynamic index selecting among them made the frame 3 x slower on lavapipe.
     int views = any_light ? used_weights(view_w) : 0;
-    for (int i = 0; i < views; ++i) {
-      float wi = i == 0 ? view_w.x : (i == 1 ? view_w.y : view_w.z);
-      radiance += wi * view_radiance(i, i == 0 ? view_id.x : (i == 1 ? view_id.y : view_id.z), coord, c);
-    }
+    int n0 = views > 0 ? 1 : 0, n1 = views > 1 ? 1 : 0, n2 = views > 2 ? 1 : 0;
+    for (int s = 0; s < n0; ++s) radiance += view_w.x * view_radiance(0, view_id.x, coord, c);
+    for (int s = 0; s < n1; ++s) radiance += view_w.y * view_radiance(1, view_id.y, coord, c);
+    for (int s = 0; s < n2; ++s) radiance += view_w.z * view_radiance(2, view_id.z, coord, c);
 #endif
   }
 #if defined(VKBTF_PROFILE_LOCATE) || defined(VKBTF_PROFILE_COEFFICIENTS)
