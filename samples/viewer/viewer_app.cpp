@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <utility>
 
 #include "app/material_file.hpp"
 #include "compress/compressed_file.hpp"
@@ -29,6 +30,7 @@
 #include "synth/tileset_file.hpp"
 #include "render/framing.hpp"
 #include "text_overlay.hpp"
+#include "viewer_environment.hpp"
 #include "viewer_frame.hpp"
 
 namespace vkbtf::viewer {
@@ -47,6 +49,9 @@ struct Input {
   double x = 0, y = 0;
   bool resized = false;
   int material_step = 0, mesh_step = 0;
+  double env_rotate = 0;    // [ and ]
+  bool light_on = true;     // L
+  std::string dropped_env;  // a file dropped on the window, loaded by the loop
 };
 
 Input& input_of(GLFWwindow* w) { return *static_cast<Input*>(glfwGetWindowUserPointer(w)); }
@@ -69,6 +74,9 @@ void install_callbacks(GLFWwindow* window) {
     in.x = x;
     in.y = y;
   });
+  glfwSetDropCallback(window, [](GLFWwindow* w, int count, const char** paths) {
+    if (count > 0) input_of(w).dropped_env = paths[0];
+  });
   glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) { input_of(w).state.zoom(dy); });
   glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
     if (action == GLFW_RELEASE) return;
@@ -83,6 +91,9 @@ void install_callbacks(GLFWwindow* window) {
       case GLFW_KEY_N: ++in.mesh_step; break;
       case GLFW_KEY_B: in.state.paper_light_blend = !in.state.paper_light_blend; break;
       case GLFW_KEY_F: in.frame_requested = true; break;
+      case GLFW_KEY_LEFT_BRACKET: in.env_rotate -= 15; break;
+      case GLFW_KEY_RIGHT_BRACKET: in.env_rotate += 15; break;
+      case GLFW_KEY_L: in.light_on = !in.light_on; break;
       case GLFW_KEY_EQUAL:
       case GLFW_KEY_KP_ADD: in.state.exposure += 0.5; break;
       case GLFW_KEY_MINUS:
@@ -131,6 +142,9 @@ std::string overlay_text(double frame_ms, double exposure, std::size_t material,
 }  // namespace
 
 int run_viewer(const ViewerOptions& o) {
+  // A bad map is refused before any window or device opens.
+  render::DrawEnvironment environment = load_viewer_environment(o.env);
+  if (!o.env.empty()) std::printf("environment %s: %zu lights\n", o.env.c_str(), environment.lights.size());
   VKBTF_CHECK(glfwInit() == GLFW_TRUE, "GLFW: cannot initialise (is there a display? under Xvfb use xvfb-run)");
   struct GlfwSession {
     ~GlfwSession() { glfwTerminate(); }
@@ -147,6 +161,8 @@ int run_viewer(const ViewerOptions& o) {
   input.state.light_elevation = o.light_elevation;
   input.state.exposure = o.exposure;
   input.state.paper_light_blend = o.paper_light_blend;
+  input.env_rotate = o.env_rotate;
+  input.light_on = o.env.empty();
   glfwSetWindowUserPointer(window, &input);
   install_callbacks(window);
 
@@ -187,7 +203,7 @@ int run_viewer(const ViewerOptions& o) {
       dopt.color_format = format.format;
       dopt.width = swapchain.extent().width;
       dopt.height = swapchain.extent().height;
-      dopt.max_lights = 1;
+      dopt.max_lights = render::kMaxDrawLights;
       dopt.frames_in_flight = o.frames_in_flight;
       dopt.draws_per_frame = 1;
       deferred = std::make_unique<render::DeferredRenderer>(*ctx, dopt);
@@ -263,6 +279,16 @@ int run_viewer(const ViewerOptions& o) {
         ++input.material_step;
         ++input.mesh_step;
       }
+      if (!input.dropped_env.empty()) {  // a bad map leaves the old environment, with its error
+        const std::string dropped = std::exchange(input.dropped_env, std::string());
+        try {
+          environment = load_viewer_environment(dropped);
+          input.light_on = false;
+          std::printf("environment %s: %zu lights\n", dropped.c_str(), environment.lights.size());
+        } catch (const Error& e) {
+          std::fprintf(stderr, "vkbtf-viewer: %s\n", e.what());
+        }
+      }
       const std::size_t material = std::size_t(input.material_step) % materials.size();
       const std::size_t mesh = std::size_t(input.mesh_step) % meshes.size();
       if (material != shown_material || mesh != shown_mesh) {
@@ -328,10 +354,14 @@ int run_viewer(const ViewerOptions& o) {
       params.view_projection = cam.view_projection;
       params.camera_position = cam.position;
       const float radiance = static_cast<float>(o.light_intensity * std::exp2(input.state.exposure));
-      params.lights = {render::Light{
-          render::LightType::Directional,
-          render::direction_from_azimuth_elevation(input.state.light_azimuth, input.state.light_elevation),
-          glm::vec3(radiance)}};
+      if (input.light_on || environment.lights.empty())  // a draw needs some light
+        params.lights = {render::Light{
+            render::LightType::Directional,
+            render::direction_from_azimuth_elevation(input.state.light_azimuth, input.state.light_elevation),
+            glm::vec3(radiance)}};
+      params.environment = environment;
+      params.environment.rotate_deg = input.env_rotate;
+      params.environment.intensity = o.env_intensity * std::exp2(input.state.exposure);
       params.uv_scale = static_cast<float>(o.uv_scale);
       params.uv_rotate_deg = static_cast<float>(o.uv_rotate);
       params.light_blend = input.state.paper_light_blend ? render::LightBlend::Paper : render::LightBlend::Cosine;

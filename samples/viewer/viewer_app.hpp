@@ -26,7 +26,12 @@ struct ViewerOptions {
   bool vsync = true;
   std::uint32_t frames_in_flight = 2;
   bool paper_light_blend = false;  // the initial render::LightBlend (B toggles)
-  bool deferred = true;            // render::DeferredRenderer (G-buffer + resolve) or the forward render::Renderer
+  // An environment (sky | studio | an .exr or .hdr file; a file dropped on the window replaces it),
+  // turned by env_rotate degrees about up ([ and ] turn it by 15°), scaled by env_intensity. With
+  // an environment the directional light starts off (L toggles it).
+  std::string env;
+  double env_rotate = 0, env_intensity = 1;
+  bool deferred = true;  // render::DeferredRenderer (G-buffer + resolve) or the forward render::Renderer
 };
 
 // Returns the process exit code: 0, or 3 when validation was on and reported messages.

@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
       "vkbtf-viewer: real-time BTF viewer.\n"
       "Left drag: orbit; scroll: zoom; middle or shift-left drag: pan; F: frame the mesh;\n"
       "right drag or arrow keys: light; M / N: next material / mesh;\n"
-      "B: light blend cosine / paper; + / -: exposure; Esc: quit."};
+      "B: light blend cosine / paper; + / -: exposure; [ / ]: turn the environment; L: light on / off;\n"
+      "drop an .exr or .hdr on the window: light by it; Esc: quit."};
   app.add_option("--material", o.materials, "compressed BTF or tile-set file (repeat to switch with M)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -23,6 +24,10 @@ int main(int argc, char** argv) {
                  "auto (UVs when the mesh has them, else triplanar) | uv (TEXCOORD_0 required) | triplanar (box "
                  "mapping in each node's space)")
       ->check(CLI::IsMember({"auto", "uv", "triplanar"}));
+  app.add_option("--env", o.env,
+                 "environment: sky | studio | an equirectangular .exr or .hdr (or drop a file on the window)");
+  app.add_option("--env-rotate", o.env_rotate, "environment rotation about up, degrees ([ and ] turn it)");
+  app.add_option("--env-intensity", o.env_intensity, "environment radiance scale")->check(CLI::NonNegativeNumber);
   app.add_option("--width", o.width, "window width")->check(CLI::Range(16u, 8192u));
   app.add_option("--height", o.height, "window height")->check(CLI::Range(16u, 8192u));
   app.add_option("--exposure", o.exposure, "exposure in stops (display = radiance x 2^E, clamped)");

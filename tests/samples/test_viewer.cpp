@@ -155,6 +155,53 @@ TEST_CASE("viewer: --mapping triplanar draws a mesh without UVs, --mapping uv re
   CHECK(image.rgb[centre] + image.rgb[centre + 1] + image.rgb[centre + 2] > 0.1f);
 }
 
+TEST_CASE("viewer: --env sky alone lights the sphere, a bad map is refused by name before any window",
+          "[viewer][gpu]") {
+  test::ScratchDir dir("viewer-env");
+  const auto mat = test::make_compressed_material(dir / "leather.exr", "leather", 16, test13(), 3, Storage::Half);
+  test::write_bytes(dir / "bad.exr", {'n', 'o', 't', ' ', 'a', 'n', ' ', 'e', 'x', 'r'});
+  const test::CliResult bad = test::run_program(
+      VKBTF_VIEWER_PATH, {"--material", mat.string(), "--env", (dir / "bad.exr").string(), "--frames", "2"});
+  CHECK(bad.exit_code == kExitFailure);
+  CHECK(bad.err.find("bad.exr") != std::string::npos);
+  if (!on_path("xvfb-run")) {
+    if (xvfb_required()) FAIL("xvfb-run is not installed (Debian package xvfb) and VKBTF_REQUIRE_XVFB=1 requires it");
+    WARN("skipped: xvfb-run is not installed (Debian package xvfb)");
+    return;
+  }
+  const auto shoot = [&](const std::vector<std::string>& extra, const std::string& name) {
+    std::vector<std::string> args = {"-a",
+                                     "-s",
+                                     "-screen 0 640x480x24",
+                                     VKBTF_VIEWER_PATH,
+                                     "--material",
+                                     mat.string(),
+                                     "--width",
+                                     "160",
+                                     "--height",
+                                     "120",
+                                     "--frames",
+                                     "3",
+                                     "--screenshot",
+                                     (dir / name).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return test::run_program("xvfb-run", args);
+  };
+  const test::CliResult sky = shoot({"--env", "sky"}, "sky.png");
+  INFO("stdout:\n" << sky.out << "\nstderr:\n" << sky.err);
+  REQUIRE(sky.exit_code == 0);
+  CHECK(sky.out.find("environment sky: 32 lights") != std::string::npos);
+  CHECK(sky.out.find("validation messages: 0") != std::string::npos);
+  // Dimmed to nothing, the environment (and no directional light) leaves the sphere black: the
+  // lit sphere of the first shot is the environment's light alone.
+  const test::CliResult dark = shoot({"--env", "sky", "--env-intensity", "0"}, "dark.png");
+  REQUIRE(dark.exit_code == 0);
+  const Image lit = read_image_file(dir / "sky.png"), black = read_image_file(dir / "dark.png");
+  const std::size_t centre = (std::size_t(60) * 160 + 80) * 3;
+  CHECK(lit.rgb[centre] + lit.rgb[centre + 1] + lit.rgb[centre + 2] > 0.05f);
+  CHECK(black.rgb[centre] + black.rgb[centre + 1] + black.rgb[centre + 2] == 0.0f);
+}
+
 TEST_CASE("viewer: usage errors exit 2 before any window or device, --help exits 0", "[viewer]") {
   // Parsing happens before GLFW or Vulkan start, so these need no display.
   const test::CliResult unknown = test::run_program(VKBTF_VIEWER_PATH, {"--no-such-option"});
