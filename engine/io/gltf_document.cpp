@@ -8,6 +8,7 @@
 #include <iterator>
 #include <optional>
 #include <string_view>
+#include <system_error>
 
 #include "core/error.hpp"
 #include "io/gltf_document.hpp"
@@ -134,8 +135,11 @@ void load_buffers(Document& d, const std::vector<uint8_t>* bin_chunk) {
         data = std::move(*decoded);
       } else {
         const std::filesystem::path file = d.path.parent_path() / percent_decode(u);
-        if (!std::filesystem::is_regular_file(file))
-          d.fail(where + ".uri: the buffer file " + file.string() + " does not exist");
+        std::error_code status;  // a name the file system refuses (too long, ...) is an error too
+        if (!std::filesystem::is_regular_file(file, status))
+          d.fail(where + ".uri: the buffer file " + file.string() +
+                 (status && status != std::errc::no_such_file_or_directory ? " cannot be looked up: " + status.message()
+                                                                           : " does not exist"));
         data = read_file(file, "the buffer file");
       }
     }

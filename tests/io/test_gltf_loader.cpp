@@ -312,6 +312,22 @@ TEST_CASE("glTF: extensionsRequired: unknown ones refused by name, texture-only 
   CHECK_THAT(notes[0], Catch::Contains("KHR_texture_transform concerns only textures or materials"));
 }
 
+TEST_CASE("glTF: a buffer file name the file system refuses is an error, not a crash", "[io]") {
+  // Found by fuzz_gltf: a 5000-character uri made the file lookup throw past the loader.
+  test::ScratchDir dir("gltf_long_uri");
+  const GltfWriter g = triangle();
+  const auto p = dir / "long.gltf";
+  g.write_gltf_external(p, std::string(5000, 'a') + ".bin", "short.bin");
+  std::string message = "(loaded)";
+  try {
+    (void)load_gltf_mesh(p);
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  CHECK_THAT(message, Catch::Contains("buffers[0].uri: the buffer file") &&
+                          Catch::Contains("cannot be looked up: File name too long"));
+}
+
 TEST_CASE("glTF: schema errors name the field, never 'no triangles'", "[io]") {
   test::ScratchDir dir("gltf_schema");
   struct Case {
