@@ -145,4 +145,9 @@ Image generate_environment(const std::string& kind, int width) {
   throw Error("unknown environment '" + kind + "' (expected sky or studio)");
 }
 
+Image environment_by_name_or_file(const std::string& spec, int width) {
+  if (spec == "sky" || spec == "studio") return generate_environment(spec, width);
+  return load_environment(spec).image;
+}
+
 }  // namespace vkbtf::render

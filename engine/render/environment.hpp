@@ -49,5 +49,8 @@ void validate_environment(const Image& image, const std::string& name);
 [[nodiscard]] Image generate_studio(int width);
 // "sky" or "studio"; vkbtf::Error for another name (`width` ≥ 8 and even).
 [[nodiscard]] Image generate_environment(const std::string& kind, int width);
+// "sky" or "studio": generate_environment(spec, width); anything else: the map file at `spec`
+// (load_environment, its errors). What the viewer's and the host sample's --env take.
+[[nodiscard]] Image environment_by_name_or_file(const std::string& spec, int width);
 
 }  // namespace vkbtf::render

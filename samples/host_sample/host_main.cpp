@@ -166,10 +166,8 @@ std::vector<std::uint8_t> draw_frame(const host::HostDevice& dev, const Args& ar
                       glm::vec3(1.5f)}};
   } else {
     // The environment's light set is cut once; rotation and intensity are applied per draw.
-    const vkbtf::Image map = args.env == "sky" || args.env == "studio"
-                                 ? vkbtf::render::generate_environment(args.env, 256)
-                                 : vkbtf::render::load_environment(args.env).image;
-    params.environment.lights = vkbtf::render::environment_lights(map, {});
+    params.environment.lights =
+        vkbtf::render::environment_lights(vkbtf::render::environment_by_name_or_file(args.env, 256), {});
     params.environment.rotate_deg = args.env_rotate;
     params.environment.intensity = args.env_intensity;
     std::printf("environment %s: %zu lights\n", args.env.c_str(), params.environment.lights.size());

@@ -4,7 +4,6 @@ add_executable(vkbtf-viewer
   viewer_main.cpp
   viewer_app.cpp
   viewer_frame.cpp
-  viewer_environment.cpp
   swapchain.cpp
   orbit_camera.cpp
   text_overlay.cpp)

@@ -24,13 +24,14 @@
 #include "io/srgb.hpp"
 #include "orbit_camera.hpp"
 #include "render/deferred.hpp"
+#include "render/environment.hpp"
+#include "render/environment_lights.hpp"
 #include "render/headless.hpp"
 #include "render/renderer.hpp"
 #include "swapchain.hpp"
 #include "synth/tileset_file.hpp"
 #include "render/framing.hpp"
 #include "text_overlay.hpp"
-#include "viewer_environment.hpp"
 #include "viewer_frame.hpp"
 
 namespace vkbtf::viewer {
@@ -143,7 +144,13 @@ std::string overlay_text(double frame_ms, double exposure, std::size_t material,
 
 int run_viewer(const ViewerOptions& o) {
   // A bad map is refused before any window or device opens.
-  render::DrawEnvironment environment = load_viewer_environment(o.env);
+  // sky | studio at 512 × 256, or a map file; empty: no environment.
+  const auto environment_of = [](const std::string& spec) {
+    render::DrawEnvironment e;
+    if (!spec.empty()) e.lights = render::environment_lights(render::environment_by_name_or_file(spec, 512), {});
+    return e;
+  };
+  render::DrawEnvironment environment = environment_of(o.env);
   if (!o.env.empty()) std::printf("environment %s: %zu lights\n", o.env.c_str(), environment.lights.size());
   VKBTF_CHECK(glfwInit() == GLFW_TRUE, "GLFW: cannot initialise (is there a display? under Xvfb use xvfb-run)");
   struct GlfwSession {
@@ -282,7 +289,7 @@ int run_viewer(const ViewerOptions& o) {
       if (!input.dropped_env.empty()) {  // a bad map leaves the old environment, with its error
         const std::string dropped = std::exchange(input.dropped_env, std::string());
         try {
-          environment = load_viewer_environment(dropped);
+          environment = environment_of(dropped);
           input.light_on = false;
           std::printf("environment %s: %zu lights\n", dropped.c_str(), environment.lights.size());
         } catch (const Error& e) {

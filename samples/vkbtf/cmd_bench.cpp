@@ -411,8 +411,9 @@ int run_bench(const BenchOptions& o) {
         {"pebbles", {{"gpu", pebbles_measured_over_direct[0]}, {"cpu", pebbles_measured_over_direct[1]}}}};
   }
   if (with_synthesis) {
+    for (const auto& [k, v] : synthesis["rows"].items()) j[k] = v;  // the rows at the top, as the others
+    synthesis.erase("rows");
     j["synthesis"] = synthesis;
-    for (const auto& [k, v] : synthesis["rows"].items()) j[k] = v;
   }
   if (with_compress)
     for (const auto& [k, v] : compress_figures.items()) j[k] = v;
