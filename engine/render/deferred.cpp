@@ -140,10 +140,14 @@ VkDeviceSize DeferredRenderer::gbuffer_bytes() const {
   return texels * (16u * gbuffer_layers_ + (depth_stencil_.format() == VK_FORMAT_D32_SFLOAT_S8_UINT ? 8u : 4u));
 }
 
-const gpu::GraphicsPipeline& DeferredRenderer::resolve_pipeline(const MaterialGpu& material) {
+const gpu::GraphicsPipeline& DeferredRenderer::resolve_pipeline(const MaterialGpu& material, std::size_t lights) {
   const int components = material.components();
   const LayerSplit split = material.size().split;
-  const auto key = std::make_tuple(components, split.images, split.per_image);
+  // A small light count is a constant too: each view then combines its own coefficients
+  // (render_shading.h, "kept lights"); 0 = any count.
+  const std::uint32_t spec_lights =
+      lights >= 1 && lights <= VKBTF_RENDER_MAX_SPECIALISED_LIGHTS ? static_cast<std::uint32_t>(lights) : 0u;
+  const auto key = std::make_tuple(components, split.images, split.per_image, spec_lights);
   auto it = resolve_pipelines_.find(key);
   if (it != resolve_pipelines_.end()) return it->second;
   gpu::GraphicsPipelineDesc desc = resolve_desc_;
@@ -151,8 +155,10 @@ const gpu::GraphicsPipeline& DeferredRenderer::resolve_pipeline(const MaterialGp
   // offset (render_shading.h, fetch_layer).
   desc.fragment_constants = {{VKBTF_RENDER_CONSTANT_COMPONENTS, static_cast<std::uint32_t>(components)},
                              {VKBTF_RENDER_CONSTANT_LAYER_IMAGES, split.images},
-                             {VKBTF_RENDER_CONSTANT_LAYERS_PER_IMAGE, split.per_image}};
+                             {VKBTF_RENDER_CONSTANT_LAYERS_PER_IMAGE, split.per_image},
+                             {VKBTF_RENDER_CONSTANT_LIGHTS, spec_lights}};
   desc.debug_name += " C=" + std::to_string(components);
+  if (spec_lights > 0) desc.debug_name += " lights=" + std::to_string(spec_lights);
   if (split.images > 1) desc.debug_name += " images=" + std::to_string(split.images);
   return resolve_pipelines_.emplace(key, gpu::GraphicsPipeline(*ctx_, desc)).first->second;
 }
@@ -207,7 +213,7 @@ void DeferredRenderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& materia
   gpu::DescriptorSet& set = slots_.next(&f, material, layer_sampler_.handle(), lookup_sampler_.handle());
   set.combined_image_sampler(VKBTF_RENDER_BINDING_GBUFFER, gbuffer_.view(), gbuffer_sampler_.handle());
   const std::uint32_t stencil = slots_.used();  // 1, 2, ...: 0 is the cleared background
-  draws_.push_back({&set, &resolve_pipeline(material), stencil});
+  draws_.push_back({&set, &resolve_pipeline(material, lights), stencil});
   geometry_pipeline_.bind(cmd, set);
   vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, stencil);
   const VkBuffer vb = mesh.vertices.handle();

@@ -74,13 +74,14 @@ class DeferredRenderer {
     std::uint32_t stencil;
   };
   // The resolve pipeline specialised for C components (built at the first draw that needs it).
-  const gpu::GraphicsPipeline& resolve_pipeline(const MaterialGpu& material);
+  const gpu::GraphicsPipeline& resolve_pipeline(const MaterialGpu& material, std::size_t lights);
   const gpu::Context* ctx_;
   DeferredOptions options_;
   std::uint32_t gbuffer_layers_ = 0;
   gpu::GraphicsPipeline geometry_pipeline_;
   gpu::GraphicsPipelineDesc resolve_desc_;
-  std::map<std::tuple<int, std::uint32_t, std::uint32_t>, gpu::GraphicsPipeline> resolve_pipelines_;  // (C, images, K)
+  std::map<std::tuple<int, std::uint32_t, std::uint32_t, std::uint32_t>, gpu::GraphicsPipeline>
+      resolve_pipelines_;  // (C, images, K, lights when specialised)
   gpu::Sampler layer_sampler_;
   gpu::Sampler lookup_sampler_;
   gpu::Sampler gbuffer_sampler_;

@@ -28,6 +28,11 @@ VKBTF_INTERFACE_BEGIN
 // of each view in one image, or 0 (read from the frame block).
 #define VKBTF_RENDER_CONSTANT_LAYER_IMAGES 1
 #define VKBTF_RENDER_CONSTANT_LAYERS_PER_IMAGE 2
+// Specialisation constant of the deferred resolve: the draw's light count when it is small
+// (1 to VKBTF_RENDER_MAX_SPECIALISED_LIGHTS: each view's coefficients are then combined on their
+// own, render_shading.h), or 0 (any count, one pass over the list).
+#define VKBTF_RENDER_CONSTANT_LIGHTS 3
+#define VKBTF_RENDER_MAX_SPECIALISED_LIGHTS 4
 
 // Lights of one draw: one pass over the list (render_shading.h). 256 cover a material's every
 // sampled light (bonn81, ubo151) in one texture-space draw and keep RenderFrame under the 16 KiB

@@ -10,7 +10,9 @@
 // weights (paper eq. 5 and 6; the same sums as light by light, in another order). Point lights
 // fall off with 1/r²; light below the horizon gives 0. Under the cosine light blend (the default)
 // the weight table holds BTF / cos θ_j and the light's true cosine multiplies I_l
-// (docs/rendering.md, "Light blend"). Output: linear HDR radiance.
+// (docs/rendering.md, "Light blend").
+// A resolve built for 1 to 4 lights keeps the located lights and combines each view's
+// coefficients on its own ("kept lights" below). Output: linear HDR radiance.
 //
 // Written for lavapipe, which runs both sides of every branch under a mask, turns private arrays
 // with dynamic indices into per-lane memory accesses, and leaves a loop only when no lane wants
@@ -250,11 +252,104 @@ vec3 view_radiance(int vi, int view, vec2 coord, int c) {
   return view_radiance_chunk(vi, view, coord, c);
 }
 
+// A pipeline built for a small light count (the deferred resolve with 1 to
+// VKBTF_RENDER_MAX_SPECIALISED_LIGHTS lights, RenderFrame.counts.x equal to it): the lights are
+// located once and kept, then each view that matters combines its own coefficients over them and
+// fetches its layers, so one view's coefficients are live at a time instead of the 3 views' of
+// the one-pass order (fewer values kept across the fetches; the sums are the same).
+layout(constant_id = VKBTF_RENDER_CONSTANT_LIGHTS) const int kSpecLights = 0;
+const bool kLightsSpecialised = kSpecLights > 0 && kSpecComponents > 0;
+const int kKeptLights = kSpecLights > 0 ? kSpecLights : 1;
+ivec3 kept_light_id[kKeptLights];
+mat3 kept_light_w[kKeptLights];  // column j: light direction j's weight times the light's intensity
+int kept_light_lit[kKeptLights];
+
+void locate_kept_lights() {
+  for (int i = 0; i < kKeptLights; ++i) {  // unrolled: kept_light_* are indexed by constants
+    vec3 l;
+    vec3 intensity = light_intensity(i, l);
+    kept_light_lit[i] = intensity != vec3(0.0) ? 1 : 0;
+    kept_light_id[i] = ivec3(0);
+    kept_light_w[i] = mat3(0.0);
+    for (int step = 0; step < kept_light_lit[i]; ++step) {
+      any_light = true;
+      ivec3 id;
+      vec3 w;
+      vkbtf_locate(light_geometry, light_lookup, ivec3(frame.light_set.xyz), l, id, w);
+      kept_light_id[i] = id;
+      kept_light_w[i] = mat3(w.x * intensity, w.y * intensity, w.z * intensity);
+    }
+  }
+}
+
+// Located view `view`'s coefficients over the kept lights, into coef0 (all kGroups groups).
+void combine_kept_lights(int view) {
+  int L = int(frame.material.y);
+  vec4 r[kChunk], g[kChunk], b[kChunk];
+  for (int k = 0; k < kChunk; ++k) r[k] = g[k] = b[k] = vec4(0.0);
+  int view_first = int(frame.light_set.w) + view * (L * kChunkTexels);
+  for (int i = 0; i < kKeptLights; ++i) {
+    for (int step = 0; step < kept_light_lit[i]; ++step) {
+      for (int j = 0; j < 3; ++j) {
+        vec3 wi = kept_light_w[i][j];
+        int first = view_first + kept_light_id[i][j] * kChunkTexels;
+        for (int t = 0; t < kChunkTexels; ++t) {
+          uvec4 u = texelFetch(weights, first + t);
+          for (int pair = 0; pair < 2; ++pair) {
+            int k = 2 * t + pair;
+            if (k < kChunk) {
+              vec4 beta = half_pair(u, pair);
+              r[k] += wi.r * beta; g[k] += wi.g * beta; b[k] += wi.b * beta;
+            }
+          }
+        }
+      }
+    }
+  }
+  for (int k = 0; k < kChunk; ++k) coef0[k] = transpose(mat3x4(r[k], g[k], b[k]));
+}
+
+// Located view `view` of weight `w` under the kept lights (the profile variants stop as shade's do).
+vec3 kept_lights_view(int view, float w, vec2 coord) {
+#if defined(VKBTF_PROFILE_LOCATE)
+  return vec3(0.0);
+#else
+  combine_kept_lights(view);
+#if defined(VKBTF_PROFILE_COEFFICIENTS)
+  vec3 sum = vec3(0.0);
+  for (int k = 0; k < kChunk; ++k) sum += coef0[k] * vec4(1.0);
+  return w * sum;
+#else
+  return w * view_radiance_specialised(0, view, coord);
+#endif
+#endif
+}
+
+vec3 shade_kept_lights(vec2 coord) {
+  locate_kept_lights();
+  int views = any_light ? used_weights(view_w) : 0;
+  int n0 = views > 0 ? 1 : 0, n1 = views > 1 ? 1 : 0, n2 = views > 2 ? 1 : 0;
+  vec3 radiance = vec3(0.0);
+  for (int s = 0; s < n0; ++s) radiance += kept_lights_view(view_id.x, view_w.x, coord);
+  for (int s = 0; s < n1; ++s) radiance += kept_lights_view(view_id.y, view_w.y, coord);
+  for (int s = 0; s < n2; ++s) radiance += kept_lights_view(view_id.z, view_w.z, coord);
+#if defined(VKBTF_PROFILE_LOCATE)
+  radiance += view_w * vec3(view_id) + kept_light_w[0][0] * vec3(kept_light_id[0]);
+#endif
+#if defined(VKBTF_PROFILE_LOCATE) || defined(VKBTF_PROFILE_COEFFICIENTS)
+  radiance += vec3(coord, 0.0);
+#endif
+  return radiance;
+}
+
 // The benchmark's profile (btf_resolve_profile_*.frag) stops after one part: VKBTF_PROFILE_LOCATE after
 // locating (output: the weights and indices, so nothing is optimised away), VKBTF_PROFILE_COEFFICIENTS
 // after combining the lights' coefficients (no layer fetches).
 vec3 shade(vec2 coord, int count) {
   vkbtf_locate(view_geometry, view_lookup, ivec3(frame.view_set.xyz), normalize(view_vector()), view_id, view_w);
+#if !defined(VKBTF_FETCH_IMPLICIT)
+  if (kLightsSpecialised) return shade_kept_lights(coord);
+#endif
   vec3 radiance = vec3(0.0);
   int chunks = kSpecComponents > 0 ? 1 : (int(frame.material.w) + 1) / 2;
   for (int c = 0; c < chunks; ++c) {

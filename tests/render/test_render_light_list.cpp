@@ -1,7 +1,7 @@
 // One pass over the light list (render_shading.h, docs/rendering.md "Shading"): a draw of many
 // lights equals the sum of draws of one light each (texture space, forward and deferred on a
 // mesh, point lights among them), the deferred resolve equals the forward pass with a long list,
-// a light list beyond kMaxDrawLights is refused, and the embeddable renderer's
+// so does the resolve specialised for 1 to 4 lights, a light list beyond kMaxDrawLights is refused, and the embeddable renderer's
 // environment (DrawParams::environment) is exactly its light set turned and scaled.
 #include <catch2/catch.hpp>
 
@@ -14,6 +14,7 @@
 #include "render/environment.hpp"
 #include "render/environment_lights.hpp"
 #include "render/headless.hpp"
+#include "render_interface.h"
 #include "render_test_support.hpp"
 #include "support.hpp"
 
@@ -122,6 +123,39 @@ TEST_CASE("render light list: the deferred resolve of 64 lights equals the forwa
   REQUIRE(mean > 1e-3);
   INFO("max |deferred - forward| / mean " << test::max_abs_difference(deferred, forward) / mean);
   CHECK(test::max_abs_difference(deferred, forward) <= 1e-5 * mean);
+  REQUIRE_NO_VALIDATION_MESSAGES(ctx);
+}
+
+TEST_CASE("render light list: the deferred resolve built for 1 to 4 lights equals the forward pass", "[render][gpu]") {
+  // With a small light count the resolve is specialised for it (render_shading.h, "kept lights":
+  // each view combines its own coefficients); the forward pass takes the general one-pass order.
+  // C = 5 (one weight texel per direction) and C = 12 (two, four coefficient groups).
+  gpu::Context& ctx = test::gpu_context();
+  test::ScratchDir dir("render_light_list_kept");
+  const std::vector<Light> lights = many_lights(8);
+  for (const int components : {5, 12}) {
+    const MaterialGpu material = upload_material(ctx, dir, "knit", components);
+    for (int n = 1; n <= int(VKBTF_RENDER_MAX_SPECIALISED_LIGHTS); ++n) {
+      SceneParams scene;
+      scene.width = scene.height = 40;
+      scene.camera = {-90.0, 70.0, 2.5, 40.0, false, 1.0};  // magnified on a plane: level 0 both ways
+      scene.uv_scale = 0.5f;
+      // Lights 0, 1, 3, 5 of the spiral: 3 is a point light low above the plane's horizon, 5 lies
+      // below it (its blocks skip it).
+      for (const int i : {0, 1, 3, 5}) {
+        if (int(scene.lights.size()) < n) scene.lights.push_back(lights[static_cast<std::size_t>(i)]);
+      }
+      scene.shading = SceneParams::Shading::Forward;
+      const Image forward = render_mesh_image(ctx, material, make_builtin_mesh("plane"), scene);
+      scene.shading = SceneParams::Shading::Deferred;
+      const Image deferred = render_mesh_image(ctx, material, make_builtin_mesh("plane"), scene);
+      const double mean = test::mean_value(forward);
+      INFO("C = " << components << ", " << n << " lights: max |deferred - forward| / mean "
+                  << test::max_abs_difference(deferred, forward) / mean);
+      REQUIRE(mean > 1e-3);
+      CHECK(test::max_abs_difference(deferred, forward) <= 1e-5 * mean);
+    }
+  }
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
 
