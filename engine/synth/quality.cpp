@@ -1,4 +1,5 @@
-// Quality measures: boundary-gradient ratios, autocorrelation, histogram distance.
+// Quality measures: boundary-gradient ratios (of all tile edges and of each), autocorrelation,
+// histogram distance.
 #include "synth/quality.hpp"
 
 #include <algorithm>
@@ -115,6 +116,55 @@ std::vector<unsigned char> tiling_seam_mask(const TileMap& atlas, std::span<cons
     seam[i] = atlas.seam[tiling_map[i]];
   }
   return dilate(seam, width, height, radius);
+}
+
+std::vector<TileEdgeFigure> tile_edge_figures(const ImageView& image, int tile_size, int radius) {
+  check_image(image, "tile-edge figures");
+  const std::vector<unsigned char> away = tile_edge_mask(image.width, image.height, tile_size, radius);
+  double interior = 0;
+  std::size_t n_interior = 0;
+  for (int y = 0; y + 1 < image.height; ++y)
+    for (int x = 0; x + 1 < image.width; ++x)
+      if (!away[static_cast<std::size_t>(y) * image.width + x]) {
+        interior += gradient_magnitude(image, x, y);
+        ++n_interior;
+      }
+  VKBTF_CHECK(n_interior > 0 && interior > 0, "tile-edge figures: no texel with a gradient farther than "
+                                                  << radius << " from the edges of tiles of " << tile_size << " in a "
+                                                  << image.width << "x" << image.height << " image");
+  interior /= static_cast<double>(n_interior);
+  // The mean gradient over the texels [x0, x1) × [y0, y1) that have one.
+  const auto strip_mean = [&](int x0, int x1, int y0, int y1) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (int y = std::max(0, y0); y < std::min(y1, image.height - 1); ++y)
+      for (int x = std::max(0, x0); x < std::min(x1, image.width - 1); ++x) {
+        sum += gradient_magnitude(image, x, y);
+        ++n;
+      }
+    return n ? sum / static_cast<double>(n) : 0.0;
+  };
+  std::vector<TileEdgeFigure> edges;
+  for (int e = tile_size; e < image.width; e += tile_size)
+    for (int y = 0; y + tile_size <= image.height; y += tile_size)
+      edges.push_back({e, y, true, strip_mean(e - radius, e + radius, y, y + tile_size) / interior});
+  for (int e = tile_size; e < image.height; e += tile_size)
+    for (int x = 0; x + tile_size <= image.width; x += tile_size)
+      edges.push_back({x, e, false, strip_mean(x, x + tile_size, e - radius, e + radius) / interior});
+  VKBTF_CHECK(!edges.empty(), "tile-edge figures: a " << image.width << "x" << image.height
+                                                      << " image holds no interior edge of tiles of " << tile_size);
+  std::stable_sort(edges.begin(), edges.end(), [](const TileEdgeFigure& a, const TileEdgeFigure& b) {
+    return std::abs(a.gradient_ratio - 1.0) > std::abs(b.gradient_ratio - 1.0);
+  });
+  return edges;
+}
+
+std::vector<TileEdgeFigure> worst_tile_edges(std::span<const TileEdgeFigure> figures, double tolerance,
+                                             std::size_t max_count) {
+  std::vector<TileEdgeFigure> worst;
+  for (const TileEdgeFigure& f : figures)
+    if (worst.size() < max_count && (worst.empty() || std::abs(f.gradient_ratio - 1.0) > tolerance)) worst.push_back(f);
+  return worst;
 }
 
 double autocorrelation(const ImageView& image, int dx, int dy) {

@@ -41,6 +41,25 @@ struct ImageView {
 // `tile_size`: columns k·T − radius … k·T + radius − 1 for 0 < k·T < width, and rows likewise.
 [[nodiscard]] std::vector<unsigned char> tile_edge_mask(int width, int height, int tile_size, int radius);
 
+// One interior tile edge of an image tiled with tiles of side T: a vertical edge is the boundary
+// x = `x` between tile columns, over rows y … y + T − 1; a horizontal one the boundary y = `y`
+// over columns x … x + T − 1. Its ratio: the mean gradient within `radius` texels of that edge
+// (the columns x − radius … x + radius − 1, resp. rows) over the mean of the texels farther than
+// `radius` from every tile edge (the complement of tile_edge_mask).
+struct TileEdgeFigure {
+  int x = 0, y = 0;
+  bool vertical = true;
+  double gradient_ratio = 0;
+};
+// Every interior tile edge of `image` (the boundaries at multiples of tile_size inside it, not
+// its borders), worst first (largest |ratio − 1|, ties in scan order). Throws vkbtf::Error when
+// the image holds no interior edge or no texel away from the edges, or has no gradient there.
+[[nodiscard]] std::vector<TileEdgeFigure> tile_edge_figures(const ImageView& image, int tile_size, int radius);
+// The edges to point out, from a worst-first list as tile_edge_figures returns: the worst one,
+// then the next ones whose ratio is off 1 by more than `tolerance`, at most `max_count` in all.
+[[nodiscard]] std::vector<TileEdgeFigure> worst_tile_edges(std::span<const TileEdgeFigure> figures, double tolerance,
+                                                           std::size_t max_count);
+
 // Texels of a tiling (given by its atlas map, tiling_atlas_map) within `radius` of a seam path.
 [[nodiscard]] std::vector<unsigned char> tiling_seam_mask(const TileMap& atlas,
                                                           std::span<const std::uint32_t> tiling_map, int width,

@@ -1,4 +1,4 @@
-// The atlas, seams and preview pictures.
+// The atlas, seams (with the worst tile edges) and preview pictures.
 #include "synth/synthesis_pictures.hpp"
 
 #include <algorithm>
@@ -22,6 +22,28 @@ Image draw_seams(const Image& atlas, const TileMap& map) {
       out.rgb[3 * i] = 1.0f;
       out.rgb[3 * i + 1] = 0.0f;
       out.rgb[3 * i + 2] = 0.0f;
+    }
+  return out;
+}
+
+Image mark_tile_edges(const Image& picture, std::span<const TileEdgeFigure> edges, int tile_size) {
+  Image out = picture;
+  const auto paint = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= out.width || y >= out.height) return;
+    float* p = out.at(x, y);
+    p[0] = 1.0f;
+    p[1] = 1.0f;
+    p[2] = 0.0f;
+  };
+  for (const TileEdgeFigure& e : edges)
+    for (int i = 0; i < tile_size; ++i) {
+      if (e.vertical) {
+        paint(e.x - 1, e.y + i);
+        paint(e.x, e.y + i);
+      } else {
+        paint(e.x + i, e.y - 1);
+        paint(e.x + i, e.y);
+      }
     }
   return out;
 }

@@ -4,10 +4,12 @@
 #pragma once
 #include <cstddef>
 #include <filesystem>
+#include <span>
 
 #include "btf/directions.hpp"
 #include "core/image.hpp"
 #include "synth/atlas.hpp"
+#include "synth/quality.hpp"
 
 namespace vkbtf::synth {
 
@@ -21,6 +23,9 @@ struct PictureDirections {
 
 // The atlas with seam texels painted red (1, 0, 0).
 [[nodiscard]] Image draw_seams(const Image& atlas, const TileMap& map);
+// `picture` with each of `edges` (tile_edge_figures) drawn in yellow (1, 1, 0): the texel
+// column (or row) on either side of the boundary, over the edge's T texels.
+[[nodiscard]] Image mark_tile_edges(const Image& picture, std::span<const TileEdgeFigure> edges, int tile_size);
 // The 4T × 4T hashed tiling (seed) at the left, a 4-texel black gap, the exemplar at the right.
 [[nodiscard]] Image preview_beside_exemplar(const Image& tiling, const Image& exemplar);
 

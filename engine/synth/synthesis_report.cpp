@@ -70,6 +70,13 @@ std::string SynthesisReport::to_json() const {
                              {"view_phi", picture_pair.view_phi},
                              {"light_theta", picture_pair.light_theta},
                              {"light_phi", picture_pair.light_phi}};
+  j["tile_edges"] = nlohmann::json::array();  // worst first; the first worst_edges are marked
+  for (const TileEdgeFigure& e : tile_edges)
+    j["tile_edges"].push_back({{"x", e.x},
+                               {"y", e.y},
+                               {"orientation", e.vertical ? "vertical" : "horizontal"},
+                               {"gradient_ratio", e.gradient_ratio}});
+  j["worst_edges"] = worst_edges;
   if (quality_measured) {
     const QualityReport& q = quality;
     j["quality"] = {{"tiling_size", q.tiling_size},
@@ -164,6 +171,20 @@ std::string SynthesisReport::to_table() const {
   s += line("pictures at view %zu (theta %g, phi %g), light %zu (theta %g, phi %g)\n", picture_pair.view,
             picture_pair.view_theta, picture_pair.view_phi, picture_pair.light, picture_pair.light_theta,
             picture_pair.light_phi);
+  if (!tile_edges.empty()) {
+    std::size_t off = 0;
+    for (const TileEdgeFigure& e : tile_edges) off += std::abs(e.gradient_ratio - 1.0) > 0.1;
+    s += line(
+        "tile edges of the atlas picture: %zu of %zu off by > 10 %% in boundary-gradient ratio; in yellow in the "
+        "seams picture:",
+        off, tile_edges.size());
+    for (std::size_t i = 0; i < worst_edges && i < tile_edges.size(); ++i) {
+      const TileEdgeFigure& e = tile_edges[i];
+      const int at = e.vertical ? e.x : e.y, from = e.vertical ? e.y : e.x;
+      s += line(" %s = %d (%s %d-%d) %.3f%s", e.vertical ? "x" : "y", at, e.vertical ? "rows" : "columns", from,
+                from + tile_size - 1, e.gradient_ratio, i + 1 == worst_edges ? "\n" : ";");
+    }
+  }
   s += line(
       "seconds: features %.2f, search %.2f, seams %.2f, interiors %.2f, atlas %.2f, write %.2f, quality %.2f, pictures "
       "%.2f, total %.2f\n",

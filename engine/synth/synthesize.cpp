@@ -28,6 +28,12 @@ namespace fs = std::filesystem;
 namespace vkbtf::synth {
 namespace {
 
+// The worst-edge marks of the seams picture: the quality figures' mask radius, the ±10 % by
+// which the report flags a ratio, and few enough marks to tell them apart.
+constexpr int kEdgeMaskRadius = 2;
+constexpr double kWorstEdgeTolerance = 0.1;
+constexpr std::size_t kWorstEdgesMarked = 4;
+
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 std::string settings_json(const SynthesizeOptions& o, gpu::ComputeBackend ran, double epsilon) {
@@ -297,7 +303,10 @@ SynthesisReport synthesize_tile_set(const fs::path& input, const fs::path& outpu
       };
       const Image atlas = tiles.reconstruct_atlas(pd.view, pd.light);
       write(paths.atlas, atlas);
-      write(paths.seams, draw_seams(atlas, map));
+      r.tile_edges = tile_edge_figures({atlas.width, atlas.height, 3, atlas.rgb}, o.tile_size, kEdgeMaskRadius);
+      const std::vector<TileEdgeFigure> worst = worst_tile_edges(r.tile_edges, kWorstEdgeTolerance, kWorstEdgesMarked);
+      r.worst_edges = worst.size();
+      write(paths.seams, mark_tile_edges(draw_seams(atlas, map), worst, o.tile_size));
       const int side = 4 * o.tile_size;
       write(paths.preview, preview_beside_exemplar(evaluate_tiling(tiles, side, side, o.seed, pd.view, pd.light),
                                                    file.reconstruct(pd.view, pd.light)));

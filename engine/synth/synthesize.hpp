@@ -13,6 +13,7 @@
 #include "compress/pca.hpp"
 #include "gpu/compute_backend.hpp"
 #include "synth/compressed_features.hpp"
+#include "synth/quality.hpp"
 #include "synth/seams.hpp"
 #include "synth/synthesis_quality.hpp"
 
@@ -112,6 +113,11 @@ struct SynthesisReport {
     std::size_t view = 0, light = 0;
     double view_theta = 0, view_phi = 0, light_theta = 0, light_phi = 0;
   } picture_pair;
+  // The atlas picture's interior tile edges (tile_edge_figures at the picture pair), worst first,
+  // and how many of them lead the list as the worst (at most 4: the worst one and those off by
+  // more than 10 %), drawn in yellow in the seams picture.
+  std::vector<TileEdgeFigure> tile_edges;
+  std::size_t worst_edges = 0;
   QualityReport quality;  // filled when measured
   bool quality_measured = false;
   double scorer_gpu_seconds = 0;  // GPU timestamps of the scoring dispatches (gpu backend)

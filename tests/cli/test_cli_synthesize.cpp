@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -62,6 +63,24 @@ TEST_CASE("cli synthesize: tile set, JSON report, pictures, tile writes a compre
     CHECK(fs::exists(dir / name));
   }
   CHECK(read_image_file(dir / "tiles.atlas.png").width == 64);
+  // The atlas picture's 24 interior tile edges (3 boundaries × 4 tiles, each way), worst first;
+  // the first worst_edges (1 to 4) drawn in yellow over the seams picture, on both sides of the edge.
+  REQUIRE(j["tile_edges"].size() == 24);
+  const auto off = [](const nlohmann::json& e) { return std::abs(e["gradient_ratio"].get<double>() - 1.0); };
+  for (std::size_t i = 1; i < 24; ++i) CHECK(off(j["tile_edges"][i - 1]) >= off(j["tile_edges"][i]));
+  const std::size_t marked = j["worst_edges"].get<std::size_t>();
+  CHECK(marked >= 1);
+  CHECK(marked <= 4);
+  const Image seams = read_image_file(dir / "tiles.seams.png");
+  const nlohmann::json& worst = j["tile_edges"][0];
+  const bool vertical = worst["orientation"] == "vertical";
+  const int ex = worst["x"].get<int>(), ey = worst["y"].get<int>();
+  for (int i = 0; i < 16; ++i)
+    for (int side = -1; side <= 0; ++side) {
+      const float* p = vertical ? seams.at(ex + side, ey + i) : seams.at(ex + i, ey + side);
+      CHECK((p[0] > 0.99f && p[1] > 0.99f && p[2] < 0.01f));
+    }
+  CHECK(r.out.find("tile edges of the atlas picture") != std::string::npos);
   CHECK(read_image_file(dir / "tiles.preview.png").width == 64 + 4 + 64);
 
   const fs::path tiled = dir / "tiled.exr";

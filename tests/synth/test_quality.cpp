@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "synth/quality.hpp"
+#include "synth/synthesis_pictures.hpp"
 #include "synth/tile_set.hpp"
 #include "synth/tiling.hpp"
 
@@ -106,6 +107,53 @@ TEST_CASE("synth quality: histogram distance", "[synth]") {
   const std::vector<float> zeros(4, 0.0f), half{0.0f, 0.0f, 1.0f, 1.0f};
   CHECK(histogram_distance({2, 2, 1, zeros}, {2, 2, 1, half}, 2) == Approx(0.5).epsilon(1e-12));
   CHECK_THROWS_WITH(histogram_distance({2, 2, 1, zeros}, {2, 1, 2, half}), Catch::Contains("1 channels against 2"));
+}
+
+TEST_CASE("synth quality: each tile edge's ratio, worst first, and the marks of the worst", "[synth]") {
+  // A row of three 8² tiles over a ramp of gradient 0.5 along the row, with a step of 2 across
+  // the edge x = 16: that edge's strip (columns 14..17, radius 2) holds one column of gradient
+  // 2.5 among four (forward differences: the step sits on column 15), so its ratio is
+  // (3 · 0.5 + 2.5) / 4 / 0.5 = 2 exactly; the edge x = 8 sees the ramp alone (ratio 1). The
+  // same transposed: a column of three tiles, edges y = 8 (ratio 1) and y = 16 (ratio 2).
+  const int T = 8, L = 3 * T;
+  std::vector<float> along_x(L * T), along_y(T * L);
+  for (int y = 0; y < T; ++y)
+    for (int x = 0; x < L; ++x) {
+      const float v = 0.5f * float(x) + (x >= 16 ? 2.0f : 0.0f);
+      along_x[y * L + x] = v;
+      along_y[x * T + y] = v;
+    }
+  const std::vector<TileEdgeFigure> columns = tile_edge_figures({L, T, 1, along_x}, T, 2);
+  REQUIRE(columns.size() == 2);
+  CHECK((columns[0].vertical && columns[0].x == 16 && columns[0].y == 0));
+  CHECK(columns[0].gradient_ratio == Approx(2.0).epsilon(1e-12));
+  CHECK((columns[1].vertical && columns[1].x == 8 && columns[1].y == 0));
+  CHECK(columns[1].gradient_ratio == Approx(1.0).epsilon(1e-12));
+  const std::vector<TileEdgeFigure> rows = tile_edge_figures({T, L, 1, along_y}, T, 2);
+  REQUIRE(rows.size() == 2);
+  CHECK((!rows[0].vertical && rows[0].x == 0 && rows[0].y == 16));
+  CHECK(rows[0].gradient_ratio == Approx(2.0).epsilon(1e-12));
+  CHECK(rows[1].y == 8);
+  CHECK(rows[1].gradient_ratio == Approx(1.0).epsilon(1e-12));
+  // The marks: the worst always, then those off by more than the tolerance, at most max_count.
+  CHECK(worst_tile_edges(columns, 0.5, 4).size() == 1);
+  CHECK(worst_tile_edges(columns, 1.5, 4).size() == 1);
+  CHECK(worst_tile_edges(columns, -1.0, 4).size() == 2);  // every edge is off by more than -1
+  CHECK(worst_tile_edges(columns, -1.0, 1).size() == 1);
+  // Drawn: the columns 15 and 16 on either side of x = 16, over the edge's 8 rows, nothing else.
+  const Image marked = mark_tile_edges(Image(L, T), std::span<const TileEdgeFigure>(columns.data(), 1), T);
+  for (int y = 0; y < T; ++y)
+    for (int x = 0; x < L; ++x) {
+      const bool on = x == 15 || x == 16;
+      INFO(x << ", " << y);
+      CHECK(marked.at(x, y)[0] == (on ? 1.0f : 0.0f));
+      CHECK(marked.at(x, y)[1] == (on ? 1.0f : 0.0f));
+      CHECK(marked.at(x, y)[2] == 0.0f);
+    }
+  // One tile holds no interior edge; a flat image has no gradient away from the edges.
+  CHECK_THROWS_AS(tile_edge_figures({T, T, 1, std::span<const float>(along_x.data(), T * T)}, T, 2), Error);
+  const std::vector<float> flat(L * T, 1.0f);
+  CHECK_THROWS_WITH(tile_edge_figures({L, T, 1, flat}, T, 2), Catch::Contains("no texel with a gradient"));
 }
 
 TEST_CASE("synth quality: a tiling of a smooth stochastic exemplar is seamless across tile edges", "[synth]") {
