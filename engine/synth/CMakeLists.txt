@@ -19,6 +19,7 @@ target_sources(vkbtf_synth PRIVATE
   synthesis_quality.cpp
   synthesis_report.cpp
   synthesize.cpp
+  synthesize_options.cpp
   tile_geometry.cpp
   tile_set.cpp
   tileset_reader.cpp
