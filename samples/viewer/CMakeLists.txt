@@ -3,6 +3,8 @@ find_package(glfw3 3.3 REQUIRED)
 add_executable(vkbtf-viewer
   viewer_main.cpp
   viewer_app.cpp
+  viewer_input.cpp
+  viewer_setup.cpp
   viewer_frame.cpp
   swapchain.cpp
   orbit_camera.cpp
