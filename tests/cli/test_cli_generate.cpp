@@ -1,6 +1,6 @@
 // `vkbtf generate` end to end: names and count of the images, values read back against the
 // library's generator (exact for EXR, within 8-bit quantisation for PNG), sidecar and contact
-// sheet, DFMF output, and bad arguments.
+// sheet, DFMF output, --backend auto against --backend cpu, and bad arguments.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -14,6 +14,8 @@
 #include "btf/generator/generator.hpp"
 #include "btf/generator/realism.hpp"
 #include "btf/image_folder.hpp"
+#include "generator/generator_test_util.hpp"
+#include "gpu/compute_backend.hpp"
 #include "gpu/gpu_test_context.hpp"
 #include "io/image_io.hpp"
 #include "io/srgb.hpp"
@@ -99,6 +101,45 @@ TEST_CASE("cli generate: EXR output reads back exactly the generated values", "[
     const auto got = back.read_view(v);
     for (std::size_t l = 0; l < 13; ++l) REQUIRE(want[l].rgb == got[l].rgb);
   }
+  REQUIRE_NO_VALIDATION_MESSAGES(ctx);
+}
+
+TEST_CASE("cli generate: --backend auto reports the backend it chose and writes what --backend cpu writes",
+          "[cli][generator][gpu]") {
+  test::ScratchDir dir("gen-auto");
+  // The folder written and the backend its sidecar reports.
+  const auto generate = [&](const std::string& backend) {
+    const fs::path out = dir / backend;
+    const auto r = run_cli({"-q", "generate", "--material", "weave", "--size", "16", "--seed", "3", "--sampling",
+                            "test13", "--format", "exr", "--backend", backend, "--out", out.string()});
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    std::ifstream in(out / "generator.json");
+    REQUIRE(in);
+    return std::pair{out, nlohmann::json::parse(in)["backend"].get<std::string>()};
+  };
+  const auto [auto_out, auto_backend] = generate("auto");
+  const auto [cpu_out, cpu_backend] = generate("cpu");
+  // The command opens its device from the environment, as the tests' shared context does: auto's
+  // rule on that device is the choice the sidecar must report (the CPU on lavapipe).
+  auto& ctx = test::gpu_context();
+  CHECK(auto_backend == to_string(gpu::choose_backend(gpu::ComputeBackend::Auto, &ctx).backend));
+  CHECK(cpu_backend == "cpu");
+
+  ImageFolderSource automatic(auto_out), cpu(cpu_out);
+  REQUIRE(automatic.info().views == test13());
+  REQUIRE(cpu.info().views == test13());
+  test::BackendDifference diff;
+  for (std::size_t v = 0; v < test13().size(); ++v) {
+    const auto got = automatic.read_view(v), want = cpu.read_view(v);
+    REQUIRE(got.size() == want.size());
+    for (std::size_t l = 0; l < want.size(); ++l) {
+      if (auto_backend == "cpu") REQUIRE(got[l].rgb == want[l].rgb);  // the same kernels: the same floats
+      diff.add(got[l], want[l]);
+    }
+  }
+  INFO(diff.describe());
+  CHECK(diff.within_tolerance());
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
 

@@ -1,8 +1,11 @@
-// Helpers of the generator tests: luminance, image statistics and self-similarity under shifts.
+// Helpers of the generator tests: luminance, image statistics, self-similarity under shifts, and
+// the difference between a backend's images and the CPU reference's.
 #pragma once
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "core/image.hpp"
@@ -26,6 +29,36 @@ inline double mean_abs_difference(const Image& a, const Image& b) {
   for (std::size_t i = 0; i < a.rgb.size(); ++i) s += std::fabs(double(a.rgb[i]) - b.rgb[i]);
   return s / double(a.rgb.size());
 }
+
+// How far one backend's images are from the CPU reference's. Both backends run the same kernel
+// source (generator_kernels.h), so they differ only by float rounding in exp/sqrt/normalize and
+// contractions the GPU compiler may do (~1e-7 relative on lavapipe). A march can still flip
+// between two surfaces at a silhouette on some driver: such values (outliers, beyond 1e-4
+// relative) may differ by more, but at most 1 in 2000 of them. within_tolerance() is that rule.
+struct BackendDifference {
+  double max_rel = 0, sum_abs = 0;  // max_rel: over the values that are not outliers
+  std::size_t values = 0, outliers = 0;
+
+  void add(const Image& backend, const Image& cpu) {
+    for (std::size_t i = 0; i < cpu.rgb.size(); ++i) {
+      const double d = std::fabs(double(backend.rgb[i]) - cpu.rgb[i]);
+      const double rel = d / std::max(1.0, std::fabs(double(cpu.rgb[i])));
+      sum_abs += d, ++values;
+      if (rel > 1e-4) ++outliers;
+      else max_rel = std::max(max_rel, rel);
+    }
+  }
+  [[nodiscard]] double mean_abs() const { return values > 0 ? sum_abs / double(values) : 0.0; }
+  [[nodiscard]] std::string describe() const {
+    std::ostringstream s;
+    s << "max relative " << max_rel << ", mean absolute " << mean_abs() << ", " << outliers << " outliers of "
+      << values;
+    return s.str();
+  }
+  [[nodiscard]] bool within_tolerance() const {
+    return values > 0 && max_rel <= 1e-4 && mean_abs() <= 1e-6 && outliers * 2000 <= values;
+  }
+};
 
 // Normalised cross-correlation of a w×h field with itself shifted by (dx, dy), over the overlap.
 inline double shifted_correlation(const std::vector<double>& f, int w, int h, int dx, int dy) {

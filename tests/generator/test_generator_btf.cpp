@@ -48,27 +48,14 @@ TEST_CASE("generator: the GPU backend equals the CPU reference", "[generator][gp
       // Only the CPU backend may be read ahead on another thread (the GPU one shares the device).
       CHECK_FALSE(gpu_btf.concurrent_reads());
       CHECK(cpu_btf.concurrent_reads());
-      double max_rel = 0, sum_abs = 0;
-      std::size_t values = 0, outliers = 0;
+      test::BackendDifference diff;
       for (const std::size_t v : {std::size_t{0}, std::size_t{4}, std::size_t{9}}) {
         const auto g = gpu_btf.read_view(v), c = cpu_btf.read_view(v);
         REQUIRE(g.size() == c.size());
-        for (std::size_t l = 0; l < g.size(); ++l)
-          for (std::size_t i = 0; i < c[l].rgb.size(); ++i) {
-            const double d = std::fabs(double(g[l].rgb[i]) - c[l].rgb[i]);
-            const double rel = d / std::max(1.0, std::fabs(double(c[l].rgb[i])));
-            sum_abs += d, ++values;
-            if (rel > 1e-4) ++outliers;
-            else max_rel = std::max(max_rel, rel);
-          }
+        for (std::size_t l = 0; l < g.size(); ++l) diff.add(g[l], c[l]);
       }
-      // Both run the same kernel source (generator_kernels.h), so they differ only by float
-      // rounding in exp/sqrt/normalize and contractions the GPU compiler may do (~1e-7 relative on
-      // lavapipe). A march can still flip between two surfaces at a silhouette on some driver: such
-      // values may differ by more, but at most 1 in 2000 of them.
-      CHECK(max_rel <= 1e-4);
-      CHECK(sum_abs / double(values) <= 1e-6);
-      CHECK(outliers * 2000 <= values);
+      INFO(diff.describe());
+      CHECK(diff.within_tolerance());
       // Determinism on the device: the same view again is bit-identical.
       const auto first = gpu_btf.read_view(4), again = gpu_btf.read_view(4);
       for (std::size_t l = 0; l < first.size(); ++l) REQUIRE(vkbtf::test::bit_identical(first[l], again[l]));
