@@ -198,7 +198,10 @@ TEST_CASE("viewer: --env sky alone lights the sphere, a bad map is refused by na
   REQUIRE(dark.exit_code == 0);
   const Image lit = read_image_file(dir / "sky.png"), black = read_image_file(dir / "dark.png");
   const std::size_t centre = (std::size_t(60) * 160 + 80) * 3;
-  CHECK(lit.rgb[centre] + lit.rgb[centre + 1] + lit.rgb[centre + 2] > 0.05f);
+  const float lit_sum = lit.rgb[centre] + lit.rgb[centre + 1] + lit.rgb[centre + 2];
+  INFO("centre of the lit shot: RGB sum " << lit_sum);
+  // Well above the clear colour's sum (0.065), which the black shot shows is not what the centre holds.
+  CHECK(lit_sum > 0.2f);
   CHECK(black.rgb[centre] + black.rgb[centre + 1] + black.rgb[centre + 2] == 0.0f);
 }
 
