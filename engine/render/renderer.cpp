@@ -150,6 +150,9 @@ Renderer::Renderer(const gpu::Context& ctx, const RendererOptions& options) : ct
     t.debug_name += " C=" + std::to_string(options.specialised_components);
     mesh_specialised_ = gpu::GraphicsPipeline(ctx, m);
     tiled_specialised_ = gpu::GraphicsPipeline(ctx, t);
+    t.fragment_constants.push_back({VKBTF_RENDER_CONSTANT_LIGHTS, 1u});
+    t.debug_name += " lights=1";
+    tiled_one_light_ = gpu::GraphicsPipeline(ctx, t);
   }
 
   gpu::GraphicsPipelineDesc plain = mesh;
@@ -186,19 +189,24 @@ gpu::DescriptorSet& Renderer::next_set(const MaterialGpu& m, const void* frame_d
 Renderer::BtfPipelines Renderer::pipelines_for(const MaterialGpu& material) {
   const std::uint32_t images = material.size().split.images;
   if (images <= 1)
-    return {&mesh_pipeline_, &tiled_pipeline_, &mesh_specialised_, &tiled_specialised_, &texture_space_pipeline_};
+    return {&mesh_pipeline_,     &tiled_pipeline_,  &mesh_specialised_,
+            &tiled_specialised_, &tiled_one_light_, &texture_space_pipeline_};
   auto it = split_pipelines_.find(images);
   if (it == split_pipelines_.end()) {
     // The split variants: the layer image count specialised (render_shading.h, fetch_layer); K
     // from the frame block. Built without the host's pipeline cache (used by the constructor only).
     const gpu::SpecializationConstant split{VKBTF_RENDER_CONSTANT_LAYER_IMAGES, images};
-    const auto build = [&](gpu::GraphicsPipelineDesc desc, int components) {
+    const auto build = [&](gpu::GraphicsPipelineDesc desc, int components, std::uint32_t lights = 0) {
       desc.cache = VK_NULL_HANDLE;
       desc.fragment_constants = {split};
       desc.debug_name += " images=" + std::to_string(images);
       if (components > 0) {
         desc.fragment_constants.push_back({VKBTF_RENDER_CONSTANT_COMPONENTS, static_cast<std::uint32_t>(components)});
         desc.debug_name += " C=" + std::to_string(components);
+      }
+      if (lights > 0) {
+        desc.fragment_constants.push_back({VKBTF_RENDER_CONSTANT_LIGHTS, lights});
+        desc.debug_name += " lights=" + std::to_string(lights);
       }
       return gpu::GraphicsPipeline(*ctx_, desc);
     };
@@ -208,19 +216,22 @@ Renderer::BtfPipelines Renderer::pipelines_for(const MaterialGpu& material) {
     if (options_.specialised_components > 0) {
       p.mesh_specialised = build(mesh_desc_, options_.specialised_components);
       p.tiled_specialised = build(tiled_desc_, options_.specialised_components);
+      p.tiled_one_light = build(tiled_desc_, options_.specialised_components, 1);
     }
     p.texture_space = build(texture_space_desc_, 0);
     it = split_pipelines_.emplace(images, std::move(p)).first;
   }
   SplitPipelines& p = it->second;
-  return {&p.mesh, &p.tiled, &p.mesh_specialised, &p.tiled_specialised, &p.texture_space};
+  return {&p.mesh, &p.tiled, &p.mesh_specialised, &p.tiled_specialised, &p.tiled_one_light, &p.texture_space};
 }
 
 void Renderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& p) {
   const bool tiles = material.kind() == MaterialKind::TileSet;
   const BtfPipelines pipes = pipelines_for(material);
+  const bool one_light = p.lights.size() + p.environment.lights.size() == 1;
   if (options_.specialised_components > 0 && material.components() == options_.specialised_components)
-    record_mesh(cmd, tiles ? *pipes.tiled_specialised : *pipes.mesh_specialised, material, mesh, p);
+    record_mesh(cmd, tiles ? (one_light ? *pipes.tiled_one_light : *pipes.tiled_specialised) : *pipes.mesh_specialised,
+                material, mesh, p);
   else record_mesh(cmd, tiles ? *pipes.tiled : *pipes.mesh, material, mesh, p);
 }
 

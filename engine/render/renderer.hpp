@@ -98,6 +98,8 @@ struct RendererOptions {
   // When not 0: the mesh pipelines are also built specialised for materials of this component
   // count C (exact layer fetches, one weight texel per light direction; on lavapipe about a
   // quarter cheaper), and draws of such materials use them; other materials use the generic ones.
+  // The tile-set pipeline is also built for draws of exactly one light (render_shading.h, "kept
+  // lights").
   int specialised_components = 0;
   // The host's pipeline cache (or a gpu::PipelineCache's handle), used only while the constructor
   // builds the pipelines (not for those of split materials, built at their first draw);
@@ -143,11 +145,11 @@ class Renderer {
   // The BTF pipelines of one material layout: the constructor's for one layer image, else those
   // specialised for `images` (built at the first draw of such a material).
   struct BtfPipelines {
-    const gpu::GraphicsPipeline *mesh, *tiled, *mesh_specialised, *tiled_specialised, *texture_space;
+    const gpu::GraphicsPipeline *mesh, *tiled, *mesh_specialised, *tiled_specialised, *tiled_one_light, *texture_space;
   };
   [[nodiscard]] BtfPipelines pipelines_for(const MaterialGpu& material);
   struct SplitPipelines {
-    gpu::GraphicsPipeline mesh, tiled, mesh_specialised, tiled_specialised, texture_space;
+    gpu::GraphicsPipeline mesh, tiled, mesh_specialised, tiled_specialised, tiled_one_light, texture_space;
   };
 
   const gpu::Context* ctx_;
@@ -158,6 +160,7 @@ class Renderer {
   gpu::GraphicsPipeline tiled_pipeline_;
   gpu::GraphicsPipeline mesh_specialised_;  // when options_.specialised_components > 0
   gpu::GraphicsPipeline tiled_specialised_;
+  gpu::GraphicsPipeline tiled_one_light_;                                  // tiled_specialised_ for draws of one light
   gpu::GraphicsPipelineDesc mesh_desc_, tiled_desc_, texture_space_desc_;  // for the split variants
   std::map<std::uint32_t, SplitPipelines> split_pipelines_;                // by layer image count
   gpu::Sampler layer_sampler_;
