@@ -16,6 +16,7 @@
 #include "synth/synthesize.hpp"
 #include "synth/tileset_file.hpp"
 #include "synth/tiling_output.hpp"
+#include "small_tile_set.hpp"
 #include "support.hpp"
 
 using namespace vkbtf;
@@ -100,15 +101,7 @@ TEST_CASE("physical scale: the texel size goes through synthesis and tiling", "[
   o.components = 3;
   o.backend = gpu::ComputeBackend::Cpu;
   (void)compress_btf_to_file(sized, o, dir / "m.exr");
-  synth::SynthesizeOptions so;
-  so.tile_size = 8;
-  so.overlap = 1;
-  so.tries = 8;
-  so.backend = gpu::ComputeBackend::Cpu;
-  so.pictures = false;
-  so.quality = false;
-  (void)synth::synthesize_tile_set(dir / "m.exr", dir / "tiles.exr", so);
-  const synth::TileSet tiles(dir / "tiles.exr");
+  const synth::TileSet tiles = test::make_small_tile_set(dir / "m.exr", dir / "tiles.exr");
   CHECK(tiles.header().texel_size_mm == 0.125);
   (void)synth::write_tiling(tiles, 24, 16, 5, dir / "tiling.exr", nullptr);
   CHECK(CompressedBtf(dir / "tiling.exr").info().texel_size_mm == 0.125);

@@ -17,6 +17,7 @@
 #include "render/headless.hpp"
 #include "render/material_gpu.hpp"
 #include "render_test_support.hpp"
+#include "small_tile_set.hpp"
 #include "support.hpp"
 #include "synth/synthesize.hpp"
 #include "synth/tileset_file.hpp"
@@ -67,15 +68,7 @@ TEST_CASE("render deferred: the same image as the forward pass", "[render][gpu]"
   const MaterialGpu compressed = MaterialGpu::from_compressed(ctx, file);
 
   SECTION("tile set on a torus, two lights: identical up to float rounding") {
-    synth::SynthesizeOptions so;
-    so.tile_size = 8;
-    so.overlap = 1;
-    so.tries = 8;
-    so.backend = gpu::ComputeBackend::Cpu;
-    so.pictures = false;
-    so.quality = false;
-    (void)synth::synthesize_tile_set(path, dir / "t.exr", so);
-    const synth::TileSet tiles(dir / "t.exr");
+    const synth::TileSet tiles = test::make_small_tile_set(path, dir / "t.exr");
     const MaterialGpu tile_set = MaterialGpu::from_tile_set(ctx, tiles);
     SceneParams s;
     s.width = 96;
