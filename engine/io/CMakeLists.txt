@@ -19,7 +19,7 @@ target_sources(vkbtf_io PRIVATE
   gltf_mesh.cpp
   gltf_primitive.cpp
   gltf_write.cpp
-  mesh_box_mapping.cpp
+  mesh_triplanar.cpp
   mesh_builtin.cpp
   mesh_vase.cpp
   mesh_common.cpp

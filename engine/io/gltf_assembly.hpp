@@ -1,5 +1,5 @@
 // glTF 2.0 primitive assembly (internal): one primitive's attributes, morphed, skinned or placed
-// by its node, triangulated, given normals and UVs, appended to the merged Mesh.
+// by its node, triangulated, given normals, UVs and node frames, appended to the merged Mesh.
 #pragma once
 #include <string>
 #include <vector>
@@ -24,11 +24,13 @@ struct MorphWeights {
   std::string where;
 };
 
+// Every primitive appends its UVs (zeros where it has none) and tangents as well as its node frame
+// (node_positions, node_rotations); the loader then keeps one or the other (MeshMapping).
 struct Assembly {
   Mesh mesh;
   std::vector<char> keep_tangent;  // per vertex: tangent xyz from the file
   std::size_t skipped = 0;         // point and line primitives
-  std::size_t box_mapped = 0;      // triangles given the box mapping
+  std::size_t without_uv = 0;      // triangle primitives without TEXCOORD_0
 };
 
 void add_primitive(Document& d, const json& primitive, const std::string& where, const Placement& placement,

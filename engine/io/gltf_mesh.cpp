@@ -71,7 +71,14 @@ class SceneReader {
     if (mesh.indices.empty())
       d_.fail("no triangles in the default scene (" + std::to_string(out_.skipped) +
               " point or line primitives skipped)");
-    generate_tangents(mesh, &out_.keep_tangent);
+    if (options_.mapping == MeshMapping::Triplanar || out_.without_uv > 0) {
+      mesh.uvs.clear();  // the triplanar mapping for the whole mesh
+      mesh.tangents.clear();
+    } else {
+      mesh.node_positions.clear();
+      mesh.node_rotations.clear();
+      generate_tangents(mesh, &out_.keep_tangent);
+    }
     validate_mesh(mesh, d_.path.string());
     return std::move(mesh);
   }

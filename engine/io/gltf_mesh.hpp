@@ -13,8 +13,8 @@ namespace vkbtf {
 // into one Mesh in world space: node transforms applied, skinned meshes in the pose their joints
 // give (the mesh node's own transform ignored), morph targets at their default weights.
 // Attributes: POSITION, NORMAL (angle-weighted from the faces when missing), TEXCOORD_0 (any type
-// KHR_mesh_quantization allows; the box mapping of io/mesh_box_mapping.hpp when missing or when
-// options.mapping says so), TANGENT (xyz kept, w re-derived from the UVs; generated when missing),
+// KHR_mesh_quantization allows; the triplanar mapping's node frames of io/mesh_triplanar.hpp
+// instead when a primitive has none or options.mapping says so), TANGENT (xyz kept, w re-derived from the UVs; generated when missing),
 // JOINTS_n / WEIGHTS_n. Sparse accessors, KHR_draco_mesh_compression, EXT_meshopt_compression and
 // KHR_mesh_quantization are decoded; extensionsRequired naming anything else is refused, except
 // texture- and material-only extensions (noted, ignored). Every problem, from a truncated file or

@@ -1,6 +1,6 @@
 // glTF 2.0 primitive assembly: attributes (plain, quantised, sparse or Draco-decoded), morph
 // targets at their weights, skinning or the node transform, TRIANGLES / STRIP / FAN indices,
-// angle-weighted normals where the file has none, and the UV or box mapping.
+// angle-weighted normals where the file has none, the UVs and the node frames of the triplanar mapping.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -11,7 +11,7 @@
 
 #include "io/gltf_assembly.hpp"
 #include "io/gltf_draco.hpp"
-#include "io/mesh_box_mapping.hpp"
+#include "io/mesh_triplanar.hpp"
 
 namespace vkbtf::gltf {
 
@@ -183,7 +183,7 @@ void add_primitive(Document& d, const json& prim, const std::string& where, cons
   auto tan = r.attribute("TANGENT", 4, kUnitFormats, n);
   const auto uv = r.attribute("TEXCOORD_0", 2, kUvFormats, n);
   if (!uv && mapping == MeshMapping::Uv) d.fail(where + ": mesh has no TEXCOORD_0 (UVs), which BTF rendering needs");
-  const bool box = mapping == MeshMapping::Triplanar || !uv;
+  if (!uv) ++out.without_uv;
 
   // Morph targets at their weights.
   const json* targets = field(d, prim, where, "targets", Kind::Array);
@@ -231,13 +231,19 @@ void add_primitive(Document& d, const json& prim, const std::string& where, cons
 
   // World attributes.
   std::vector<glm::vec3> world_pos(n), world_nrm(nrm ? n : 0);
-  std::vector<glm::vec4> world_tan(tan && !box ? n : 0);
+  std::vector<glm::vec4> world_tan(tan ? n : 0);
+  std::vector<glm::vec3> node_pos(n);
+  std::vector<glm::vec4> node_rot(n);
+  const NodeFrame node = node_frame(linear);
   const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(linear));
   for (std::size_t v = 0; v < n; ++v) {
     const glm::dmat4 m = place.joints ? skin_matrix(d, *place.joints, joints, weights, v, where) : place.world;
     const glm::dmat3 l(m);
     const glm::dmat3 nm = place.joints ? glm::transpose(glm::inverse(l)) : normal_matrix;
     world_pos[v] = glm::vec3(m * glm::dvec4(glm::dvec3(local[v]), 1.0));
+    const NodeFrame f = place.joints ? node_frame(l) : node;
+    node_pos[v] = f.mirror_x ? glm::vec3(-local[v].x, local[v].y, local[v].z) : local[v];
+    node_rot[v] = f.rotation;
     if (nrm) {
       const glm::dvec3 nv = nm * glm::dvec3((*nrm)[3 * v], (*nrm)[3 * v + 1], (*nrm)[3 * v + 2]);
       const double len = glm::length(nv);
@@ -256,24 +262,14 @@ void add_primitive(Document& d, const json& prim, const std::string& where, cons
 
   Mesh& m = out.mesh;
   const std::size_t base = m.positions.size();
-  if (box) {
-    const BoxMapping bm = box_mapping(local, tris, mirrored);
-    if (base + bm.source.size() > 0xffffffffu) d.fail("more than 2^32 vertices");
-    for (std::size_t i = 0; i < bm.source.size(); ++i) {
-      m.positions.push_back(world_pos[bm.source[i]]);
-      m.normals.push_back(world_nrm[bm.source[i]]);
-    }
-    m.uvs.insert(m.uvs.end(), bm.uvs.begin(), bm.uvs.end());
-    m.tangents.insert(m.tangents.end(), bm.source.size(), glm::vec4(0));
-    out.keep_tangent.insert(out.keep_tangent.end(), bm.source.size(), 0);
-    for (uint32_t i : bm.indices) m.indices.push_back(static_cast<uint32_t>(base) + i);
-    out.box_mapped += bm.indices.size() / 3;
-    return;
-  }
   if (base + n > 0xffffffffu) d.fail("more than 2^32 vertices");
   m.positions.insert(m.positions.end(), world_pos.begin(), world_pos.end());
   m.normals.insert(m.normals.end(), world_nrm.begin(), world_nrm.end());
-  for (std::size_t v = 0; v < n; ++v) m.uvs.push_back({(*uv)[2 * v], (*uv)[2 * v + 1]});
+  m.node_positions.insert(m.node_positions.end(), node_pos.begin(), node_pos.end());
+  m.node_rotations.insert(m.node_rotations.end(), node_rot.begin(), node_rot.end());
+  if (uv)
+    for (std::size_t v = 0; v < n; ++v) m.uvs.push_back({(*uv)[2 * v], (*uv)[2 * v + 1]});
+  else m.uvs.insert(m.uvs.end(), n, glm::vec2(0));
   if (tan) m.tangents.insert(m.tangents.end(), world_tan.begin(), world_tan.end());
   else m.tangents.insert(m.tangents.end(), n, glm::vec4(0));
   out.keep_tangent.insert(out.keep_tangent.end(), n, tan ? 1 : 0);

@@ -18,19 +18,27 @@ namespace vkbtf {
 // Mirrored UVs give w = −1. The shader builds the BTF frame as
 //   N = normalize(n), T = normalize(t.xyz − N·dot(N, t.xyz)), B = t.w · cross(N, T)
 // and a world vector d has local BTF coordinates (dot(d, T), dot(d, B), dot(d, N)).
+// A triplanar mesh (docs/gltf.md, "Meshes without UVs") has no uvs or tangents but, per vertex,
+// its position in its node's own space (x negated for a mirrored node) and the node's rotation
+// (node → mesh space, a unit quaternion x, y, z, w with w ≥ 0; io/mesh_triplanar.hpp): the
+// renderer blends three planar projections of node_positions, each with its own tangent frame.
 struct Mesh {
   std::vector<glm::vec3> positions, normals;
   std::vector<glm::vec2> uvs;
-  std::vector<glm::vec4> tangents;  // xyz + handedness w
+  std::vector<glm::vec4> tangents;        // xyz + handedness w
+  std::vector<glm::vec3> node_positions;  // triplanar meshes only
+  std::vector<glm::vec4> node_rotations;  // triplanar meshes only
   std::vector<uint32_t> indices;
   std::string name;
 
   [[nodiscard]] std::size_t vertex_count() const { return positions.size(); }
   [[nodiscard]] std::size_t triangle_count() const { return indices.size() / 3; }
+  [[nodiscard]] bool triplanar() const { return !node_positions.empty(); }
 };
 
-// vkbtf::Error "SOURCE: problem" unless every attribute has one entry per vertex, the index count
-// is a non-zero multiple of 3, every index is in range, and every value is finite.
+// vkbtf::Error "SOURCE: problem" unless every attribute has one entry per vertex (a triplanar mesh:
+// node positions and rotations, no uvs or tangents), the index count is a non-zero multiple of 3,
+// every index is in range, and every value is finite.
 void validate_mesh(const Mesh& mesh, const std::string& source);
 
 // Fills mesh.tangents from positions, normals, uvs and indices: per-triangle dP/du and dP/dv
@@ -41,9 +49,10 @@ void validate_mesh(const Mesh& mesh, const std::string& source);
 // tangents[i].xyz is kept (orthogonalised) and only w is set from the UVs (kept if undetermined).
 void generate_tangents(Mesh& mesh, const std::vector<char>* keep_xyz = nullptr);
 
-// How a loaded mesh gets its UVs. Auto: the file's TEXCOORD_0 where a primitive has one, else the
-// box mapping below. Uv: TEXCOORD_0 is required (an error names the primitive without it).
-// Triplanar: always the box mapping, whatever UVs the file has.
+// How a loaded mesh gets its material coordinates. Auto: the file's TEXCOORD_0 when every
+// primitive has one, else the triplanar mapping for the whole mesh. Uv: TEXCOORD_0 is required (an
+// error names the primitive without it). Triplanar: always the triplanar mapping, whatever UVs
+// the file has.
 enum class MeshMapping { Auto, Uv, Triplanar };
 
 // "auto", "uv" or "triplanar"; vkbtf::Error for any other name.
@@ -55,12 +64,6 @@ struct MeshLoadOptions {
   // appended here; when null they go to stderr as "PATH: note: ...".
   std::vector<std::string>* notes = nullptr;
 };
-
-// Box ("triplanar with infinite sharpness") mapping of a mesh in its own space: every triangle is
-// assigned to the dominant axis of its face normal and gets that axis's planar projection of the
-// positions as UVs (1 uv unit = 1 unit of the mesh's space; table in docs/gltf.md). Vertices
-// shared by triangles of different axes are duplicated; tangents are regenerated from the new UVs.
-void apply_box_mapping(Mesh& mesh);
 
 // "builtin:NAME" (see io/mesh_builtin.hpp) or a path to a .gltf / .glb file (see io/gltf_mesh.hpp).
 [[nodiscard]] Mesh load_mesh(const std::string& spec, const MeshLoadOptions& options);

@@ -5,6 +5,7 @@
 #include "io/gltf_mesh.hpp"
 #include "io/mesh.hpp"
 #include "io/mesh_builtin.hpp"
+#include "io/mesh_triplanar.hpp"
 
 namespace vkbtf {
 
@@ -19,16 +20,22 @@ void validate_mesh(const Mesh& m, const std::string& source) {
   VKBTF_CHECK(n > 0, source << ": mesh has no vertices");
   VKBTF_CHECK(m.normals.size() == n,
               source << ": mesh has " << m.normals.size() << " normals for " << n << " vertices");
-  VKBTF_CHECK(m.uvs.size() == n, source << ": mesh has " << m.uvs.size() << " UVs for " << n << " vertices");
-  VKBTF_CHECK(m.tangents.size() == n,
+  const std::size_t per_uv = m.triplanar() ? 0 : n;  // a triplanar mesh has node frames instead
+  VKBTF_CHECK(m.uvs.size() == per_uv, source << ": mesh has " << m.uvs.size() << " UVs for " << n << " vertices");
+  VKBTF_CHECK(m.tangents.size() == per_uv,
               source << ": mesh has " << m.tangents.size() << " tangents for " << n << " vertices");
+  VKBTF_CHECK(!m.triplanar() || (m.node_positions.size() == n && m.node_rotations.size() == n),
+              source << ": mesh has " << m.node_positions.size() << " node positions and " << m.node_rotations.size()
+                     << " node rotations for " << n << " vertices");
   VKBTF_CHECK(!m.indices.empty() && m.indices.size() % 3 == 0,
               source << ": mesh index count " << m.indices.size() << " is not a non-zero multiple of 3");
   for (std::size_t i = 0; i < m.indices.size(); ++i)
     VKBTF_CHECK(m.indices[i] < n, source << ": index " << m.indices[i] << " at position " << i << " is out of range ("
                                          << n << " vertices)");
   for (std::size_t i = 0; i < n; ++i)
-    VKBTF_CHECK(finite(m.positions[i]) && finite(m.normals[i]) && finite(m.uvs[i]) && finite(m.tangents[i]),
+    VKBTF_CHECK(finite(m.positions[i]) && finite(m.normals[i]) &&
+                    (m.triplanar() ? finite(m.node_positions[i]) && finite(m.node_rotations[i])
+                                   : finite(m.uvs[i]) && finite(m.tangents[i])),
                 source << ": vertex " << i << " has a NaN or infinite attribute");
 }
 
@@ -43,7 +50,7 @@ Mesh load_mesh(const std::string& spec, const MeshLoadOptions& options) {
   const std::string prefix = "builtin:";
   if (spec.rfind(prefix, 0) == 0) {
     Mesh m = make_builtin_mesh(spec.substr(prefix.size()));
-    if (options.mapping == MeshMapping::Triplanar) apply_box_mapping(m);
+    if (options.mapping == MeshMapping::Triplanar) apply_triplanar_mapping(m);
     return m;
   }
   return load_gltf_mesh(spec, options);

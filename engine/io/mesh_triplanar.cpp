@@ -1,11 +1,12 @@
-// Box mapping: per-triangle face choice in the mesh's own space, per-face vertex duplication and
-// the planar projections of mesh_box_mapping.hpp; apply_box_mapping for whole meshes.
-#include "io/mesh_box_mapping.hpp"
+// Triplanar mapping: the box face table of mesh_triplanar.hpp, node frames (orthonormalised axes
+// as a quaternion) and apply_triplanar_mapping for whole meshes.
+#include "io/mesh_triplanar.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include "io/mesh.hpp"
 
@@ -30,44 +31,61 @@ glm::vec2 box_uv(glm::vec3 p, int face) {
   }
 }
 
-BoxMapping box_mapping(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices, bool reversed) {
-  constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
-  BoxMapping out;
-  std::vector<uint32_t> copy(positions.size() * 6, kNone);  // (vertex, face) -> new vertex
-  out.indices.resize(indices.size());
-  out.source.reserve(positions.size() + positions.size() / 4);
-  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-    const glm::dvec3 a = positions[indices[t]], b = positions[indices[t + 1]], c = positions[indices[t + 2]];
-    const glm::dvec3 n = glm::cross(b - a, c - a) * (reversed ? -1.0 : 1.0);
-    const int face = box_face(n);
-    ++out.face_triangles[static_cast<std::size_t>(face)];
-    for (std::size_t k = 0; k < 3; ++k) {
-      const uint32_t v = indices[t + k];
-      uint32_t& slot = copy[std::size_t{v} * 6 + static_cast<std::size_t>(face)];
-      if (slot == kNone) {
-        slot = static_cast<uint32_t>(out.source.size());
-        out.source.push_back(v);
-        out.uvs.push_back(box_uv(positions[v], face));
-      }
-      out.indices[t + k] = slot;
-    }
-  }
-  return out;
+namespace {
+
+// A unit vector along v, or `fallback` when v has no usable length.
+glm::dvec3 unit_or(glm::dvec3 v, glm::dvec3 fallback) {
+  const double len = glm::length(v);
+  return len > 1e-300 && std::isfinite(len) ? v / len : fallback;
 }
 
-void apply_box_mapping(Mesh& m) {
-  const BoxMapping box = box_mapping(m.positions, m.indices);
-  std::vector<glm::vec3> positions(box.source.size()), normals(box.source.size());
-  for (std::size_t i = 0; i < box.source.size(); ++i) {
-    positions[i] = m.positions[box.source[i]];
-    normals[i] = m.normals[box.source[i]];
+// The unit quaternion (w ≥ 0) of the rotation matrix with columns x, y, z (Shepperd's method: the
+// largest of the four squared components is taken from the diagonal, the others from it).
+glm::dvec4 quaternion_of(const glm::dvec3& x, const glm::dvec3& y, const glm::dvec3& z) {
+  const double trace = x.x + y.y + z.z;
+  glm::dvec4 q;
+  if (trace >= x.x && trace >= y.y && trace >= z.z) {
+    const double w = 0.5 * std::sqrt(std::max(1.0 + trace, 0.0));
+    q = {(y.z - z.y) / (4 * w), (z.x - x.z) / (4 * w), (x.y - y.x) / (4 * w), w};
+  } else if (x.x >= y.y && x.x >= z.z) {
+    const double s = 0.5 * std::sqrt(std::max(1.0 + x.x - y.y - z.z, 0.0));
+    q = {s, (x.y + y.x) / (4 * s), (z.x + x.z) / (4 * s), (y.z - z.y) / (4 * s)};
+  } else if (y.y >= z.z) {
+    const double s = 0.5 * std::sqrt(std::max(1.0 - x.x + y.y - z.z, 0.0));
+    q = {(x.y + y.x) / (4 * s), s, (y.z + z.y) / (4 * s), (z.x - x.z) / (4 * s)};
+  } else {
+    const double s = 0.5 * std::sqrt(std::max(1.0 - x.x - y.y + z.z, 0.0));
+    q = {(z.x + x.z) / (4 * s), (y.z + z.y) / (4 * s), s, (x.y - y.x) / (4 * s)};
   }
-  m.positions = std::move(positions);
-  m.normals = std::move(normals);
-  m.uvs = box.uvs;
-  m.indices = box.indices;
+  q /= glm::length(q);
+  return q.w < 0 ? -q : q;
+}
+
+}  // namespace
+
+NodeFrame node_frame(const glm::dmat3& linear) {
+  NodeFrame f;
+  glm::dmat3 l = linear;
+  f.mirror_x = glm::determinant(linear) < 0;
+  if (f.mirror_x) l[0] = -l[0];
+  const glm::dvec3 x = unit_or(l[0], {1, 0, 0});
+  const glm::dvec3 y =
+      unit_or(l[1] - x * glm::dot(x, l[1]), std::fabs(x.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
+  const glm::dvec3 y_orth = unit_or(y - x * glm::dot(x, y), glm::dvec3(0, 0, 1));
+  f.rotation = glm::vec4(quaternion_of(x, y_orth, glm::cross(x, y_orth)));
+  return f;
+}
+
+glm::dvec3 rotate_by_quaternion(glm::dvec4 q, glm::dvec3 v) {
+  const glm::dvec3 u(q.x, q.y, q.z);
+  return v + 2.0 * glm::cross(u, glm::cross(u, v) + q.w * v);
+}
+
+void apply_triplanar_mapping(Mesh& m) {
+  m.node_positions = m.positions;
+  m.node_rotations.assign(m.positions.size(), glm::vec4(0, 0, 0, 1));
+  m.uvs.clear();
   m.tangents.clear();
-  generate_tangents(m);
 }
 
 }  // namespace vkbtf

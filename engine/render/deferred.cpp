@@ -89,6 +89,11 @@ DeferredRenderer::DeferredRenderer(const gpu::Context& ctx, const DeferredOption
   geometry.cache = options.pipeline_cache;
   geometry.debug_name = "btf deferred geometry";
   geometry_pipeline_ = gpu::GraphicsPipeline(ctx, geometry);
+  geometry_triplanar_desc_ = geometry;
+  geometry_triplanar_desc_.vertex_spirv = shaders::btf_mesh_triplanar_vert;
+  geometry_triplanar_desc_.fragment_spirv = shaders::btf_gbuffer_triplanar_frag;
+  geometry_triplanar_desc_.cache = VK_NULL_HANDLE;  // the host's cache is used by the constructor only
+  geometry_triplanar_desc_.debug_name = "btf deferred geometry triplanar";
 
   gpu::GraphicsPipelineDesc resolve;
   resolve.vertex_spirv = shaders::btf_resolve_vert;
@@ -140,13 +145,17 @@ VkDeviceSize DeferredRenderer::gbuffer_bytes() const {
   return texels * (16u * gbuffer_layers_ + (depth_stencil_.format() == VK_FORMAT_D32_SFLOAT_S8_UINT ? 8u : 4u));
 }
 
-const gpu::GraphicsPipeline& DeferredRenderer::resolve_pipeline(const MaterialGpu& material) {
+const gpu::GraphicsPipeline& DeferredRenderer::resolve_pipeline(const MaterialGpu& material, bool triplanar) {
   const int components = material.components();
   const LayerSplit split = material.size().split;
-  const auto key = std::make_tuple(components, split.images, split.per_image);
+  const auto key = std::make_tuple(components, split.images, split.per_image, triplanar);
   auto it = resolve_pipelines_.find(key);
   if (it != resolve_pipelines_.end()) return it->second;
   gpu::GraphicsPipelineDesc desc = resolve_desc_;
+  if (triplanar) {
+    desc.fragment_spirv = shaders::btf_resolve_triplanar_frag;
+    desc.debug_name += " triplanar";
+  }
   // C, the layer images and K all constants: every layer fetch reads one image at a constant layer
   // offset (render_shading.h, fetch_layer).
   desc.fragment_constants = {{VKBTF_RENDER_CONSTANT_COMPONENTS, static_cast<std::uint32_t>(components)},
@@ -207,8 +216,10 @@ void DeferredRenderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& materia
   gpu::DescriptorSet& set = slots_.next(&f, material, layer_sampler_.handle(), lookup_sampler_.handle());
   set.combined_image_sampler(VKBTF_RENDER_BINDING_GBUFFER, gbuffer_.view(), gbuffer_sampler_.handle());
   const std::uint32_t stencil = slots_.used();  // 1, 2, ...: 0 is the cleared background
-  draws_.push_back({&set, &resolve_pipeline(material), stencil});
-  geometry_pipeline_.bind(cmd, set);
+  draws_.push_back({&set, &resolve_pipeline(material, mesh.triplanar), stencil});
+  if (mesh.triplanar && geometry_triplanar_pipeline_.handle() == VK_NULL_HANDLE)
+    geometry_triplanar_pipeline_ = gpu::GraphicsPipeline(*ctx_, geometry_triplanar_desc_);
+  (mesh.triplanar ? geometry_triplanar_pipeline_ : geometry_pipeline_).bind(cmd, set);
   vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, stencil);
   const VkBuffer vb = mesh.vertices.handle();
   const VkDeviceSize zero = 0;

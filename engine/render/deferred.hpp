@@ -57,6 +57,9 @@ class DeferredRenderer {
   // Outside any rendering: starts the G-buffer pass (clears it; waits for the previous resolve's reads).
   void begin_geometry(VkCommandBuffer cmd);
   // Inside the G-buffer pass: rasterises the mesh; its pixels will be shaded with this material.
+  // A triplanar mesh (MeshGpu::triplanar) stores the triplanar G-buffer layout (render_gbuffer.h)
+  // and is resolved with the three blended projections (pipelines built at its first draw; the
+  // benchmark's profiles do not apply to it).
   // The resolve is specialised for the material's component count and layer split (images, K): the
   // first draw of a layout not drawn before builds that pipeline (on lavapipe an LLVM compile of 0.1-0.4 s).
   void draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& params);
@@ -73,14 +76,18 @@ class DeferredRenderer {
     const gpu::GraphicsPipeline* resolve;
     std::uint32_t stencil;
   };
-  // The resolve pipeline specialised for C components (built at the first draw that needs it).
-  const gpu::GraphicsPipeline& resolve_pipeline(const MaterialGpu& material);
+  // The resolve pipeline specialised for C components, the layer split and the mapping (a
+  // triplanar mesh's G-buffer layout; built at the first draw that needs it).
+  const gpu::GraphicsPipeline& resolve_pipeline(const MaterialGpu& material, bool triplanar);
   const gpu::Context* ctx_;
   DeferredOptions options_;
   std::uint32_t gbuffer_layers_ = 0;
   gpu::GraphicsPipeline geometry_pipeline_;
+  gpu::GraphicsPipelineDesc geometry_triplanar_desc_;
+  gpu::GraphicsPipeline geometry_triplanar_pipeline_;  // built at the first triplanar draw
   gpu::GraphicsPipelineDesc resolve_desc_;
-  std::map<std::tuple<int, std::uint32_t, std::uint32_t>, gpu::GraphicsPipeline> resolve_pipelines_;  // (C, images, K)
+  // (C, images, K, triplanar)
+  std::map<std::tuple<int, std::uint32_t, std::uint32_t, bool>, gpu::GraphicsPipeline> resolve_pipelines_;
   gpu::Sampler layer_sampler_;
   gpu::Sampler lookup_sampler_;
   gpu::Sampler gbuffer_sampler_;

@@ -6,7 +6,8 @@
 
 namespace vkbtf::render {
 
-// sqrt(Σ world area / Σ uv area) over the triangles (metres of surface per uv unit, on average);
+// sqrt(Σ world area / Σ uv area) over the triangles (metres of surface per uv unit, on average; a
+// triplanar mesh: per unit of node space, its uv unit);
 // vkbtf::Error "NAME: ..." when the mesh has no triangle with a non-zero uv area.
 [[nodiscard]] double mesh_metres_per_uv(const Mesh& mesh);
 

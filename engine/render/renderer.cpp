@@ -60,11 +60,17 @@ std::vector<Light> environment_draw_lights(const DrawEnvironment& environment) {
 
 MeshGpu upload_mesh(const gpu::Context& ctx, const Mesh& mesh) {
   validate_mesh(mesh, mesh.name);
-  VKBTF_CHECK(mesh.tangents.size() == mesh.vertex_count(), mesh.name << ": mesh has no tangents");
+  VKBTF_CHECK(mesh.triplanar() || mesh.tangents.size() == mesh.vertex_count(), mesh.name << ": mesh has no tangents");
   std::vector<float> v;
   v.reserve(mesh.vertex_count() * 12);
   for (std::size_t i = 0; i < mesh.vertex_count(); ++i) {
     const auto &p = mesh.positions[i], &n = mesh.normals[i];
+    if (mesh.triplanar()) {  // btf_mesh_triplanar.vert's layout: the rotation's w (≥ 0) is implied
+      const glm::vec3& q = mesh.node_positions[i];
+      const glm::vec4& r = mesh.node_rotations[i];
+      v.insert(v.end(), {p.x, p.y, p.z, n.x, n.y, n.z, q.x, q.y, q.z, r.x, r.y, r.z});
+      continue;
+    }
     const auto& uv = mesh.uvs[i];
     const auto& t = mesh.tangents[i];
     v.insert(v.end(), {p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y, t.x, t.y, t.z, t.w});
@@ -75,6 +81,7 @@ MeshGpu upload_mesh(const gpu::Context& ctx, const Mesh& mesh) {
   g.indices = gpu::create_buffer_with_data(ctx, std::span<const std::uint32_t>(mesh.indices),
                                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT, mesh.name + " indices");
   g.index_count = static_cast<std::uint32_t>(mesh.indices.size());
+  g.triplanar = mesh.triplanar();
   return g;
 }
 
@@ -216,7 +223,35 @@ Renderer::BtfPipelines Renderer::pipelines_for(const MaterialGpu& material) {
   return {&p.mesh, &p.tiled, &p.mesh_specialised, &p.tiled_specialised, &p.texture_space};
 }
 
+const gpu::GraphicsPipeline& Renderer::triplanar_pipeline(const MaterialGpu& material) {
+  const std::uint32_t images = material.size().split.images;
+  const int components = options_.specialised_components > 0 && material.components() == options_.specialised_components
+                             ? options_.specialised_components
+                             : 0;
+  const auto key = std::make_pair(images, components);
+  auto it = triplanar_pipelines_.find(key);
+  if (it != triplanar_pipelines_.end()) return it->second;
+  gpu::GraphicsPipelineDesc desc = mesh_desc_;
+  desc.vertex_spirv = shaders::btf_mesh_triplanar_vert;
+  desc.fragment_spirv = shaders::btf_mesh_triplanar_frag;
+  desc.cache = VK_NULL_HANDLE;
+  desc.debug_name = "btf mesh triplanar";
+  if (images > 1) {
+    desc.fragment_constants.push_back({VKBTF_RENDER_CONSTANT_LAYER_IMAGES, images});
+    desc.debug_name += " images=" + std::to_string(images);
+  }
+  if (components > 0) {
+    desc.fragment_constants.push_back({VKBTF_RENDER_CONSTANT_COMPONENTS, static_cast<std::uint32_t>(components)});
+    desc.debug_name += " C=" + std::to_string(components);
+  }
+  return triplanar_pipelines_.emplace(key, gpu::GraphicsPipeline(*ctx_, desc)).first->second;
+}
+
 void Renderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& p) {
+  if (mesh.triplanar) {
+    record_mesh(cmd, triplanar_pipeline(material), material, mesh, p);
+    return;
+  }
   const bool tiles = material.kind() == MaterialKind::TileSet;
   const BtfPipelines pipes = pipelines_for(material);
   if (options_.specialised_components > 0 && material.components() == options_.specialised_components)
@@ -226,6 +261,7 @@ void Renderer::draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const
 
 void Renderer::draw_mesh_plain(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh,
                                const DrawParams& p) {
+  VKBTF_CHECK(!mesh.triplanar, "BTF renderer: the plain baseline draws UV-mapped meshes only");
   record_mesh(cmd, plain_pipeline_, material, mesh, p);
 }
 

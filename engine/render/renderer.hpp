@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <map>
+#include <utility>
 #include <span>
 #include <string>
 #include <vector>
@@ -74,11 +75,14 @@ struct DrawParams {
 // rotate_deg about up, its intensity times `intensity` (what mesh_frame appends to DrawParams::lights).
 [[nodiscard]] std::vector<Light> environment_draw_lights(const DrawEnvironment& environment);
 
-// A mesh on the GPU: interleaved position, normal, uv, tangent (12 floats a vertex) and u32 indices.
+// A mesh on the GPU: interleaved position, normal, uv, tangent (12 floats a vertex) and u32
+// indices; a triplanar mesh (Mesh::triplanar) has its node position and rotation in place of uv
+// and tangent (btf_mesh_triplanar.vert) and is drawn with the triplanar pipelines.
 struct MeshGpu {
   gpu::Buffer vertices;
   gpu::Buffer indices;
   std::uint32_t index_count = 0;
+  bool triplanar = false;
 };
 // vkbtf::Error "NAME: ..." when the mesh is invalid or has no tangents.
 [[nodiscard]] MeshGpu upload_mesh(const gpu::Context& ctx, const Mesh& mesh);
@@ -122,9 +126,11 @@ class Renderer {
   // Inside the host's dynamic rendering (colour + depth formats as given): draws the mesh with
   // the BTF shader. Writes this slot's next uniform region and descriptor set. A material split
   // over several layer images (MaterialGpu::layer_image_count) is drawn with pipelines
-  // specialised for its image count, built at the first draw that needs them.
+  // specialised for its image count, built at the first draw that needs them. A triplanar mesh
+  // (MeshGpu::triplanar) is drawn with the triplanar pipeline, built at its first draw.
   void draw_mesh(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& params);
-  // The benchmark's baseline: the same mesh pass with one texture fetch and Lambert shading.
+  // The benchmark's baseline: the same mesh pass with one texture fetch and Lambert shading (UV
+  // meshes only: vkbtf::Error for a triplanar one).
   void draw_mesh_plain(VkCommandBuffer cmd, const MaterialGpu& material, const MeshGpu& mesh, const DrawParams& params);
   // Inside the host's dynamic rendering over a target of the material's texel size: the same
   // fragment code at every texel, with a forced local view direction and lights given in the
@@ -160,6 +166,10 @@ class Renderer {
   gpu::GraphicsPipeline tiled_specialised_;
   gpu::GraphicsPipelineDesc mesh_desc_, tiled_desc_, texture_space_desc_;  // for the split variants
   std::map<std::uint32_t, SplitPipelines> split_pipelines_;                // by layer image count
+  // The triplanar pass (btf_mesh_triplanar.*, both material kinds), built at the first draw of a
+  // triplanar mesh with a material of that layout: by (layer images, specialised C or 0).
+  const gpu::GraphicsPipeline& triplanar_pipeline(const MaterialGpu& material);
+  std::map<std::pair<std::uint32_t, int>, gpu::GraphicsPipeline> triplanar_pipelines_;
   gpu::Sampler layer_sampler_;
   gpu::Sampler lookup_sampler_;
   DrawSlots slots_;

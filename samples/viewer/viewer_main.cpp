@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--mesh", o.meshes, "builtin:plane|sphere|torus|knot|bunny or a .gltf/.glb (repeat to switch with N)");
   app.add_option("--mapping", o.mapping,
-                 "auto (UVs when the mesh has them, else triplanar) | uv (TEXCOORD_0 required) | triplanar (box "
-                 "mapping in each node's space)")
+                 "auto (UVs when the mesh has them, else triplanar) | uv (TEXCOORD_0 required) | triplanar (three "
+                 "planar projections in each node's space blended by the normal)")
       ->check(CLI::IsMember({"auto", "uv", "triplanar"}));
   app.add_option("--env", o.env,
                  "environment: sky | studio | an equirectangular .exr or .hdr (or drop a file on the window)");

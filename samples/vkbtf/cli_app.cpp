@@ -250,8 +250,8 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->capture_default_str();
   render_cmd
       ->add_option("--mapping", render.mapping,
-                   "auto (the file's UVs, a box mapping where a mesh has none) | uv | "
-                   "triplanar (box mapping in each node's space, 1 uv unit = 1 scene unit)")
+                   "auto (the file's UVs; triplanar when a primitive has none) | uv | triplanar (three "
+                   "planar projections in each node's space blended by the normal, 1 uv unit = 1 unit of node space)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "uv", "triplanar"}));
   render_cmd->add_option("--size", render.size, "Image size WxH")

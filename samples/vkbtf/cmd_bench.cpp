@@ -253,7 +253,7 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
 
 // Loading and preparing a 1-million-triangle .glb (the vase at 1024 × 490 segments, written here
 // without tangents): parse, accessors, node transform, validation and tangent generation; with
-// `triplanar` the box mapping (face choice, vertex duplication) replaces the file's UVs.
+// `triplanar` the triplanar mapping's node frames replace the file's UVs (no tangents).
 Row bench_gltf_load(const fs::path& scratch, bool triplanar, std::size_t* triangles) {
   const fs::path file = scratch / "vase_1m.glb";
   if (!fs::exists(file)) {
@@ -268,7 +268,8 @@ Row bench_gltf_load(const fs::path& scratch, bool triplanar, std::size_t* triang
   *triangles = m.triangle_count();
   Row r;
   r.stage = "gltf_load";
-  r.config = std::to_string(m.triangle_count()) + " tri .glb, " + (triplanar ? "box-mapped" : "UVs") + " + tangents";
+  r.config =
+      std::to_string(m.triangle_count()) + " tri .glb, " + (triplanar ? "triplanar node frames" : "UVs + tangents");
   r.seconds = t;
   r.rate = static_cast<double>(m.triangle_count()) / t / 1e6;
   r.unit = "Mtri/s";

@@ -51,6 +51,10 @@ VKBTF_INTERFACE_BEGIN
 #define VKBTF_RENDER_VARYING_FRAME_X 2
 #define VKBTF_RENDER_VARYING_FRAME_Y 3
 #define VKBTF_RENDER_VARYING_FRAME_Z 4
+// Varyings of the triplanar mesh pass (btf_mesh_triplanar.vert, render_triplanar.h), with
+// POSITION and FRAME_Z (the world normal): the node-space position and the node's rotation.
+#define VKBTF_RENDER_VARYING_NODE_POSITION 5
+#define VKBTF_RENDER_VARYING_NODE_ROTATION 6
 
 #define VKBTF_MATERIAL_COMPRESSED 0u
 #define VKBTF_MATERIAL_TILE_SET 1u

@@ -10,12 +10,18 @@
 #include "render_shading.h"
 layout(set = 0, binding = VKBTF_RENDER_BINDING_GBUFFER) uniform sampler2DArray gbuffer;
 
-void vkbtf_resolve_main() {
+// The fragment's 4 G-buffer layers (either layout).
+void vkbtf_read_gbuffer(out vec4 g0, out vec4 g1, out vec4 g2, out vec4 g3) {
   ivec2 p = ivec2(gl_FragCoord.xy);
-  vec4 g0 = texelFetch(gbuffer, ivec3(p, 0), 0);
-  vec4 g1 = texelFetch(gbuffer, ivec3(p, 1), 0);
-  vec4 g2 = texelFetch(gbuffer, ivec3(p, 2), 0);
-  vec4 g3 = texelFetch(gbuffer, ivec3(p, 3), 0);
+  g0 = texelFetch(gbuffer, ivec3(p, 0), 0);
+  g1 = texelFetch(gbuffer, ivec3(p, 1), 0);
+  g2 = texelFetch(gbuffer, ivec3(p, 2), 0);
+  g3 = texelFetch(gbuffer, ivec3(p, 3), 0);
+}
+
+void vkbtf_resolve_main() {
+  vec4 g0, g1, g2, g3;
+  vkbtf_read_gbuffer(g0, g1, g2, g3);
   point_position = vec3(g0.w, g1.xy);
   frame_x = vec3(g1.zw, g2.x);
   frame_y = g2.yzw;

@@ -39,8 +39,9 @@ layout(set = 0, binding = VKBTF_RENDER_BINDING_LIGHT_GEOMETRY) uniform samplerBu
 layout(set = 0, binding = VKBTF_RENDER_BINDING_LIGHT_LOOKUP) uniform usampler2DArray light_lookup;
 layout(set = 0, binding = VKBTF_RENDER_BINDING_FRAME) uniform Frame { RenderFrame frame; };
 layout(location = 0) out vec4 out_color;
-#ifndef VKBTF_SHADING_FROM_GBUFFER
-// The forward passes: the vertex stage's varyings (render_interface.h).
+#if !defined(VKBTF_SHADING_FROM_GBUFFER) && !defined(VKBTF_SHADING_TRIPLANAR)
+// The forward passes: the vertex stage's varyings (render_interface.h; the triplanar pass has its
+// own, render_triplanar.h).
 layout(location = VKBTF_RENDER_VARYING_UV) in vec2 in_uv;
 layout(location = VKBTF_RENDER_VARYING_POSITION) in vec3 in_position;
 layout(location = VKBTF_RENDER_VARYING_FRAME_X) in vec3 in_frame_x;
@@ -297,7 +298,7 @@ vec3 vkbtf_shade_uv(vec2 uv) {
   return shade(coord, int(frame.counts.x));
 }
 
-#ifndef VKBTF_SHADING_FROM_GBUFFER
+#if !defined(VKBTF_SHADING_FROM_GBUFFER) && !defined(VKBTF_SHADING_TRIPLANAR)
 void vkbtf_btf_main() {
   point_position = in_position;
   frame_x = in_frame_x;

@@ -1,7 +1,8 @@
-// Box mapping (triplanar with infinite sharpness) for meshes without UVs: on a plane it is the
-// plane's own UVs up to the documented affine map; on a cube every face has unit scale and no
-// mirroring; it follows the node, not the world; built-in meshes take it too. Also the .glb
-// writer and the procedural vase round-trip through the loader.
+// The triplanar mapping's mesh side for meshes without UVs (io/mesh_triplanar.hpp): the box face
+// table has unit scale and no mirroring; on a plane the +Y face is the plane's own UVs up to the
+// documented affine map; a cube keeps its corners and each face's projection has unit scale; node
+// space follows the node, not the world; node frames. Also the .glb writer and the procedural
+// vase round-trip through the loader.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -12,7 +13,7 @@
 #include "io/gltf_mesh.hpp"
 #include "io/gltf_write.hpp"
 #include "io/gltf_writer.hpp"
-#include "io/mesh_box_mapping.hpp"
+#include "io/mesh_triplanar.hpp"
 #include "io/mesh_builtin.hpp"
 #include "io/mesh_vase.hpp"
 #include "support.hpp"
@@ -38,7 +39,7 @@ GltfWriter cube(const nlohmann::json& node) {
 
 }  // namespace
 
-TEST_CASE("box mapping: the face table has unit scale and handedness +1 on all six faces", "[io]") {
+TEST_CASE("triplanar mapping: the box face table has unit scale and handedness +1 on all six faces", "[io]") {
   const glm::vec3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   for (int f = 0; f < 6; ++f) {
     CAPTURE(f);
@@ -57,73 +58,106 @@ TEST_CASE("box mapping: the face table has unit scale and handedness +1 on all s
   }
 }
 
-TEST_CASE("box mapping: on the built-in plane it is the plane's UVs mapped by uv' = 2·uv − 1", "[io]") {
+TEST_CASE(
+    "triplanar mapping: the built-in plane keeps its vertices, in its own space, and the +Y face's (u, v) is 2·uv − 1",
+    "[io]") {
   const Mesh uv = load_mesh("builtin:plane");
-  const Mesh box = load_mesh("builtin:plane", {MeshMapping::Triplanar});
-  REQUIRE(box.vertex_count() == uv.vertex_count());  // one face: nothing duplicated
-  REQUIRE(box.indices.size() == uv.indices.size());
-  for (std::size_t k = 0; k < uv.indices.size(); ++k) {  // corner by corner (vertices are renumbered)
-    const uint32_t a = uv.indices[k], b = box.indices[k];
-    CHECK(box.positions[b] == uv.positions[a]);
-    CHECK(box.uvs[b].x == Approx(2 * uv.uvs[a].x - 1).margin(1e-6));
-    CHECK(box.uvs[b].y == Approx(2 * uv.uvs[a].y - 1).margin(1e-6));
-    CHECK(box.tangents[b].x == Approx(uv.tangents[a].x).margin(1e-6));
-    CHECK(box.tangents[b].z == Approx(uv.tangents[a].z).margin(1e-6));
-    CHECK(box.tangents[b].w == uv.tangents[a].w);
+  const Mesh tri = load_mesh("builtin:plane", {MeshMapping::Triplanar});
+  REQUIRE(tri.triplanar());
+  CHECK(tri.uvs.empty());
+  CHECK(tri.tangents.empty());
+  CHECK(tri.positions == uv.positions);
+  CHECK(tri.indices == uv.indices);
+  CHECK(tri.node_positions == uv.positions);
+  for (const glm::vec4& r : tri.node_rotations) CHECK(r == glm::vec4(0, 0, 0, 1));
+  for (std::size_t i = 0; i < uv.vertex_count(); ++i) {
+    const glm::vec2 e = box_uv(tri.node_positions[i], box_face(glm::dvec3(uv.normals[i])));
+    CHECK(e.x == Approx(2 * uv.uvs[i].x - 1).margin(1e-6));
+    CHECK(e.y == Approx(2 * uv.uvs[i].y - 1).margin(1e-6));
   }
 }
 
-TEST_CASE("box mapping: a glTF cube without UVs gets six unmirrored unit-scale projections", "[io]") {
-  test::ScratchDir dir("box_cube");
+TEST_CASE(
+    "triplanar mapping: a glTF cube without UVs keeps its 8 corners, each face's projection has unit scale, unmirrored",
+    "[io]") {
+  test::ScratchDir dir("triplanar_cube");
   cube({}).write_glb(dir / "cube.glb");
   const Mesh m = load_gltf_mesh(dir / "cube.glb");
   REQUIRE(m.triangle_count() == 12);
-  CHECK(m.vertex_count() == 24);  // each corner once per face it touches
+  REQUIRE(m.triplanar());
+  CHECK(m.vertex_count() == 8);  // no vertex duplicated per face
   for (std::size_t t = 0; t < m.indices.size(); t += 3) {
     CAPTURE(t / 3);
     const uint32_t i0 = m.indices[t], i1 = m.indices[t + 1], i2 = m.indices[t + 2];
-    const glm::vec3 e1 = m.positions[i1] - m.positions[i0], e2 = m.positions[i2] - m.positions[i0];
-    const glm::vec2 d1 = m.uvs[i1] - m.uvs[i0], d2 = m.uvs[i2] - m.uvs[i0];
+    const glm::vec3 e1 = m.node_positions[i1] - m.node_positions[i0], e2 = m.node_positions[i2] - m.node_positions[i0];
+    const glm::vec3 face_n = glm::normalize(glm::cross(e1, e2));
+    const int f = box_face(glm::dvec3(face_n));
+    const glm::vec2 d1 = box_uv(m.node_positions[i1], f) - box_uv(m.node_positions[i0], f),
+                    d2 = box_uv(m.node_positions[i2], f) - box_uv(m.node_positions[i0], f);
     const float det = d1.x * d2.y - d2.x * d1.y;
     const glm::vec3 dpdu = (e1 * d2.y - e2 * d1.y) / det, dpdv = (e2 * d1.x - e1 * d2.x) / det;
-    CHECK(glm::length(dpdu) == Approx(1));  // 1 uv unit = 1 scene unit
+    CHECK(glm::length(dpdu) == Approx(1));  // 1 uv unit = 1 unit of node space
     CHECK(glm::length(dpdv) == Approx(1));
     CHECK(glm::dot(dpdu, dpdv) == Approx(0).margin(1e-6));
-    const glm::vec3 face_n = glm::normalize(glm::cross(e1, e2));
     CHECK(glm::dot(glm::cross(face_n, dpdu), -dpdv) == Approx(1));  // not mirrored
-    for (uint32_t i : {i0, i1, i2}) CHECK(m.tangents[i].w == 1.0f);
   }
   // --mapping uv refuses it; the node's transform moves the mapping with it.
   CHECK_THROWS_WITH(load_gltf_mesh(dir / "cube.glb", {MeshMapping::Uv}), Catch::Contains("no TEXCOORD_0"));
   cube({{"translation", {5, -2, 3}}, {"rotation", {0, 0.6, 0, 0.8}}}).write_glb(dir / "moved.glb");
   const Mesh moved = load_gltf_mesh(dir / "moved.glb");
-  CHECK(moved.uvs == m.uvs);
+  CHECK(moved.node_positions == m.node_positions);
   CHECK(moved.positions != m.positions);
+  for (const glm::vec4& r : moved.node_rotations) {
+    CHECK(r.x == Approx(0).margin(1e-6));
+    CHECK(r.y == Approx(0.6));
+    CHECK(r.z == Approx(0).margin(1e-6));
+    CHECK(r.w == Approx(0.8));
+  }
 }
 
-TEST_CASE("box mapping: triplanar replaces a file's UVs, a torus keeps one UV per face group", "[io]") {
-  test::ScratchDir dir("box_force");
+TEST_CASE("triplanar mapping: replaces a file's UVs, node space is before the node's scale and translation", "[io]") {
+  test::ScratchDir dir("triplanar_force");
   const Mesh torus = make_builtin_mesh("torus", 24);
   write_glb(torus, dir / "torus.glb", GlbNode{{1, 2, 3}, {0, 0, 0, 1}, {2, 2, 2}, true});
   const Mesh uv = load_gltf_mesh(dir / "torus.glb");
   CHECK(uv.uvs == torus.uvs);
+  CHECK(!uv.triplanar());
   CHECK(uv.positions[0] == torus.positions[0] * 2.0f + glm::vec3(1, 2, 3));
-  const Mesh box = load_gltf_mesh(dir / "torus.glb", {MeshMapping::Triplanar});
-  CHECK(box.triangle_count() == torus.triangle_count());
-  CHECK(box.vertex_count() > torus.vertex_count());
-  // UVs are in the node's space (before the ×2 and the translation): each vertex's uv is its
-  // face's projection of the torus's own position.
-  for (std::size_t t = 0; t < box.indices.size(); t += 3) {
-    const glm::vec3 p[3] = {(box.positions[box.indices[t]] - glm::vec3(1, 2, 3)) / 2.0f,
-                            (box.positions[box.indices[t + 1]] - glm::vec3(1, 2, 3)) / 2.0f,
-                            (box.positions[box.indices[t + 2]] - glm::vec3(1, 2, 3)) / 2.0f};
-    const int f = box_face(glm::cross(glm::dvec3(p[1] - p[0]), glm::dvec3(p[2] - p[0])));
-    for (int k = 0; k < 3; ++k) {
-      const glm::vec2 e = box_uv(p[k], f), got = box.uvs[box.indices[t + static_cast<std::size_t>(k)]];
-      CHECK(got.x == Approx(e.x).margin(1e-5));
-      CHECK(got.y == Approx(e.y).margin(1e-5));
-    }
+  const Mesh tri = load_gltf_mesh(dir / "torus.glb", {MeshMapping::Triplanar});
+  CHECK(tri.triangle_count() == torus.triangle_count());
+  CHECK(tri.vertex_count() == torus.vertex_count());
+  CHECK(tri.uvs.empty());
+  for (std::size_t i = 0; i < tri.vertex_count(); ++i) {
+    CHECK(tri.node_positions[i] == torus.positions[i]);
+    CHECK(tri.node_rotations[i] == glm::vec4(0, 0, 0, 1));  // the scale is not a rotation
   }
+}
+
+TEST_CASE(
+    "triplanar mapping: a node frame's rotation turns the node axes to the transform's directions, a mirror flips x",
+    "[io]") {
+  // Rotation of 90° about +Z after a scale (3, 1, 0.5): x → +Y, y → −X.
+  const glm::dmat3 rot90(glm::dvec3(0, 1, 0), glm::dvec3(-1, 0, 0), glm::dvec3(0, 0, 1));
+  const glm::dmat3 scaled = rot90 * glm::dmat3(glm::dvec3(3, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 0.5));
+  const NodeFrame f = node_frame(scaled);
+  CHECK(!f.mirror_x);
+  CHECK(f.rotation.w >= 0);
+  CHECK(glm::length(glm::dvec4(f.rotation)) == Approx(1));
+  for (int a = 0; a < 3; ++a) {
+    const glm::dvec3 axis = glm::dvec3(a == 0, a == 1, a == 2);
+    const glm::dvec3 got = rotate_by_quaternion(glm::dvec4(f.rotation), axis);
+    const glm::dvec3 want = glm::normalize(scaled * axis);
+    CHECK(glm::length(got - want) < 1e-6);
+  }
+  // A mirror along x: the frame of the node with x negated, which is the rotation again.
+  const glm::dmat3 mirrored = scaled * glm::dmat3(glm::dvec3(-1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1));
+  const NodeFrame m = node_frame(mirrored);
+  CHECK(m.mirror_x);
+  CHECK(glm::length(glm::dvec4(m.rotation) - glm::dvec4(f.rotation)) < 1e-6);
+  // A half turn (w = 0) stays a unit quaternion with w >= 0.
+  const NodeFrame half = node_frame(glm::dmat3(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1)));
+  CHECK(half.rotation.w == Approx(0).margin(1e-9));
+  CHECK(std::abs(half.rotation.z) == Approx(1));
 }
 
 TEST_CASE("vase: written as .glb and read back with the same geometry", "[io]") {
