@@ -21,6 +21,7 @@
 #include "io/gltf_mesh.hpp"
 #include "io/gltf_write.hpp"
 #include "io/mesh_builtin.hpp"
+#include "io/mesh_triplanar.hpp"
 #include "io/image_io.hpp"
 #include "io/mesh_vase.hpp"
 #include "render/environment.hpp"
@@ -109,6 +110,8 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   const synth::TileSet tiles(scratch / "render-tiles.exr");
   const render::MaterialGpu tile_material = render::MaterialGpu::from_tile_set(ctx, tiles);
   const Mesh torus = make_builtin_mesh("torus");
+  Mesh torus_triplanar = torus;  // the same torus with the triplanar mapping (docs/gltf.md)
+  apply_triplanar_mapping(torus_triplanar);
   render::SceneParams scene;
   scene.width = quick ? 320 : 1280;
   scene.height = quick ? 180 : 720;
@@ -127,6 +130,7 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
     std::string label, key;
     Shading shading = Shading::Deferred;
     bool nearest_mip_level = false;
+    const Mesh* mesh = nullptr;  // the torus with its UVs when null
   };
   // Row 0 is the headline (the tile set, deferred), row 3 the baseline.
   const std::vector<Pass> passes = {
@@ -136,7 +140,9 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
       {&material, render::MeshShader::Btf, ", BTF compressed " + std::to_string(size) + "² C=5", "compressed"},
       {&material, render::MeshShader::Plain, ", plain texture", "plain", Shading::Forward},
       {&tile_material, render::MeshShader::Btf, ", tile set, nearest mip level", "tile_set_nearest_level",
-       Shading::Deferred, true}};
+       Shading::Deferred, true},
+      {&tile_material, render::MeshShader::Btf, ", tile set, triplanar mapping", "tile_set_triplanar",
+       Shading::Deferred, false, &torus_triplanar}};
   const std::string load_before = load_average();
   std::vector<double> gpu_ms, cpu_ms;
   std::vector<render::FrameTiming> timings;
@@ -145,7 +151,7 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
     pass_scene.shading = p.shading;
     pass_scene.nearest_mip_level = p.nearest_mip_level;
     const render::FrameTiming t =
-        render::time_mesh_frames(ctx, *p.material, torus, pass_scene, p.shader, warmup, frames);
+        render::time_mesh_frames(ctx, *p.material, p.mesh ? *p.mesh : torus, pass_scene, p.shader, warmup, frames);
     Row r;
     r.stage = "render";
     r.config = where + p.label;
@@ -215,6 +221,9 @@ std::vector<Row> bench_render(gpu::Context& ctx, bool quick, const fs::path& scr
   ratios(0, 3, "tile_set", "tile set (deferred)");
   ratios(1, 3, "tile_set_forward", "tile set (forward)");
   ratios(4, 3, "tile_set_nearest_level", "tile set (deferred, nearest mip level)");
+  ratios(5, 3, "tile_set_triplanar", "tile set (deferred, triplanar mapping)");
+  extra["render_triplanar_over_uv_cpu_time"] = cpu_ms[5] / cpu_ms[0];
+  std::printf("render: triplanar / UV mapping (tile set, deferred): CPU time %.2f (same run)\n", cpu_ms[5] / cpu_ms[0]);
   // Image-based lighting (docs/environment.md): load and prepare a 512 × 256 map (the procedural
   // sky, written first), then the tile-set frame lit by its light set alone, against row 0's
   // one-light frame.

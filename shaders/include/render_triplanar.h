@@ -3,8 +3,8 @@
 // axis, a fixed node axis from the box face table, turned by the node's rotation and the draw's
 // model matrix, made orthogonal to the world normal; B = cross(N, T), never mirrored) and its own
 // mip level, blended by render_triplanar_weights.h. The BTF is evaluated once per projection of
-// non-zero weight, each in a loop of 0 or 1 steps per lane, so a block of fragments on a face
-// aligned with an axis pays one evaluation. Sections, chosen by what the including stage defines:
+// non-zero weight, in a loop of 1 to 3 steps per lane, so a block of fragments on a face aligned
+// with an axis pays one evaluation. Sections, chosen by what the including stage defines:
 //   VKBTF_TRIPLANAR_GBUFFER: the deferred G-buffer pass (btf_gbuffer_triplanar.frag; layout in
 //     render_gbuffer.h);
 //   after render_resolve.h: the deferred resolve (btf_resolve_triplanar.frag);
@@ -67,26 +67,31 @@ vec3 vkbtf_shade_triplanar(vec3 p, vec4 q, vec3 normal, vec3 lods) {
   vec3 node_normal = vkbtf_rotate(vec4(-r.xyz, r.w), transpose(model) * N);
   vec3 w = vkbtf_triplanar_weights(node_normal);
   vec2 rot = normalize(frame.uv_transform.xy);  // (cos r, sin r) of the material rotation
+  // The projections of non-zero weight in axis order, and their number: a loop of 1 to 3 steps per
+  // lane (lavapipe runs a loop until no lane wants another step, but a branch, or a loop of 0 or 1
+  // steps that the compiler turns into one, on both sides: three such blocks cost three
+  // evaluations everywhere).
+  bool use_x = w.x > 0.0, use_y = w.y > 0.0;
+  int count = int(use_x) + int(use_y) + int(w.z > 0.0);
+  int first = use_x ? 0 : (use_y ? 1 : 2), second = use_x && use_y ? 1 : 2;
   vec3 radiance = vec3(0.0);
-  for (int a = 0; a < 3; ++a) {
-    int steps = w[a] > 0.0 ? 1 : 0;
-    for (int s = 0; s < steps; ++s) {
-      vec2 uv;
-      vec3 u_axis;
-      vkbtf_triplanar_projection(vkbtf_triplanar_face(node_normal, a), p, uv, u_axis);
-      vec3 t = model * vkbtf_rotate(r, u_axis);
-      vec3 T = normalize(t - N * dot(N, t));
-      vec3 B = cross(N, T);
-      // The frame rows as btf_mesh.vert builds them, the material rotation included.
-      frame_x = rot.x * T + rot.y * B;
-      frame_y = -rot.y * T + rot.x * B;
-      frame_z = N;
-      fetch_lod = lods[a];
-      any_light = false;
-      vec2 material_uv = vec2(frame.uv_transform.x * uv.x - frame.uv_transform.y * uv.y,
-                              frame.uv_transform.y * uv.x + frame.uv_transform.x * uv.y);
-      radiance += w[a] * vkbtf_shade_uv(material_uv);
-    }
+  for (int k = 0; k < count; ++k) {
+    int a = k == 0 ? first : (k == 1 ? second : 2);
+    vec2 uv;
+    vec3 u_axis;
+    vkbtf_triplanar_projection(vkbtf_triplanar_face(node_normal, a), p, uv, u_axis);
+    vec3 t = model * vkbtf_rotate(r, u_axis);
+    vec3 T = normalize(t - N * dot(N, t));
+    vec3 B = cross(N, T);
+    // The frame rows as btf_mesh.vert builds them, the material rotation included.
+    frame_x = rot.x * T + rot.y * B;
+    frame_y = -rot.y * T + rot.x * B;
+    frame_z = N;
+    fetch_lod = lods[a];
+    any_light = false;
+    vec2 material_uv = vec2(frame.uv_transform.x * uv.x - frame.uv_transform.y * uv.y,
+                            frame.uv_transform.y * uv.x + frame.uv_transform.x * uv.y);
+    radiance += w[a] * vkbtf_shade_uv(material_uv);
   }
   return radiance;
 }
