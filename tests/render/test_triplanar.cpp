@@ -42,7 +42,8 @@ Mesh box_mapped(const Mesh& m) {
   out.name = m.name + " box-mapped";
   std::vector<std::uint32_t> copy(m.vertex_count() * 6, std::numeric_limits<std::uint32_t>::max());
   for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-    const glm::dvec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+    const glm::dvec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+                     c = m.positions[m.indices[t + 2]];
     const int face = box_face(glm::cross(b - a, c - a));
     for (std::size_t k = 0; k < 3; ++k) {
       const std::uint32_t v = m.indices[t + k];
@@ -92,7 +93,8 @@ double mean_abs(const Image& a, const Image& b, int x0, int y0, int x1, int y1) 
 
 }  // namespace
 
-TEST_CASE("triplanar weights: sum 1, one axis within 34° of it, 1/2 on the 45° line, the face of the sign", "[render]") {
+TEST_CASE("triplanar weights: sum 1, one axis within 34° of it, 1/2 on the 45° line, the face of the sign",
+          "[render]") {
   using glm::vec3;
   CHECK(vkbtf_triplanar_weights(vec3(0, 1, 0)) == vec3(0, 1, 0));
   CHECK(vkbtf_triplanar_weights(vec3(0, -3, 0)) == vec3(0, 1, 0));  // the length does not matter
@@ -122,8 +124,8 @@ TEST_CASE("triplanar weights: sum 1, one axis within 34° of it, 1/2 on the 45°
       if (std::abs(n[a]) <= float(VKBTF_TRIPLANAR_DELTA) * glm::length(n)) CHECK(w[a] == 0.0f);
     }
     const int major = std::abs(n.x) >= std::abs(n.y) && std::abs(n.x) >= std::abs(n.z) ? 0
-                      : std::abs(n.y) >= std::abs(n.z)                               ? 1
-                                                                                      : 2;
+                      : std::abs(n.y) >= std::abs(n.z)                                 ? 1
+                                                                                       : 2;
     CHECK(w[major] >= std::max({w.x, w.y, w.z}));
     // Projection a shows the face of n_a's sign, the face box_face gives a normal along that axis.
     for (int a = 0; a < 3; ++a) {
@@ -173,7 +175,8 @@ TEST_CASE("triplanar render: a plane facing +Y renders as the UV path with the +
   }
 }
 
-TEST_CASE("triplanar render: each face of a cube seen face-on gives the same image (scale, no stretch, no mirror)", "[render][gpu]") {
+TEST_CASE("triplanar render: each face of a cube seen face-on gives the same image (scale, no stretch, no mirror)",
+          "[render][gpu]") {
   gpu::Context& ctx = test::gpu_context();
   test::ScratchDir dir("triplanar_cube_render");
   const auto path = test::make_compressed_material(dir / "m.exr", "leather", 32, test13(), 5, Storage::Half);
@@ -186,9 +189,9 @@ TEST_CASE("triplanar render: each face of a cube seen face-on gives the same ima
     double azimuth, elevation;
     glm::vec3 n, t, b;
   };
-  const Face faces[6] = {{0, 0, {1, 0, 0}, {0, 0, -1}, {0, 1, 0}},   {180, 0, {-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-                         {0, 90, {0, 1, 0}, {1, 0, 0}, {0, 0, -1}},  {0, -90, {0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
-                         {270, 0, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {90, 0, {0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
+  const Face faces[6] = {{0, 0, {1, 0, 0}, {0, 0, -1}, {0, 1, 0}},  {180, 0, {-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                         {0, 90, {0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {0, -90, {0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+                         {270, 0, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}}, {90, 0, {0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
   std::vector<Image> images;
   for (int f = 0; f < 6; ++f) {
     SceneParams s;
@@ -224,7 +227,8 @@ TEST_CASE("triplanar render: each face of a cube seen face-on gives the same ima
   CHECK(mean_abs(mirrored, images[4], 10, 10, 54, 54) > 0.05 * mean);
 }
 
-TEST_CASE("triplanar render: on a sphere the 45° face boundary has no seam where the box mapping has one", "[render][gpu]") {
+TEST_CASE("triplanar render: on a sphere the 45° face boundary has no seam where the box mapping has one",
+          "[render][gpu]") {
   gpu::Context& ctx = test::gpu_context();
   test::ScratchDir dir("triplanar_sphere");
   const auto path = test::make_compressed_material(dir / "m.exr", "leather", 32, test13(), 5, Storage::Half);
@@ -254,8 +258,8 @@ TEST_CASE("triplanar render: on a sphere the 45° face boundary has no seam wher
   const double box_seam = jump(box, 63), blend_seam = jump(blend, 63);
   CAPTURE(box_away, box_seam, blend_away, blend_seam);
   REQUIRE(test::mean_value(blend) > 1e-3);
-  CHECK(box_seam > 3 * box_away);        // the box mapping's seam
-  CHECK(blend_seam < 2 * blend_away);    // the blend: no larger a step than elsewhere
+  CHECK(box_seam > 3 * box_away);      // the box mapping's seam
+  CHECK(blend_seam < 2 * blend_away);  // the blend: no larger a step than elsewhere
   CHECK(blend_seam < 0.5 * box_seam);
 }
 
