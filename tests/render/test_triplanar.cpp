@@ -1,9 +1,9 @@
 // The triplanar mapping in the renderer (render_triplanar.h, render_triplanar_weights.h): the
 // blend weights (sum 1, the documented sharpness, the face of the normal's sign); on a plane facing
 // +Y it renders what the UV path renders with the +Y face's UVs (compressed material and tile
-// set, deferred and forward); the six faces of a cube, each seen face-on under a light placed the
-// same way in its frame, give the same image (one scale, no stretching or mirroring, each
-// projection's own tangent frame); on a sphere the face boundary shows no seam where a box
+// set, deferred and forward), and so under a turned node (the node rotation in the shaders); the
+// six faces of a cube, each seen face-on under a light placed the same way in its frame, give the
+// same image (one scale, no stretching or mirroring, each projection's own tangent frame); on a sphere the face boundary shows no seam where a box
 // mapping (one projection per triangle, the UV path) shows one; the physical uv scale of a
 // triplanar mesh.
 #include <catch2/catch.hpp>
@@ -14,6 +14,7 @@
 #include <random>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "gpu/gpu_test_context.hpp"
 #include "io/mesh_builtin.hpp"
@@ -83,6 +84,29 @@ Mesh triplanar_cube() {
   return m;
 }
 
+// A 96 × 96 view from 3 units at (azimuth, elevation) with the material scaled and turned.
+SceneParams near_view(double azimuth, double elevation, float uv_scale, float uv_rotate_deg) {
+  SceneParams s;
+  s.width = s.height = 96;
+  s.camera.azimuth_deg = azimuth;
+  s.camera.elevation_deg = elevation;
+  s.camera.distance = 3;
+  s.uv_scale = uv_scale;
+  s.uv_rotate_deg = uv_rotate_deg;
+  return s;
+}
+
+// The UV-mapped and the triplanar mesh render the same image, to 1e-4 of its mean (float rounding).
+void check_same_image(const gpu::Context& ctx, const MaterialGpu& m, const Mesh& uv, const Mesh& tri, SceneParams s,
+                      Shading shading) {
+  s.shading = shading;
+  const Image a = render_mesh_image(ctx, m, uv, s);
+  const Image b = render_mesh_image(ctx, m, tri, s);
+  const double mean = test::mean_value(a);
+  REQUIRE(mean > 1e-3);
+  CHECK(test::max_abs_difference(a, b) <= 1e-4 * mean);
+}
+
 double mean_abs(const Image& a, const Image& b, int x0, int y0, int x1, int y1) {
   double s = 0;
   for (int y = y0; y < y1; ++y)
@@ -148,31 +172,43 @@ TEST_CASE("triplanar render: a plane facing +Y renders as the UV path with the +
   generate_tangents(uv);
   Mesh tri = make_builtin_mesh("plane", 8);
   apply_triplanar_mapping(tri);
-  SceneParams s;
-  s.width = s.height = 96;
-  s.camera.azimuth_deg = 20;
-  s.camera.elevation_deg = 55;
-  s.camera.distance = 3;
-  s.uv_scale = 0.7f;
-  s.uv_rotate_deg = 30;
+  SceneParams s = near_view(20, 55, 0.7f, 30);
   s.lights = {Light{LightType::Directional, direction_from_azimuth_elevation(120, 40), glm::vec3(1.0f, 0.9f, 0.8f)},
               Light{LightType::Point, glm::vec3(0.5f, 1.5f, -0.5f), glm::vec3(2.0f)}};
-  const auto compare = [&](const MaterialGpu& m, Shading shading, double tolerance) {
-    s.shading = shading;
-    const Image a = render_mesh_image(ctx, m, uv, s);
-    const Image b = render_mesh_image(ctx, m, tri, s);
-    const double mean = test::mean_value(a);
-    REQUIRE(mean > 1e-3);
-    CHECK(test::max_abs_difference(a, b) <= tolerance * mean);
-  };
-  SECTION("compressed material, deferred") { compare(compressed, Shading::Deferred, 1e-4); }
-  SECTION("compressed material, forward") { compare(compressed, Shading::Forward, 1e-4); }
+  SECTION("compressed material, deferred") { check_same_image(ctx, compressed, uv, tri, s, Shading::Deferred); }
+  SECTION("compressed material, forward") { check_same_image(ctx, compressed, uv, tri, s, Shading::Forward); }
   SECTION("tile set, deferred and forward") {
     const synth::TileSet tiles = test::make_small_tile_set(path, dir / "t.exr");
     const MaterialGpu tile_set = MaterialGpu::from_tile_set(ctx, tiles);
-    compare(tile_set, Shading::Deferred, 1e-4);
-    compare(tile_set, Shading::Forward, 1e-4);
+    check_same_image(ctx, tile_set, uv, tri, s, Shading::Deferred);
+    check_same_image(ctx, tile_set, uv, tri, s, Shading::Forward);
   }
+}
+
+TEST_CASE("triplanar render: a plane under a turned node renders as the UV path with the node's +Y UVs",
+          "[render][gpu]") {
+  gpu::Context& ctx = test::gpu_context();
+  test::ScratchDir dir("triplanar_turned");
+  const auto path = test::make_compressed_material(dir / "m.exr", "leather", 32, test13(), 5, Storage::Half);
+  const MaterialGpu m = MaterialGpu::from_compressed(ctx, CompressedBtf(path));
+  // The node: 50° about +X, then 30° about +Y (the node's +Y normal ends up facing the camera).
+  const glm::dmat3 turn = glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(30.0), glm::dvec3(0, 1, 0)) *
+                                     glm::rotate(glm::dmat4(1.0), glm::radians(50.0), glm::dvec3(1, 0, 0)));
+  const Mesh node = make_builtin_mesh("plane", 8);
+  Mesh uv = node, tri = node;
+  apply_triplanar_mapping(tri);
+  const NodeFrame frame = node_frame(turn);
+  for (std::size_t i = 0; i < node.vertex_count(); ++i) {
+    uv.positions[i] = tri.positions[i] = glm::vec3(turn * glm::dvec3(node.positions[i]));
+    uv.normals[i] = tri.normals[i] = glm::vec3(turn * glm::dvec3(node.normals[i]));
+    uv.uvs[i] = box_uv(node.positions[i], 2);
+    tri.node_rotations[i] = frame.rotation;
+  }
+  uv.tangents.clear();
+  generate_tangents(uv);
+  SceneParams s = near_view(270, 30, 0.8f, -20);
+  s.lights = {Light{LightType::Directional, direction_from_azimuth_elevation(200, 50), glm::vec3(1.0f)}};
+  for (const Shading shading : {Shading::Deferred, Shading::Forward}) check_same_image(ctx, m, uv, tri, s, shading);
 }
 
 TEST_CASE("triplanar render: each face of a cube seen face-on gives the same image (scale, no stretch, no mirror)",
