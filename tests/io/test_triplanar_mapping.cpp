@@ -1,8 +1,8 @@
 // The triplanar mapping's mesh side for meshes without UVs (io/mesh_triplanar.hpp): the box face
 // table has unit scale and no mirroring; on a plane the +Y face is the plane's own UVs up to the
 // documented affine map; a cube keeps its corners and each face's projection has unit scale; node
-// space follows the node, not the world; node frames. Also the .glb writer and the procedural
-// vase round-trip through the loader.
+// space follows the node, not the world; node frames; auto maps a whole file triplanar when one
+// primitive lacks UVs. Also the .glb writer and the procedural vase round-trip through the loader.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -158,6 +158,35 @@ TEST_CASE(
   const NodeFrame half = node_frame(glm::dmat3(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1)));
   CHECK(half.rotation.w == Approx(0).margin(1e-9));
   CHECK(std::abs(half.rotation.z) == Approx(1));
+}
+
+TEST_CASE("triplanar mapping: auto maps the whole mesh when one primitive has no UVs, keeps UVs when all have them",
+          "[io]") {
+  test::ScratchDir dir("triplanar_mixed");
+  // A triangle with UVs under a translated node, with or without the cube (no UVs) beside it.
+  const auto write = [&](bool with_cube, const std::filesystem::path& file) {
+    GltfWriter g = with_cube ? cube({}) : GltfWriter{};
+    const int pos = g.vec3({0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const int uv = g.vec2({0, 0, 1, 0, 0, 1});
+    const int triangle = g.mesh({{"POSITION", pos}, {"TEXCOORD_0", uv}});
+    const int node = g.node({{"mesh", triangle}, {"translation", {3, 0, 0}}});
+    g.scene(with_cube ? std::vector<int>{0, node} : std::vector<int>{node});
+    g.write_glb(file);
+  };
+  write(true, dir / "mixed.glb");
+  const Mesh mixed = load_gltf_mesh(dir / "mixed.glb");
+  REQUIRE(mixed.triplanar());
+  CHECK(mixed.vertex_count() == 11);
+  CHECK(mixed.uvs.empty());
+  CHECK(mixed.node_positions[9] == glm::vec3(1, 0, 0));  // the triangle's own space, before its translation
+  CHECK(mixed.positions[9] == glm::vec3(4, 0, 0));
+  CHECK_THROWS_WITH(load_gltf_mesh(dir / "mixed.glb", {MeshMapping::Uv}), Catch::Contains("no TEXCOORD_0"));
+  write(false, dir / "uv.glb");
+  const Mesh uv = load_gltf_mesh(dir / "uv.glb");
+  CHECK(!uv.triplanar());
+  CHECK(uv.uvs == std::vector<glm::vec2>{{0, 0}, {1, 0}, {0, 1}});
+  CHECK(uv.tangents.size() == 3);
+  CHECK(load_gltf_mesh(dir / "uv.glb", {MeshMapping::Triplanar}).triplanar());
 }
 
 TEST_CASE("vase: written as .glb and read back with the same geometry", "[io]") {
