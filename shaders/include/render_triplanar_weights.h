@@ -2,10 +2,10 @@
 // shaders (render_triplanar.h) and C++ (tests): from the normal n in the node's axes,
 //   w_a ∝ max(|n_a| / |n| − δ, 0)^k, δ = VKBTF_TRIPLANAR_DELTA, k = 4,
 // normalised to sum 1, then every weight below VKBTF_TRIPLANAR_CUT set to 0 and the rest
-// renormalised, so most of a curved surface and all of a flat face aligned with an axis take one
-// projection. Normals within about 34° of an axis (|n_b| / |n_a| < 0.66 on an edge) take that
-// axis alone; along the 45° line between two axes the two weigh 1/2 each; along a body diagonal
-// the three weigh 1/3. Projection a shows the box face of n_a's sign (0 +X, 1 −X, 2 +Y, ...).
+// renormalised, so most of a curved surface (66 % of all normal directions) and all of a flat face
+// aligned with an axis take one projection. Normals within about 34° of an axis (|n_b| / |n_a| <
+// 0.67 towards one other axis) take that axis alone; along the 45° line between two axes the two
+// weigh 1/2 each; along a body diagonal the three weigh 1/3. Projection a shows the box face of n_a's sign (0 +X, 1 −X, 2 +Y, ...).
 #ifndef VKBTF_RENDER_TRIPLANAR_WEIGHTS_H
 #define VKBTF_RENDER_TRIPLANAR_WEIGHTS_H
 
