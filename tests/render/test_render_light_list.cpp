@@ -1,7 +1,8 @@
 // One pass over the light list (render_shading.h, docs/rendering.md "Shading"): a draw of many
 // lights equals the sum of draws of one light each (texture space, forward and deferred on a
 // mesh, point lights among them), the deferred resolve equals the forward pass with a long list,
-// so does the resolve specialised for 1 to 4 lights, a light list beyond kMaxDrawLights is refused, and the embeddable renderer's
+// so does the resolve specialised for 1 to 4 lights, a tile set under one light (the pipelines
+// built for one) equals it among dark lights, a light list beyond kMaxDrawLights is refused, and the embeddable renderer's
 // environment (DrawParams::environment) is exactly its light set turned and scaled.
 #include <catch2/catch.hpp>
 
@@ -16,6 +17,7 @@
 #include "render/headless.hpp"
 #include "render_interface.h"
 #include "render_test_support.hpp"
+#include "small_tile_set.hpp"
 #include "support.hpp"
 
 using namespace vkbtf;
@@ -156,6 +158,42 @@ TEST_CASE("render light list: the deferred resolve built for 1 to 4 lights equal
       CHECK(test::max_abs_difference(deferred, forward) <= 1e-5 * mean);
     }
   }
+  REQUIRE_NO_VALIDATION_MESSAGES(ctx);
+}
+
+TEST_CASE("render light list: a tile set under one light equals that light among dark ones, both paths",
+          "[render][gpu]") {
+  // One light draws with the pipelines built for one light (the kept lights: the deferred resolve
+  // and the embeddable renderer's forward tile-set pipeline); the same light followed by dark
+  // lights (intensity 0, nothing added) draws with the general one-pass order (2 lights: the
+  // forward pass; 5: both). The images agree up to float rounding.
+  gpu::Context& ctx = test::gpu_context();
+  test::ScratchDir dir("render_light_list_tile_set");
+  const auto path = test::make_compressed_material(dir / "m.exr", "leather", 32, test13(), 5, Storage::Half);
+  const synth::TileSet tiles = test::make_small_tile_set(path, dir / "t.exr");
+  const MaterialGpu tile_set = MaterialGpu::from_tile_set(ctx, tiles);
+  const Mesh torus = make_builtin_mesh("torus");
+  const Light key{LightType::Directional, direction_from_azimuth_elevation(40, 50), glm::vec3(1.0f, 0.9f, 0.8f)};
+  const Light dark{LightType::Directional, direction_from_azimuth_elevation(200, 30), glm::vec3(0.0f)};
+  for (const SceneParams::Shading shading : {SceneParams::Shading::Forward, SceneParams::Shading::Deferred})
+    for (const int dark_lights : {1, 4}) {
+      SceneParams scene;
+      scene.width = 96;
+      scene.height = 64;
+      scene.camera = {30.0, 35.0, 3.2, 40.0, false, 1.0};
+      scene.uv_scale = 4.0f;
+      scene.shading = shading;
+      scene.lights = {key};
+      const Image one = render_mesh_image(ctx, tile_set, torus, scene);
+      for (int i = 0; i < dark_lights; ++i) scene.lights.push_back(dark);
+      const Image among_dark = render_mesh_image(ctx, tile_set, torus, scene);
+      const double mean = test::mean_value(one);
+      INFO((shading == SceneParams::Shading::Forward ? "forward" : "deferred")
+           << ", " << dark_lights << " dark lights: max |one - among dark| / mean "
+           << test::max_abs_difference(one, among_dark) / mean);
+      REQUIRE(mean > 1e-3);
+      CHECK(test::max_abs_difference(one, among_dark) <= 1e-5 * mean);
+    }
   REQUIRE_NO_VALIDATION_MESSAGES(ctx);
 }
 
