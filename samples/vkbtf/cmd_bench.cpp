@@ -289,6 +289,9 @@ Row bench_gltf_load(const fs::path& scratch, bool triplanar, std::size_t* triang
 }  // namespace
 
 int run_bench(const BenchOptions& o) {
+  // Line-buffered: the table's lines and the progress lines (stderr) of the stages interleave
+  // whole even when both go to one file.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   {
     AtomicOutput probe(o.out_json);  // an unwritable JSON path fails before the minutes of work
   }
