@@ -22,17 +22,8 @@ const CLI::Validator kFinite(
     },
     "FINITE");
 
-}  // namespace
-
-int parse_command_line(int argc, const char* const* argv, CommandLine& line, std::ostream& out, std::ostream& err) {
-  CLI::App app{"vkbtf: compress, synthesize and render measured BTF materials with Vulkan"};
-  app.set_version_flag("--version", std::string("vkbtf ") + vkbtf::kVersion);
-  app.require_subcommand(1);
-  app.footer(
-      "Exit codes: 0 ok, 1 bad input or failure, 2 usage error, 3 a Vulkan validation message arrived\n"
-      "(VKBTF_VALIDATION=1 turns the validation layers on).");
-  app.add_flag("-q,--quiet", line.quiet, "No progress output");
-
+// `vkbtf generate`: its options bound to CommandLine.
+CLI::App* add_generate_command(CLI::App& app, CommandLine& line) {
   GenerateOptions& gen = line.generate;
   auto* generate = app.add_subcommand("generate", "Render a procedural material for every view and light direction");
   generate->add_option("--material", gen.material, "knit | leather | pebbles | weave")
@@ -61,12 +52,20 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.7));
   generate->add_option("--out", gen.out, "Output folder, or FILE.btf with --format btf")->required();
+  return generate;
+}
 
+// `vkbtf info`: its options bound to CommandLine.
+CLI::App* add_info_command(CLI::App& app, CommandLine& line) {
   InfoOptions& info = line.info;
   auto* info_cmd = app.add_subcommand("info", "Describe the Vulkan device or a BTF file");
   info_cmd->add_flag("--device", info.device, "Print the device, driver, API version and the limits vkbtf relies on");
   info_cmd->add_option("file", info.file, "A BTF file or image folder, a compressed file or a tile set");
+  return info_cmd;
+}
 
+// `vkbtf compress`: its options bound to CommandLine.
+CLI::App* add_compress_command(CLI::App& app, CommandLine& line) {
   CompressCliOptions& comp = line.compress;
   auto* compress = app.add_subcommand("compress", "Per-view PCA of a BTF into a vkbtf compressed file");
   compress->add_option("input", comp.input, "Image folder or Bonn .btf (DFMF or PVF)")->required();
@@ -86,7 +85,11 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   compress->add_option("--storage", comp.storage, "half | float")
       ->capture_default_str()
       ->check(CLI::IsMember({"half", "float"}));
+  return compress;
+}
 
+// `vkbtf decompress`: its options bound to CommandLine.
+CLI::App* add_decompress_command(CLI::App& app, CommandLine& line) {
   DecompressOptions& dec = line.decompress;
   auto* decompress = app.add_subcommand("decompress", "Images out of a compressed file");
   decompress->add_option("input", dec.input, "A vkbtf compressed file")->required();
@@ -97,10 +100,13 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->capture_default_str()
       ->check(CLI::IsMember({"png", "png16", "exr"}));
   decompress->add_option("--size", dec.size, "WxH: for a tile set, evaluate its hashed tiling at this size");
-  auto* dec_seed =
-      decompress->add_option("--seed", dec.seed, "With --size: the tiling's seed (default: the tile set's)");
+  decompress->add_option("--seed", dec.seed, "With --size: the tiling's seed (default: the tile set's)");
   decompress->add_option("--out", dec.out, "IMAGE.png|IMAGE.exr, or a folder with --all")->required();
+  return decompress;
+}
 
+// `vkbtf convert`: its options bound to CommandLine.
+CLI::App* add_convert_command(CLI::App& app, CommandLine& line) {
   ConvertOptions& conv = line.convert;
   auto* convert = app.add_subcommand("convert", "Convert between image folders, DFMF, PVF and vkbtf compressed files");
   convert->add_option("input", conv.input, "Image folder, .btf (DFMF or PVF) or vkbtf compressed .exr")->required();
@@ -112,7 +118,11 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   convert->add_option("--components,-c", conv.components, "For raw input to .exr: components per view")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  return convert;
+}
 
+// `vkbtf bench`: its options bound to CommandLine.
+CLI::App* add_bench_command(CLI::App& app, CommandLine& line) {
   BenchOptions& bench = line.bench;
   auto* bench_cmd = app.add_subcommand("bench", "Measure every stage; print a table and write JSON");
   bench_cmd->add_option("--json", bench.out_json, "Where to write the JSON results")->capture_default_str();
@@ -136,7 +146,11 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   bench_cmd->add_option("--table-size", bench.table_size, "Texels per side for --compression-table")
       ->capture_default_str()
       ->check(CLI::Range(8, 512));
+  return bench_cmd;
+}
 
+// `vkbtf synthesize`: its options bound to CommandLine.
+CLI::App* add_synthesize_command(CLI::App& app, CommandLine& line) {
   SynthesizeOptions& syn = line.synthesize;
   auto* synthesize = app.add_subcommand("synthesize", "Synthesize a Wang-tile set from a compressed BTF");
   synthesize->add_option("file", syn.input, "A compressed BTF (.exr)")->required();
@@ -219,14 +233,22 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
   synthesize->add_option("--report", syn.report, "Where to write the JSON report");
+  return synthesize;
+}
 
+// `vkbtf tile`: its options bound to CommandLine.
+CLI::App* add_tile_command(CLI::App& app, CommandLine& line) {
   TileOptions& tile = line.tile;
   auto* tile_cmd = app.add_subcommand("tile", "Materialise the hashed tiling of a tile set as a compressed BTF");
   tile_cmd->add_option("file", tile.input, "A tile-set file (.exr)")->required();
   tile_cmd->add_option("--size", tile.size, "Output size WxH in texels")->required();
-  auto* tile_seed = tile_cmd->add_option("--seed", tile.seed, "Seed of the tiling (default: the tile set's)");
+  tile_cmd->add_option("--seed", tile.seed, "Seed of the tiling (default: the tile set's)");
   tile_cmd->add_option("--out", tile.out, "The compressed BTF to write (.exr)")->required();
+  return tile_cmd;
+}
 
+// `vkbtf render`: its options bound to CommandLine.
+CLI::App* add_render_command(CLI::App& app, CommandLine& line) {
   RenderOptions& render = line.render;
   auto* render_cmd = app.add_subcommand(
       "render",
@@ -322,7 +344,11 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
   render_cmd->add_option("--out", render.out, "Output image: .png (display) or .exr (linear HDR)")->required();
+  return render_cmd;
+}
 
+// `vkbtf generate-mesh`: its options bound to CommandLine.
+CLI::App* add_generate_mesh_command(CLI::App& app, CommandLine& line) {
   auto* mesh_cmd =
       app.add_subcommand("generate-mesh", "Write a procedural vase (UVs in metres, a node transform) as .glb");
   mesh_cmd->add_option("--out", line.generate_mesh.out, "The .glb file to write")->required();
@@ -332,7 +358,11 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   mesh_cmd->add_option("--along", line.generate_mesh.along, "Segments along the profile")
       ->capture_default_str()
       ->check(CLI::Range(8, 8192));
+  return mesh_cmd;
+}
 
+// `vkbtf generate-env`: its options bound to CommandLine.
+CLI::App* add_generate_env_command(CLI::App& app, CommandLine& line) {
   auto* env_cmd =
       app.add_subcommand("generate-env", "Write a procedural environment map (sky with a sun, or studio) as EXR");
   env_cmd->add_option("--out", line.generate_env.out, "The .exr file to write")->required();
@@ -342,6 +372,30 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   env_cmd->add_option("--width", line.generate_env.width, "Width in texels (the height is half)")
       ->capture_default_str()
       ->check(CLI::Range(8, 16384));
+  return env_cmd;
+}
+
+}  // namespace
+
+int parse_command_line(int argc, const char* const* argv, CommandLine& line, std::ostream& out, std::ostream& err) {
+  CLI::App app{"vkbtf: compress, synthesize and render measured BTF materials with Vulkan"};
+  app.set_version_flag("--version", std::string("vkbtf ") + vkbtf::kVersion);
+  app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 ok, 1 bad input or failure, 2 usage error, 3 a Vulkan validation message arrived\n"
+      "(VKBTF_VALIDATION=1 turns the validation layers on).");
+  app.add_flag("-q,--quiet", line.quiet, "No progress output");
+  CLI::App* generate = add_generate_command(app, line);
+  CLI::App* info_cmd = add_info_command(app, line);
+  CLI::App* compress = add_compress_command(app, line);
+  CLI::App* decompress = add_decompress_command(app, line);
+  CLI::App* convert = add_convert_command(app, line);
+  CLI::App* bench_cmd = add_bench_command(app, line);
+  CLI::App* synthesize = add_synthesize_command(app, line);
+  CLI::App* tile_cmd = add_tile_command(app, line);
+  CLI::App* render_cmd = add_render_command(app, line);
+  CLI::App* mesh_cmd = add_generate_mesh_command(app, line);
+  CLI::App* env_cmd = add_generate_env_command(app, line);
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
@@ -359,7 +413,7 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   }
   if (*generate) line.command = Subcommand::Generate;
   if (*info_cmd) {
-    if (!info.device && info.file.empty()) {
+    if (!line.info.device && line.info.file.empty()) {
       err << "vkbtf info: give --device or a file\n";
       return 2;
     }
@@ -368,17 +422,17 @@ int parse_command_line(int argc, const char* const* argv, CommandLine& line, std
   if (*bench_cmd) line.command = Subcommand::Bench;
   if (*compress) line.command = Subcommand::Compress;
   if (*decompress) {
-    if (!dec.all && (dec.view.empty() || dec.light.empty())) {
+    if (!line.decompress.all && (line.decompress.view.empty() || line.decompress.light.empty())) {
       err << "vkbtf decompress: give --view and --light, or --all\n";
       return 2;
     }
-    dec.seed_given = dec_seed->count() > 0;
+    line.decompress.seed_given = decompress->get_option("--seed")->count() > 0;
     line.command = Subcommand::Decompress;
   }
   if (*convert) line.command = Subcommand::Convert;
   if (*synthesize) line.command = Subcommand::Synthesize;
   if (*tile_cmd) {
-    tile.seed_given = tile_seed->count() > 0;
+    line.tile.seed_given = tile_cmd->get_option("--seed")->count() > 0;
     line.command = Subcommand::Tile;
   }
   if (*render_cmd) line.command = Subcommand::Render;
