@@ -14,6 +14,7 @@ add_executable(vkbtf
   vkbtf/cmd_compression_table.cpp
   vkbtf/bench_compress.cpp
   vkbtf/bench_realism.cpp
+  vkbtf/bench_render.cpp
   vkbtf/bench_synthesis.cpp
   vkbtf/cmd_synthesize.cpp
   vkbtf/cmd_tile.cpp

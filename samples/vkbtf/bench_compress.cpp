@@ -16,10 +16,6 @@ namespace fs = std::filesystem;
 namespace vkbtf::cli {
 namespace {
 
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 std::string folder_label(const ImageFolderSource& source) {
   return std::to_string(source.info().width) + "², " + std::to_string(source.info().views.size()) + "x" +
          std::to_string(source.info().lights.size()) + " PNG";

@@ -1,6 +1,9 @@
-// One row of the `vkbtf bench` table (and of its JSON "rows").
+// One row of the `vkbtf bench` table (and of its JSON "rows"), and the clock and load figures the
+// bench files read.
 #pragma once
+#include <chrono>
 #include <cstddef>
+#include <fstream>
 #include <string>
 
 namespace vkbtf::cli {
@@ -12,5 +15,17 @@ struct Row {
   std::string unit;
   std::size_t peak_bytes = 0;  // peak resident memory of the process (reset before the row where possible)
 };
+
+inline double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// The 1, 5 and 15 minute load averages of the machine (what else ran beside the figures).
+inline std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  if (!(in >> one >> five >> fifteen)) return "unknown";
+  return one + " " + five + " " + fifteen;
+}
 
 }  // namespace vkbtf::cli
