@@ -136,7 +136,8 @@ void print_ratios(const PassTimings& t, nlohmann::json& extra) {
   ratios(4, 3, "tile_set_nearest_level", "tile set (deferred, nearest mip level)");
   ratios(5, 3, "tile_set_triplanar", "tile set (deferred, triplanar mapping)");
   extra["render_triplanar_over_uv_cpu_time"] = t.cpu_ms[5] / t.cpu_ms[0];
-  std::printf("render: triplanar / UV mapping (tile set, deferred): CPU time %.2f (same run)\n", t.cpu_ms[5] / t.cpu_ms[0]);
+  std::printf("render: triplanar / UV mapping (tile set, deferred): CPU time %.2f (same run)\n",
+              t.cpu_ms[5] / t.cpu_ms[0]);
 }
 
 // Image-based lighting (docs/environment.md): load and prepare a 512 × 256 map (the procedural
