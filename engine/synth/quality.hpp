@@ -41,6 +41,11 @@ struct ImageView {
 // `tile_size`: columns k·T − radius … k·T + radius − 1 for 0 < k·T < width, and rows likewise.
 [[nodiscard]] std::vector<unsigned char> tile_edge_mask(int width, int height, int tile_size, int radius);
 
+// The quality figures' shared constants: the texels either side of a seam or tile edge that its
+// masks cover, and how far from 1 a boundary-gradient ratio may be before the report flags it.
+constexpr int kQualityMaskRadius = 2;
+constexpr double kGradientRatioTolerance = 0.1;
+
 // One interior tile edge of an image tiled with tiles of side T: a vertical edge is the boundary
 // x = `x` between tile columns, over rows y … y + T − 1; a horizontal one the boundary y = `y`
 // over columns x … x + T − 1. Its ratio: the mean gradient within `radius` texels of that edge

@@ -9,6 +9,7 @@
 
 #include "btf/directions.hpp"
 #include "synth/atlas.hpp"
+#include "synth/quality.hpp"
 
 namespace vkbtf {
 class CompressedBtf;
@@ -44,11 +45,11 @@ struct QualityReport {
   int tiling_size = 0;
   std::uint64_t seed = 0;
   std::size_t pairs = 0;
-  int mask_radius = 2;            // texels either side of a seam or tile edge
-  Statistic seam_gradient_ratio;  // mean gradient within 2 texels of a seam / elsewhere
-  Statistic edge_gradient_ratio;  // the same for tile edges
-  Statistic autocorrelation;      // at lag T (mean of (T,0) and (0,T))
-  Statistic histogram_distance;   // tiling vs exemplar, total variation, 64 bins per channel
+  int mask_radius = kQualityMaskRadius;  // texels either side of a seam or tile edge
+  Statistic seam_gradient_ratio;         // mean gradient within 2 texels of a seam / elsewhere
+  Statistic edge_gradient_ratio;         // the same for tile edges
+  Statistic autocorrelation;             // at lag T (mean of (T,0) and (0,T))
+  Statistic histogram_distance;          // tiling vs exemplar, total variation, 64 bins per channel
   // Of the texel pairs at lags (T, 0) and (0, T), the fraction that copy the same exemplar texel
   // (the hashed tiling's own repetition; the autocorrelation is about f + (1 − f)·ρ, ρ the
   // exemplar's correlation between different diamonds; f ≈ ½ with two colours per edge).

@@ -163,7 +163,8 @@ std::string SynthesisReport::to_table() const {
     for (const PairFigures& p : q.per_pair)
       s += line("    view %3zu light %3zu %22.4f %10.4f %10.4f %10.4f%s\n", p.view, p.light, p.seam_gradient_ratio,
                 p.edge_gradient_ratio, p.autocorrelation, p.histogram_distance,
-                std::abs(p.seam_gradient_ratio - 1) > 0.1 || std::abs(p.edge_gradient_ratio - 1) > 0.1
+                std::abs(p.seam_gradient_ratio - 1) > kGradientRatioTolerance ||
+                        std::abs(p.edge_gradient_ratio - 1) > kGradientRatioTolerance
                     ? "  (a ratio off by > 10 %)"
                     : "");
     for (const std::string& n : q.notes) s += "  note: " + n + "\n";
@@ -173,7 +174,7 @@ std::string SynthesisReport::to_table() const {
             picture_pair.light_phi);
   if (!tile_edges.empty()) {
     std::size_t off = 0;
-    for (const TileEdgeFigure& e : tile_edges) off += std::abs(e.gradient_ratio - 1.0) > 0.1;
+    for (const TileEdgeFigure& e : tile_edges) off += std::abs(e.gradient_ratio - 1.0) > kGradientRatioTolerance;
     s += line(
         "tile edges of the atlas picture: %zu of %zu off by > 10 %% in boundary-gradient ratio; in yellow in the "
         "seams picture:",

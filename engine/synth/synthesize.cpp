@@ -25,10 +25,7 @@ namespace fs = std::filesystem;
 namespace vkbtf::synth {
 namespace {
 
-// The worst-edge marks of the seams picture: the quality figures' mask radius, the ±10 % by
-// which the report flags a ratio, and few enough marks to tell them apart.
-constexpr int kEdgeMaskRadius = 2;
-constexpr double kWorstEdgeTolerance = 0.1;
+// The worst-edge marks of the seams picture: few enough to tell them apart.
 constexpr std::size_t kWorstEdgesMarked = 4;
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
@@ -297,8 +294,9 @@ std::vector<std::unique_ptr<AtomicOutput>> quality_and_pictures(const fs::path& 
     };
     const Image atlas = tiles.reconstruct_atlas(pd.view, pd.light);
     write(paths.atlas, atlas);
-    r.tile_edges = tile_edge_figures({atlas.width, atlas.height, 3, atlas.rgb}, o.tile_size, kEdgeMaskRadius);
-    const std::vector<TileEdgeFigure> worst = worst_tile_edges(r.tile_edges, kWorstEdgeTolerance, kWorstEdgesMarked);
+    r.tile_edges = tile_edge_figures({atlas.width, atlas.height, 3, atlas.rgb}, o.tile_size, kQualityMaskRadius);
+    const std::vector<TileEdgeFigure> worst =
+        worst_tile_edges(r.tile_edges, kGradientRatioTolerance, kWorstEdgesMarked);
     r.worst_edges = worst.size();
     write(paths.seams, mark_tile_edges(draw_seams(atlas, map), worst, o.tile_size));
     const int side = 4 * o.tile_size;
