@@ -197,11 +197,11 @@ TEST_CASE("generator lighting: the materials keep their structure under a light 
     const Image measured = ProceduralMaterial({name, 1, 64}).evaluate({0, 0}, {0, 0});
     const Image direct = ProceduralMaterial({name, 1, 64, GeneratorLighting::Direct}).evaluate({0, 0}, {0, 0});
     const double ratio = mean_gradient(measured) / mean_gradient(direct);
-    INFO("mean gradient measured / direct " << ratio);
-    // The weave's gradient under a normal light is its mirror-like thread highlights (k_s 0.3,
-    // α 0.07 × 0.4 in the stress optics); the sample optics halve them for compression's sake
-    // (docs/generator.md, "Optics"), and keep just over half of it (0.54).
-    CHECK(ratio >= (name == "weave" ? 0.5 : 0.75));
+    WARN(name << " mean gradient measured / direct " << ratio);
+    // The weave's gradient under a normal light is mostly its thread highlights (k_s 0.3, α 0.07 ×
+    // 0.4 on both families in the stress optics); the sample optics keep them on the glossy weft
+    // only, at 0.20 and α 0.14 × 0.22 (docs/generator.md, "Optics"), which keeps 0.79 of it.
+    CHECK(ratio >= 0.75);
     CHECK(ratio <= 1.25);
   }
 }

@@ -108,14 +108,17 @@ class ThreadFamily {
   std::uint32_t seed_, salt_;
 };
 
-// The weave's optics: what the gaps show, the warp's colour and the threads' glossy lobe.
+// The weave's optics: what the gaps show, the two thread families' colours and glossy lobes.
 struct WeaveOptics {
-  glm::dvec3 gap, warp;
-  double specular, alpha_along, alpha_across;
+  glm::dvec3 gap, warp, weft;
+  double warp_specular, weft_specular, alpha_along, alpha_across;
 };
-constexpr WeaveOptics kWeaveStress{{0.03, 0.03, 0.04}, {0.06, 0.10, 0.32}, 0.3, 0.07, 0.4};
-// Sample: the gaps show the threads below; a mid indigo; a satin-like rather than mirror-like lobe.
-constexpr WeaveOptics kWeaveSample{{0.25, 0.25, 0.30}, {0.18, 0.26, 0.50}, 0.15, 0.10, 0.45};
+constexpr WeaveOptics kWeaveStress{{0.03, 0.03, 0.04}, {0.06, 0.10, 0.32}, {0.72, 0.64, 0.48}, 0.3, 0.3, 0.07, 0.4};
+// Sample: a denim-like cloth. The gaps show the threads below; a mid indigo warp of little gloss
+// (a dyed, matte yarn: its highlights on a dark base are what a few PCA components follow worst
+// in sRGB); an off-white glossy weft that carries the structure's highlights; a satin-like
+// rather than mirror-like lobe (docs/generator.md, "Optics").
+constexpr WeaveOptics kWeaveSample{{0.40, 0.40, 0.45}, {0.22, 0.31, 0.60}, {0.97, 0.86, 0.65}, 0.08, 0.20, 0.14, 0.22};
 
 class Weave final : public MaterialField {
  public:
@@ -159,9 +162,9 @@ class Weave final : public MaterialField {
         if (h <= s.height) continue;
         s.height = h;
         const double tone = 0.8 + 0.4 * hash01(k, 2, seed_, is_warp ? 62 : 63);
-        const glm::dvec3 base = is_warp ? optics_.warp : glm::dvec3(0.72, 0.64, 0.48);
+        const glm::dvec3 base = is_warp ? optics_.warp : optics_.weft;
         s.albedo = base * (tone * (0.85 + 0.3 * fibre) * (0.8 + 0.1 * (level + 1)));
-        s.specular = optics_.specular;
+        s.specular = is_warp ? optics_.warp_specular : optics_.weft_specular;
         s.tangent = is_warp ? glm::dvec2(0, 1) : glm::dvec2(1, 0);
         s.alpha_x = optics_.alpha_along, s.alpha_y = optics_.alpha_across;
       }
