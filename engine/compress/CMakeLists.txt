@@ -17,3 +17,7 @@ target_sources(vkbtf_compress PRIVATE
   pvf_writer.cpp
   report.cpp
   weights_part.cpp)
+# The per-view passes over the data (centring, energies, rounding) are loops the vectorizer must
+# take: -O3 turns on its full cost model (-O2 vectorizes only loops that need no remainder). Same
+# IEEE results: no reassociation is allowed without -ffast-math.
+set_source_files_properties(pca.cpp PROPERTIES COMPILE_OPTIONS "-O3")

@@ -46,6 +46,7 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
   const CompressOptions& run = resolved.run;
   const gpu::BackendChoice& choice = resolved.backend.choice;
   auto kernels = pca_detail::make_kernels(run);
+  pca_detail::PcaWorkspace workspace;
 
   CompressReport report;
   report.components = options.components;
@@ -81,7 +82,7 @@ CompressReport compress_btf(BtfSource& source, const CompressOptions& options, C
       VKBTF_CHECK(im.width == info.width && im.height == info.height, where << ": an image is " << im.width << "x"
                                                                             << im.height << ", expected " << info.width
                                                                             << "x" << info.height);
-    ViewPca pca = pca_detail::pca_view_with(*kernels, images, run, where, &sec);
+    ViewPca pca = pca_detail::pca_view_with(*kernels, workspace, images, run, where, &sec);
     t = Clock::now();
     // The derived error needs the projection summed in double (the CPU kernels); the GPU's float
     // sums are too coarse where the error is small, so there every image is rebuilt.

@@ -8,6 +8,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 
@@ -72,11 +73,16 @@ void check_images(const std::vector<Image>& images, const std::string& where) {
         im.width == w && im.height == h && im.rgb.size() == im.texels() * 3,
         where << ": image of light " << l << " is " << im.width << "x" << im.height << ", expected " << w << "x" << h);
   }
-  // In parallel over lights; parallel_for rethrows the failure of the lowest light.
+}
+
+// Called when the centring pass met a non-finite sum: names the lowest light with a non-finite
+// value (in parallel over lights; parallel_for rethrows the failure of the lowest light).
+void throw_first_non_finite(const std::vector<Image>& images, const std::string& where) {
   parallel_for(images.size(), hardware_threads(), [&](std::size_t l) {
     for (float v : images[l].rgb)
       VKBTF_CHECK(std::isfinite(v), where << ": image of light " << l << " has a non-finite value");
   });
+  throw Error(where + ": the view has a non-finite value");  // not reached: a sum was not finite
 }
 
 // Row ranges of a view processed separately (on the available cores) and combined in order.
@@ -96,8 +102,8 @@ void for_row_blocks(Eigen::Index rows, Fn&& fn) {
 
 }  // namespace
 
-ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, const CompressOptions& options,
-                      const std::string& where, StageSeconds* seconds) {
+ViewPca pca_view_with(PcaKernels& kernels, PcaWorkspace& workspace, const std::vector<Image>& images,
+                      const CompressOptions& options, const std::string& where, StageSeconds* seconds) {
   StageSeconds local;
   StageSeconds& sec = seconds ? *seconds : local;
   check_images(images, where);
@@ -115,17 +121,27 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
   // Mean over lights (double), rounded to storage; the data is centred on the mean as stored, so
   // the PCA minimises the error of what the decompressor actually adds back.
   auto t = Clock::now();
-  ViewMatrix x(p, lights);
+  ViewMatrix& x = workspace.centred;
+  x.resize(p, lights);  // no reallocation when the size is the previous view's
   out.mean.resize(static_cast<std::size_t>(p));
   // Per part and light, in double: ‖x_l‖² of the originals and ‖x'_l‖² of the centred data.
   Eigen::MatrixXd part_image_energy = Eigen::MatrixXd::Zero(lights, kParts);
   Eigen::MatrixXd part_centred_energy = Eigen::MatrixXd::Zero(lights, kParts);
+  // A value that is NaN or ±Inf makes its texel's sum over lights non-finite (finite floats
+  // cannot overflow a double sum of L of them), so the sums check the data on the way.
+  std::atomic<bool> non_finite{false};
   for_row_blocks(p, [&](std::size_t part, Eigen::Index r, Eigen::Index n) {
     double sum[kBlockRows];
     std::fill_n(sum, n, 0.0);
     for (Eigen::Index l = 0; l < lights; ++l) {
       const float* src = images[static_cast<std::size_t>(l)].rgb.data() + r;
       for (Eigen::Index i = 0; i < n; ++i) sum[i] += src[i];
+    }
+    bool finite = true;
+    for (Eigen::Index i = 0; i < n; ++i) finite &= std::isfinite(sum[i]);
+    if (!finite) {
+      non_finite = true;
+      return;
     }
     float* mean = out.mean.data() + r;
     for (Eigen::Index i = 0; i < n; ++i)
@@ -140,6 +156,7 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
           Eigen::Map<const Eigen::VectorXf>(src, n).cast<double>().squaredNorm();
     }
   });
+  if (non_finite) throw_first_non_finite(images, where);
   // In part order: deterministic.
   const Eigen::VectorXd image_energy = part_image_energy.rowwise().sum();
   const Eigen::VectorXd centred_image_energy = part_centred_energy.rowwise().sum();
@@ -164,29 +181,26 @@ ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images, con
   int candidates = 0;
   while (candidates < c && out.eigenvalues[static_cast<std::size_t>(candidates)] > 0) ++candidates;
 
-  // E_k = X' u_k / sqrt(λ_k), in double block by block.
+  // E_k = X' u_k / sqrt(λ_k), in double block by block: one pass over the data gives E = X'U and
+  // per part the sums that the refinement below needs (per column ‖X'u_k‖² and Σ_p), combined in
+  // part order. ‖X'‖_F² is the centring pass's (the per-light energies summed).
   for (int k = 0; k < candidates; ++k) u.col(k) /= std::sqrt(out.eigenvalues[static_cast<std::size_t>(k)]);
-  // One pass over the data, block by block: E = X'U in double, and per part the sums that the
-  // refinement below needs (‖X'‖_F², and per column ‖X'u_k‖² and Σ_p), combined in part order.
-  Eigen::MatrixXd e_exact(p, candidates);
-  std::vector<double> part_energy(kParts, 0.0);
+  Eigen::MatrixXd& e_exact = workspace.eigen;
+  e_exact.resize(p, candidates);
   std::vector<Eigen::VectorXd> part_norm(kParts, Eigen::VectorXd::Zero(candidates));
   std::vector<Eigen::VectorXd> part_sum(kParts, Eigen::VectorXd::Zero(candidates));
   const Eigen::MatrixXd u_candidates = u.leftCols(candidates);
   for_row_blocks(p, [&](std::size_t part, Eigen::Index r, Eigen::Index n) {
     auto e = e_exact.middleRows(r, n);
-    const Eigen::MatrixXd block = x.middleRows(r, n).cast<double>();
-    e.noalias() = block * u_candidates;
-    part_energy[part] += block.squaredNorm();
+    e.noalias() = x.middleRows(r, n).cast<double>() * u_candidates;
     for (int k = 0; k < candidates; ++k) {
       part_norm[part](k) += e.col(k).squaredNorm();
       part_sum[part](k) += e.col(k).sum();
     }
   });
-  double centred_energy = 0;
+  const double centred_energy = centred_image_energy.sum();
   Eigen::VectorXd norm_sq = Eigen::VectorXd::Zero(candidates), column_sum = Eigen::VectorXd::Zero(candidates);
   for (std::size_t part = 0; part < kParts; ++part) {
-    centred_energy += part_energy[part];
     norm_sq += part_norm[part];
     column_sum += part_sum[part];
   }
@@ -258,7 +272,8 @@ ViewPca pca_view(const std::vector<Image>& images, const CompressOptions& option
                  StageSeconds* seconds) {
   const pca_detail::ResolvedOptions resolved(options);
   auto kernels = pca_detail::make_kernels(resolved.run);
-  return pca_detail::pca_view_with(*kernels, images, resolved.run, where, seconds);
+  pca_detail::PcaWorkspace workspace;
+  return pca_detail::pca_view_with(*kernels, workspace, images, resolved.run, where, seconds);
 }
 
 }  // namespace vkbtf

@@ -43,8 +43,15 @@ struct ResolvedOptions {
 // options.backend Gpu or Cpu (not Auto: ResolvedOptions first).
 [[nodiscard]] std::unique_ptr<PcaKernels> make_kernels(const CompressOptions& options);
 
-// The PCA of one view with the given kernels (pca_view() creates its own).
-[[nodiscard]] ViewPca pca_view_with(PcaKernels& kernels, const std::vector<Image>& images,
+// The buffers of one view's PCA, kept from view to view (same sizes: no allocation and no fresh
+// pages for the next view; the centred data alone is P × L floats, 64 MiB at 256², 81 lights).
+struct PcaWorkspace {
+  ViewMatrix centred;     // X', P × L
+  Eigen::MatrixXd eigen;  // E = X'U before normalisation and rounding, P × C
+};
+
+// The PCA of one view with the given kernels (pca_view() creates its own kernels and workspace).
+[[nodiscard]] ViewPca pca_view_with(PcaKernels& kernels, PcaWorkspace& workspace, const std::vector<Image>& images,
                                     const CompressOptions& options, const std::string& where, StageSeconds* seconds);
 
 }  // namespace vkbtf::pca_detail

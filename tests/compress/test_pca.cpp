@@ -4,6 +4,7 @@
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <thread>
 
@@ -205,5 +206,24 @@ TEST_CASE("pca: reading ahead gives the same file and report, and a failed read 
     CHECK_THROWS_WITH(compress_btf_to_file(btf, o, out),
                       Catch::Contains("simulated read failure at view " + std::to_string(fail)));
     CHECK(!std::filesystem::exists(out));
+  }
+}
+
+TEST_CASE("pca: a NaN or an infinity in a view is refused naming the lowest light that holds one", "[compress]") {
+  SyntheticBtf btf;
+  for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                          -std::numeric_limits<float>::infinity()}) {
+    std::vector<Image> images = btf.read_view(1);
+    REQUIRE(images.size() > 6);
+    images[6].rgb[images[6].rgb.size() / 2] = bad;
+    images[4].rgb.back() = bad;  // the last value of the view's last row block
+    INFO("bad value " << bad);
+    try {
+      (void)pca_view(images, cpu_options(3, Storage::Float), "synthetic view 1");
+      FAIL("a non-finite value was accepted");
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      CHECK(what.find("synthetic view 1: image of light 4 has a non-finite value") != std::string::npos);
+    }
   }
 }
