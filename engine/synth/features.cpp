@@ -145,15 +145,22 @@ double random_pair_epsilon(const FeatureImage& f) {
               "random-pair epsilon: feature image of " << f.width << "x" << f.height << "x" << f.dims << " holds "
                                                        << f.values.size() << " values");
   const double n = static_cast<double>(f.texels());
+  const auto dims = static_cast<std::size_t>(f.dims);
+  // Texel by texel (the feature image is texel-major), each dimension's sums in texel order.
+  std::vector<double> mean(dims, 0.0), var(dims, 0.0);
+  for (std::size_t p = 0; p < f.texels(); ++p) {
+    const float* v = f.at(p);
+    for (std::size_t d = 0; d < dims; ++d) mean[d] += v[d];
+  }
+  for (double& m : mean) m /= n;
+  for (std::size_t p = 0; p < f.texels(); ++p) {
+    const float* v = f.at(p);
+    for (std::size_t d = 0; d < dims; ++d) var[d] += (v[d] - mean[d]) * (v[d] - mean[d]);
+  }
   double mean_norm = 0, trace = 0;
-  for (int d = 0; d < f.dims; ++d) {
-    double sum = 0;
-    for (std::size_t p = 0; p < f.texels(); ++p) sum += f.at(p)[d];
-    const double mean = sum / n;
-    double var = 0;
-    for (std::size_t p = 0; p < f.texels(); ++p) var += (f.at(p)[d] - mean) * (f.at(p)[d] - mean);
-    mean_norm += mean * mean;
-    trace += var / n;
+  for (std::size_t d = 0; d < dims; ++d) {
+    mean_norm += mean[d] * mean[d];
+    trace += var[d] / n;
   }
   return mean_norm + trace > 0 ? std::sqrt(2 * trace / (mean_norm + trace)) : 0.0;
 }
