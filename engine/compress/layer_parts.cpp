@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <set>
 #include <sstream>
@@ -258,6 +259,31 @@ void check_layer_part(Imf::MultiPartInputFile& file, int part, const fs::path& p
   }
 }
 
+// Float to half, fast for values already rounded to half (the layers are): the bits are moved, not
+// rounded, for normal values whose low 13 mantissa bits are 0 (the exponent rebiased by
+// 127 − 15) and for half subnormals (m · 2⁻²⁴, m < 1024, exact as an integer times 2²⁴); any other
+// value (not representable, Inf or NaN) goes through Imath's rounding conversion, so the result
+// equals Imath::half(v) for every v.
+void floats_to_half(std::span<const float> from, Imath::half* to) {
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    const float v = from[i];
+    std::uint32_t b;
+    std::memcpy(&b, &v, sizeof b);
+    const std::uint32_t a = b & 0x7fffffffu;
+    const auto sign = static_cast<std::uint16_t>((b >> 16) & 0x8000u);
+    if (a >= 0x38800000u && a < 0x47800000u && (a & 0x1fffu) == 0) {
+      to[i].setBits(static_cast<std::uint16_t>(sign | ((a - 0x38000000u) >> 13)));
+    } else if (a < 0x38800000u) {
+      const float m = std::fabs(v) * 16777216.0f;  // 2^24: exact
+      const auto mi = static_cast<std::uint16_t>(m);
+      if (static_cast<float>(mi) == m) to[i].setBits(static_cast<std::uint16_t>(sign | mi));
+      else to[i] = Imath::half(v);
+    } else {
+      to[i] = Imath::half(v);
+    }
+  }
+}
+
 void write_layer_part(Imf::MultiPartOutputFile& file, int part, int width, int height, int components, Storage storage,
                       const std::vector<float>& mean, const std::vector<float>& eigen) {
   const std::size_t p = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
@@ -269,9 +295,9 @@ void write_layer_part(Imf::MultiPartOutputFile& file, int part, int width, int h
   // already rounded to half, so this conversion is exact.
   std::vector<Imath::half> halves;
   if (half) {
-    halves.reserve((static_cast<std::size_t>(components) + 1) * p);
-    for (float v : mean) halves.emplace_back(v);
-    for (float v : eigen) halves.emplace_back(v);
+    halves.resize((static_cast<std::size_t>(components) + 1) * p);
+    floats_to_half(mean, halves.data());
+    floats_to_half(eigen, halves.data() + p);
   }
   Imf::OutputPart out(file, part);
   Imf::FrameBuffer fb;

@@ -6,10 +6,12 @@
 #pragma once
 #include <OpenEXR/ImfForward.h>
 #include <OpenEXR/ImfHeader.h>
+#include <Imath/half.h>
 
 #include <cstddef>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -85,6 +87,10 @@ void insert_layer_attributes(Imf::Header& header, const DirectionSet& views, con
 void check_layer_part(Imf::MultiPartInputFile& file, int part, const std::filesystem::path& path,
                       const std::string& name, int width, int height, const std::string& window, int components,
                       Storage storage);
+
+// to[i] = Imath::half(from[i]) for every i, with a fast path for values already representable in
+// half (the stored layers are rounded to half before they are written).
+void floats_to_half(std::span<const float> from, Imath::half* to);
 
 // Writes `mean` (width·height·3 floats) and `eigen` (components times that) as part `part`,
 // converting to `storage`. OpenEXR's exceptions pass through.
