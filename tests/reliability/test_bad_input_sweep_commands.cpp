@@ -13,8 +13,8 @@
 #include "btf/open_btf.hpp"
 #include "compress/pca.hpp"
 #include "io/image_io.hpp"
+#include "small_tile_set.hpp"
 #include "sweep_fixtures.hpp"
-#include "synth/synthesize.hpp"
 
 namespace fs = std::filesystem;
 using namespace vkbtf;
@@ -39,14 +39,7 @@ void make_tile_set(const fs::path& compressed, const fs::path& tiles) {
   o.components = 2;
   o.backend = gpu::ComputeBackend::Cpu;
   (void)compress_btf_to_file(btf, o, compressed);
-  synth::SynthesizeOptions s;
-  s.tile_size = 8;
-  s.overlap = 1;
-  s.tries = 4;
-  s.backend = gpu::ComputeBackend::Cpu;
-  s.pictures = false;
-  s.quality = false;
-  (void)synth::synthesize_tile_set(compressed, tiles, s);
+  (void)test::make_small_tile_set(compressed, tiles, 4);
 }
 
 std::size_t find_text(const std::vector<unsigned char>& b, const std::string& text) {

@@ -20,9 +20,8 @@
 #include "render/environment_render.hpp"
 #include "render/headless.hpp"
 #include "render_test_support.hpp"
+#include "small_tile_set.hpp"
 #include "support.hpp"
-#include "synth/synthesize.hpp"
-#include "synth/tileset_file.hpp"
 
 namespace fs = std::filesystem;
 using namespace vkbtf;
@@ -84,15 +83,7 @@ TEST_CASE("render reference images: sphere, grazing light, minified plane, rotat
   const CompressedBtf file(path);
   const MaterialGpu material = MaterialGpu::from_compressed(ctx, file);
   // A tile set of that material (CPU backend, fixed seed: the same file on every device).
-  synth::SynthesizeOptions so;
-  so.tile_size = 8;
-  so.overlap = 1;
-  so.tries = 16;
-  so.backend = gpu::ComputeBackend::Cpu;
-  so.pictures = false;
-  so.quality = false;
-  (void)synth::synthesize_tile_set(path, dir / "tiles.exr", so);
-  const synth::TileSet tiles(dir / "tiles.exr");
+  const synth::TileSet tiles = test::make_small_tile_set(path, dir / "tiles.exr", 16);
   const MaterialGpu tile_material = MaterialGpu::from_tile_set(ctx, tiles);
   const std::vector<Scene> scenes = {
       {"sphere_two_lights", "builtin:sphere",
