@@ -100,6 +100,34 @@ void for_row_blocks(Eigen::Index rows, Fn&& fn) {
   });
 }
 
+// One pass over X' for a G of exact double sums: per block, E = X'U (double), Ẽ = E · scale rounded
+// to storage into `stored`, and the projection's sums B = ẼᵀX' and S = ẼᵀẼ in double, per part
+// and then in part order (the rows and blocks of the CPU kernels' project()).
+Eigen::MatrixXd round_and_project(const ViewMatrix& x, const Eigen::MatrixXd& u, const Eigen::VectorXd& scale,
+                                  Storage storage, Eigen::Map<ViewMatrix>& stored, Eigen::MatrixXd& s) {
+  const Eigen::Index kept = u.cols(), lights = x.cols();
+  std::vector<Eigen::MatrixXd> part_b(kParts, Eigen::MatrixXd::Zero(kept, lights));
+  std::vector<Eigen::MatrixXd> part_s(kParts, Eigen::MatrixXd::Zero(kept, kept));
+  for_row_blocks(x.rows(), [&](std::size_t part, Eigen::Index r, Eigen::Index n) {
+    const Eigen::MatrixXd xb = x.middleRows(r, n).cast<double>();
+    Eigen::MatrixXd eb = xb * u;
+    for (Eigen::Index k = 0; k < kept; ++k)
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const float v = round_to_storage(static_cast<float>(scale(k) * eb(i, k)), storage);
+        stored(r + i, k) = v;
+        eb(i, k) = v;
+      }
+    part_b[part].noalias() += eb.transpose() * xb;
+    part_s[part].noalias() += eb.transpose() * eb;
+  });
+  for (std::size_t i = 1; i < kParts; ++i) {
+    part_b[0] += part_b[i];
+    part_s[0] += part_s[i];
+  }
+  s = part_s[0];
+  return part_b[0];
+}
+
 }  // namespace
 
 ViewPca pca_view_with(PcaKernels& kernels, PcaWorkspace& workspace, const std::vector<Image>& images,
@@ -127,6 +155,7 @@ ViewPca pca_view_with(PcaKernels& kernels, PcaWorkspace& workspace, const std::v
   // Per part and light, in double: ‖x_l‖² of the originals and ‖x'_l‖² of the centred data.
   Eigen::MatrixXd part_image_energy = Eigen::MatrixXd::Zero(lights, kParts);
   Eigen::MatrixXd part_centred_energy = Eigen::MatrixXd::Zero(lights, kParts);
+  Eigen::MatrixXd part_centred_sum = Eigen::MatrixXd::Zero(lights, kParts);  // Σ_p x'_l(p)
   // A value that is NaN or ±Inf makes its texel's sum over lights non-finite (finite floats
   // cannot overflow a double sum of L of them), so the sums check the data on the way.
   std::atomic<bool> non_finite{false};
@@ -152,6 +181,7 @@ ViewPca pca_view_with(PcaKernels& kernels, PcaWorkspace& workspace, const std::v
       for (Eigen::Index i = 0; i < n; ++i) dst[i] = src[i] - mean[i];
       const auto block = x.col(l).segment(r, n).cast<double>();
       part_centred_energy(l, static_cast<Eigen::Index>(part)) += block.squaredNorm();
+      part_centred_sum(l, static_cast<Eigen::Index>(part)) += block.sum();
       part_image_energy(l, static_cast<Eigen::Index>(part)) +=
           Eigen::Map<const Eigen::VectorXf>(src, n).cast<double>().squaredNorm();
     }
@@ -160,6 +190,7 @@ ViewPca pca_view_with(PcaKernels& kernels, PcaWorkspace& workspace, const std::v
   // In part order: deterministic.
   const Eigen::VectorXd image_energy = part_image_energy.rowwise().sum();
   const Eigen::VectorXd centred_image_energy = part_centred_energy.rowwise().sum();
+  const Eigen::VectorXd centred_sum = part_centred_sum.rowwise().sum();
   kernels.load_view(x);
   const auto kernel_start = Clock::now();
   const Eigen::MatrixXd g = kernels.gram();
@@ -181,31 +212,42 @@ ViewPca pca_view_with(PcaKernels& kernels, PcaWorkspace& workspace, const std::v
   int candidates = 0;
   while (candidates < c && out.eigenvalues[static_cast<std::size_t>(candidates)] > 0) ++candidates;
 
-  // E_k = X' u_k / sqrt(λ_k), in double block by block: one pass over the data gives E = X'U and
-  // per part the sums that the refinement below needs (per column ‖X'u_k‖² and Σ_p), combined in
-  // part order. ‖X'‖_F² is the centring pass's (the per-light energies summed).
+  // E_k = X' u_k / sqrt(λ_k). The refinement below needs per column ‖E_k‖² and Σ_p E_k(p). Where
+  // the kernels' G holds exact double sums of the float products (the CPU's), both follow from G
+  // and the centring pass's per-light sums: ‖E_k‖² = u_kᵀ G u_k / λ_k and Σ_p E_k = (Σ_p x'_l)ᵀ u_k /
+  // √λ_k, and E is formed in the projection's pass (round_and_project). Otherwise (the GPU's float
+  // G) one pass over the data forms E in double and sums both per part, combined in part order.
+  // ‖X'‖_F² is the centring pass's (the per-light energies summed).
   for (int k = 0; k < candidates; ++k) u.col(k) /= std::sqrt(out.eigenvalues[static_cast<std::size_t>(k)]);
-  Eigen::MatrixXd& e_exact = workspace.eigen;
-  e_exact.resize(p, candidates);
-  std::vector<Eigen::VectorXd> part_norm(kParts, Eigen::VectorXd::Zero(candidates));
-  std::vector<Eigen::VectorXd> part_sum(kParts, Eigen::VectorXd::Zero(candidates));
-  const Eigen::MatrixXd u_candidates = u.leftCols(candidates);
-  for_row_blocks(p, [&](std::size_t part, Eigen::Index r, Eigen::Index n) {
-    auto e = e_exact.middleRows(r, n);
-    e.noalias() = x.middleRows(r, n).cast<double>() * u_candidates;
-    for (int k = 0; k < candidates; ++k) {
-      part_norm[part](k) += e.col(k).squaredNorm();
-      part_sum[part](k) += e.col(k).sum();
-    }
-  });
+  const bool from_gram = kernels.exact_gram();
   const double centred_energy = centred_image_energy.sum();
   Eigen::VectorXd norm_sq = Eigen::VectorXd::Zero(candidates), column_sum = Eigen::VectorXd::Zero(candidates);
-  for (std::size_t part = 0; part < kParts; ++part) {
-    norm_sq += part_norm[part];
-    column_sum += part_sum[part];
+  Eigen::MatrixXd& e_exact = workspace.eigen;
+  if (from_gram) {
+    for (int k = 0; k < candidates; ++k) {
+      norm_sq(k) = u.col(k).dot(g * u.col(k));
+      column_sum(k) = centred_sum.dot(u.col(k));
+    }
+  } else {
+    e_exact.resize(p, candidates);
+    std::vector<Eigen::VectorXd> part_norm(kParts, Eigen::VectorXd::Zero(candidates));
+    std::vector<Eigen::VectorXd> part_sum(kParts, Eigen::VectorXd::Zero(candidates));
+    const Eigen::MatrixXd u_candidates = u.leftCols(candidates);
+    for_row_blocks(p, [&](std::size_t part, Eigen::Index r, Eigen::Index n) {
+      auto e = e_exact.middleRows(r, n);
+      e.noalias() = x.middleRows(r, n).cast<double>() * u_candidates;
+      for (int k = 0; k < candidates; ++k) {
+        part_norm[part](k) += e.col(k).squaredNorm();
+        part_sum[part](k) += e.col(k).sum();
+      }
+    });
+    for (std::size_t part = 0; part < kParts; ++part) {
+      norm_sq += part_norm[part];
+      column_sum += part_sum[part];
+    }
   }
   // The Gram matrix may carry float rounding (GPU), so the candidates' eigenvalues are refined in
-  // double from the data: λ_k = ‖X'u_k‖² (a Rayleigh quotient: its error is second order in the
+  // double (from the data, or from the exact G): λ_k = ‖X'u_k‖² (a Rayleigh quotient: its error is second order in the
   // eigenvector's), and E_k is normalised exactly. Components are dropped on the refined values
   // (λ_k < drop_ratio · λ_1), so rounding noise in G never passes for a component. The
   // discarded energy is Σ_{k>kept} λ_k = trace(G) − Σ_{k≤kept} λ_k = ‖X'‖_F² − ‖X'U‖_F²
@@ -227,24 +269,32 @@ ViewPca pca_view_with(PcaKernels& kernels, PcaWorkspace& workspace, const std::v
   out.discarded = std::max(0.0, centred_energy - captured);
   out.eigen.assign(static_cast<std::size_t>(p) * c, 0.0f);
   Eigen::Map<ViewMatrix> e_stored(out.eigen.data(), p, c);
-  for_row_blocks(p, [&](std::size_t, Eigen::Index r, Eigen::Index n) {
-    for (int k = 0; k < kept; ++k)
-      for (Eigen::Index i = r; i < r + n; ++i)
-        e_stored(i, k) = round_to_storage(static_cast<float>(scale(k) * e_exact(i, k)), options.storage);
-  });
+  if (!from_gram) {
+    for_row_blocks(p, [&](std::size_t, Eigen::Index r, Eigen::Index n) {
+      for (int k = 0; k < kept; ++k)
+        for (Eigen::Index i = r; i < r + n; ++i)
+          e_stored(i, k) = round_to_storage(static_cast<float>(scale(k) * e_exact(i, k)), options.storage);
+    });
+  }
   sec.eigen += seconds_since(t);
 
   // Weights: the least-squares projection onto the eigen-textures as stored. After rounding the
   // stored basis Ẽ is only nearly orthonormal, so β_l = (ẼᵀẼ)⁻¹ Ẽᵀ x'_l rather than the plain
   // inner products Ẽᵀ x'_l: it is the β that minimises ‖x'_l − Ẽ β_l‖ for the basis actually
   // stored (docs/design.md §4), and equals the inner products when Ẽ is exactly orthonormal. The costly
-  // part, Ẽᵀ X' and ẼᵀẼ (reductions over P), runs on the kernels; the C × C solve on the CPU.
+  // part, Ẽᵀ X' and ẼᵀẼ (reductions over P), runs on the kernels, or (exact G) in the pass that
+  // forms and rounds Ẽ; the C × C solve on the CPU.
   t = Clock::now();
   out.weights.assign(static_cast<std::size_t>(lights) * c, 0.0f);
   if (kept > 0) {
-    const ViewMatrix e_kept = e_stored.leftCols(kept);
-    Eigen::MatrixXd s;                                      // kept × kept
-    const Eigen::MatrixXd b = kernels.project(e_kept, &s);  // kept × L
+    Eigen::MatrixXd s, b;  // kept × kept, kept × L
+    if (from_gram) {
+      const Eigen::MatrixXd u_kept = u.leftCols(kept);
+      b = round_and_project(x, u_kept, scale, options.storage, e_stored, s);
+    } else {
+      const ViewMatrix e_kept = e_stored.leftCols(kept);
+      b = kernels.project(e_kept, &s);
+    }
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(s);
     VKBTF_CHECK(ldlt.info() == Eigen::Success, where << ": the stored eigen-textures are degenerate");
     const Eigen::MatrixXd beta = ldlt.solve(b);

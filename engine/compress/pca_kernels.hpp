@@ -24,6 +24,9 @@ class PcaKernels {
   virtual void load_view(const ViewMatrix& centred) = 0;
   // G = X'ᵀ X' (L × L), the sums finished in double.
   [[nodiscard]] virtual Eigen::MatrixXd gram() = 0;
+  // Whether gram() holds exact double sums of the float products (the CPU's; the GPU sums in
+  // float): the PCA then takes ‖X'u_k‖² from G and forms E in the projection's pass.
+  [[nodiscard]] virtual bool exact_gram() const { return false; }
   // B = Ẽᵀ X' (C × L) for the stored eigen-textures Ẽ (P × C), and S = ẼᵀẼ (C × C) in *eigen_gram.
   [[nodiscard]] virtual Eigen::MatrixXd project(const ViewMatrix& eigen, Eigen::MatrixXd* eigen_gram) = 0;
 };

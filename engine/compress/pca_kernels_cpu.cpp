@@ -25,6 +25,7 @@ constexpr std::size_t kParts = 8;
 class CpuKernels final : public PcaKernels {
  public:
   void load_view(const ViewMatrix& centred) override { x_ = &centred; }
+  [[nodiscard]] bool exact_gram() const override { return true; }
 
   Eigen::MatrixXd gram() override {
     VKBTF_CHECK(x_, "PCA kernels: no view loaded");
