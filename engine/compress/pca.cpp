@@ -247,8 +247,8 @@ ViewPca pca_view_with(PcaKernels& kernels, PcaWorkspace& workspace, const std::v
     }
   }
   // The Gram matrix may carry float rounding (GPU), so the candidates' eigenvalues are refined in
-  // double (from the data, or from the exact G): λ_k = ‖X'u_k‖² (a Rayleigh quotient: its error is second order in the
-  // eigenvector's), and E_k is normalised exactly. Components are dropped on the refined values
+  // double (from the data, or from the exact G): λ_k = ‖X'u_k‖² (a Rayleigh quotient: its error
+  // is second order in the eigenvector's), and E_k is normalised exactly. Components are dropped on the refined values
   // (λ_k < drop_ratio · λ_1), so rounding noise in G never passes for a component. The
   // discarded energy is Σ_{k>kept} λ_k = trace(G) − Σ_{k≤kept} λ_k = ‖X'‖_F² − ‖X'U‖_F²
   // (U orthonormal), with ‖X'‖_F² summed in double from the data: the exact error of the

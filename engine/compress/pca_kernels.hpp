@@ -50,7 +50,7 @@ struct ResolvedOptions {
 // pages for the next view; the centred data alone is P × L floats, 64 MiB at 256², 81 lights).
 struct PcaWorkspace {
   ViewMatrix centred;     // X', P × L
-  Eigen::MatrixXd eigen;  // E = X'U before normalisation and rounding, P × C
+  Eigen::MatrixXd eigen;  // E = X'U before normalisation and rounding, P × C (kernels without exact_gram())
 };
 
 // The PCA of one view with the given kernels (pca_view() creates its own kernels and workspace).

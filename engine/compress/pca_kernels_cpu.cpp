@@ -1,7 +1,8 @@
 // CPU kernels of the PCA: the Gram matrix by OpenBLAS's double-precision symmetric rank-k update
 // (its kernels picked at run time for the CPU) on cache-sized blocks of rows cast to double (the
 // products of floats are exact in double, so G is as exact as plain double sums and the tail
-// eigenvalues stay at rounding level); the projection in double (Eigen); both over fixed row
+// eigenvalues stay at rounding level); the projection in double (Eigen; compress itself forms,
+// rounds and projects E in one pass where exact_gram(), pca.cpp); both over fixed row
 // ranges on the available cores, OpenBLAS itself single-threaded.
 #include <algorithm>
 #include <chrono>
